@@ -1,0 +1,325 @@
+"""The layered subdivision body model: skeleton + Catmull-Clark skin (paper §V-A, eqs. 3-7).
+
+Skinning is exact and linear. Every base vertex ``i`` follows one joint ``j(i)`` (eq. 4) and
+is stored in that joint's frame as ``v_i`` (homogeneous, w = 1). Because subdivision is the
+linear operator ``S`` (eq. 7), the subdivided vertex ``k`` of a posed cage is
+
+    p_k = sum_i S_ki T_j(i) v_i = sum_j T_j u_kj,   u_kj = sum_i S_ki [j(i) = j] v_i,
+
+so the fixed blend vectors ``u`` (K, 12, 4) per level are precomputed once and a pose
+costs one (12 x 4 x 4) contraction per vertex: "skin the cage, then subdivide" without
+subdividing at run time. This is what the GL evaluator computes on the GPU.
+
+Hiding parts (§VI-D, "setting the unwanted limb lengths to zero"): the transform of every
+joint of a hidden part is replaced by a *collapse* transform (zero linear part, translation
+at an anchor inside the visible body), so the part's vertices all land on one point and it
+adds no area; a hidden part hides its descendants too.
+"""
+
+import json
+import os
+
+import numpy as np
+
+from .errors import InputError
+from .resources import asset_path
+from .shape import SubjectShape
+from .skeleton import (
+    JOINT_INDEX,
+    JOINT_NAMES,
+    N_JOINTS,
+    Pose,
+    forward_kinematics,
+    write_json,
+)
+from .subdivision import subdivision_levels, topology_report, triangulate
+
+DEFAULT_LEVEL = 2  # subdivision level used for fitting: 7,808 triangles, smooth silhouettes
+MAX_LEVEL = 3
+
+# Body parts: their joints and the part they hang from (paper §VI-D hides them by stage).
+PARTS = {
+    "torso": (("root", "clavicle_left", "clavicle_right"), None),
+    "head": (("clavicle_neck", "head_base", "head_top"), "torso"),
+    "left_upper_arm": (("l_shoulder",), "torso"),
+    "left_lower_arm": (("l_elbow", "l_wrist"), "left_upper_arm"),
+    "right_upper_arm": (("r_shoulder",), "torso"),
+    "right_lower_arm": (("r_elbow", "r_wrist"), "right_upper_arm"),
+}
+
+
+def collapse_anchor(part, shape):
+    """Where a hidden part collapses: (joint name, point (3,) in that joint's frame, metres).
+
+    Each anchor lies inside the visible parent: the chest below the clavicle for the head,
+    the top of the chest medial of the shoulder for an upper arm, the elbow for a forearm.
+    """
+    if part == "torso":
+        return "root", np.zeros(3)
+    if part == "head":
+        return "root", np.array([0.0, shape.torso_length - 0.08, 0.0])
+    if part.endswith("upper_arm"):
+        side = "left" if part.startswith("left") else "right"
+        drop = shape.shoulder_drop if side == "left" else -shape.shoulder_drop
+        return f"clavicle_{side}", np.array([drop, 0.35 * shape.shoulder_width, 0.0])
+    if part.endswith("lower_arm"):
+        return ("l_elbow" if part.startswith("left") else "r_elbow"), np.zeros(3)
+    raise ValueError(f"unknown body part {part!r}")
+
+
+PART_NAMES = tuple(PARTS)
+JOINT_PART = {j: part for part, (joints, _) in PARTS.items() for j in joints}
+
+
+def _check_parts(parts):
+    unknown = sorted(set(parts) - set(PARTS))
+    if unknown:
+        raise ValueError(f"unknown body parts {unknown}; parts: {', '.join(PART_NAMES)}")
+
+
+def hidden_closure(visible):
+    """Parts that are hidden given the visible set: a part shows only when it and all its
+    ancestors are visible. Returns a tuple in :data:`PART_NAMES` order."""
+    visible = set(PART_NAMES if visible is None else visible)
+    _check_parts(visible)
+    hidden = []
+    for part in PART_NAMES:  # parents come before children
+        parent = PARTS[part][1]
+        if part not in visible or (parent is not None and parent in hidden):
+            hidden.append(part)
+    return tuple(hidden)
+
+
+def apply_visibility(transforms, visible=None, shape=None):
+    """Collapse the joints of hidden parts (see module docstring).
+
+    Parameters
+    ----------
+    transforms : (P, 12, 4, 4) float
+        World joint transforms from :func:`glpose.skeleton.forward_kinematics`.
+    visible : iterable of str, optional
+        Visible parts (default all); unknown names are an error.
+    shape : SubjectShape, optional
+        Places the anchors (:func:`collapse_anchor`); default the average adult.
+
+    Returns
+    -------
+    (P, 12, 4, 4) float64
+        A copy with every hidden joint's transform replaced by ``[[0, anchor], [0, 1]]``.
+        A hidden subtree collapses onto the anchor of its topmost hidden part.
+    """
+    out = np.array(transforms, dtype=np.float64, copy=True)
+    hidden = hidden_closure(visible)
+    shape = shape or SubjectShape()
+    for part in hidden:
+        parent = PARTS[part][1]
+        if parent in hidden:
+            continue  # collapsed with its ancestor below
+        anchor_joint, point = collapse_anchor(part, shape)
+        anchor = transforms[:, JOINT_INDEX[anchor_joint]] @ np.append(point, 1.0)
+        subtree = [part] + [p for p in hidden if _descends(p, part)]
+        for p in subtree:
+            for j in PARTS[p][0]:
+                out[:, JOINT_INDEX[j], :3, :3] = 0.0
+                out[:, JOINT_INDEX[j], :3, 3] = anchor[:, :3]
+    return out
+
+
+def _descends(part, ancestor):
+    parent = PARTS[part][1]
+    while parent is not None:
+        if parent == ancestor:
+            return True
+        parent = PARTS[parent][1]
+    return False
+
+
+def load_base_mesh(obj_path=None, binding_path=None):
+    """Read the base mesh (OBJ, quads) and its joint binding (JSON) from ``assets/body``.
+
+    Returns
+    -------
+    vertices : (N, 3) float64
+        Model-frame positions in the bind pose for the reference shape, metres.
+    faces : (F, 4) int64
+    vertex_joint : (N,) int64
+        Joint index of every vertex (eq. 4).
+    bind_pose : Pose
+    reference_shape : SubjectShape
+    """
+    obj_path = obj_path or asset_path("body", "base_mesh.obj")
+    binding_path = binding_path or asset_path("body", "binding.json")
+    vertices, faces = [], []
+    with open(obj_path, encoding="utf-8") as f:
+        for line_no, line in enumerate(f, 1):
+            parts = line.split()
+            if not parts or parts[0].startswith("#"):
+                continue
+            if parts[0] == "v":
+                vertices.append([float(x) for x in parts[1:4]])
+            elif parts[0] == "f":
+                if len(parts) != 5:
+                    raise InputError(f"line {line_no}: the base mesh must be all quads", obj_path)
+                faces.append([int(x.split("/")[0]) - 1 for x in parts[1:]])
+    with open(binding_path, encoding="utf-8") as f:
+        binding = json.load(f)
+    names = binding["vertex_joint"]
+    if len(names) != len(vertices):
+        raise InputError(
+            f"binds {len(names)} vertices but {obj_path} has {len(vertices)}", binding_path
+        )
+    unknown = sorted(set(names) - set(JOINT_NAMES))
+    if unknown:
+        raise InputError(f"unknown joints {unknown}", binding_path)
+    return (
+        np.array(vertices, dtype=np.float64),
+        np.array(faces, dtype=np.int64),
+        np.array([JOINT_INDEX[n] for n in names], dtype=np.int64),
+        Pose.from_dict(binding["bind_pose"]["dof"], binding_path),
+        SubjectShape.from_dict(binding["reference_shape"], binding_path),
+    )
+
+
+class BodyModel:
+    """Skeleton, base mesh and the precomputed skinning of every subdivision level.
+
+    Parameters
+    ----------
+    shape : SubjectShape, optional
+        Limb lengths and girths (default: average adult).
+    up : (3,) array_like
+        World up direction; model ``+y`` is mapped onto it (see
+        :func:`glpose.skeleton.base_rotation`).
+    max_level : int
+        Highest subdivision level to precompute (0..3).
+
+    Attributes
+    ----------
+    faces : (F, 4) int64
+        Base mesh quads.
+    vertex_joint : (N,) int64
+        Joint of each base vertex.
+    local_vertices : (N, 3) float64
+        Base vertices in their joint's frame for ``shape``, metres.
+    """
+
+    def __init__(self, shape=None, up=(0.0, 0.0, 1.0), max_level=MAX_LEVEL):
+        self.shape = shape or SubjectShape()
+        self.up = np.asarray(up, dtype=np.float64)
+        bind_vertices, self.faces, self.vertex_joint, bind_pose, reference = load_base_mesh()
+        bind_T, _ = forward_kinematics(bind_pose.vector, reference, base=np.eye(3))
+        inv = np.linalg.inv(bind_T)[self.vertex_joint]  # N x 4 x 4
+        local = np.einsum("nab,nb->na", inv[:, :3, :3], bind_vertices) + inv[:, :3, 3]
+        for j, name in enumerate(JOINT_NAMES):
+            mask = self.vertex_joint == j
+            if mask.any():
+                local[mask] = self.shape.local_scale(name, local[mask], reference)
+        self.local_vertices = local
+        self.levels = subdivision_levels(self.faces, len(local), max_level)
+        self._blend = {}
+
+    @property
+    def n_base_vertices(self):
+        return len(self.local_vertices)
+
+    def blend_weights(self, level=DEFAULT_LEVEL):
+        """Precomputed skinning of a level: ``u`` (K, 12, 4) float64 with
+        ``p_k = sum_j T_j @ u[k, j]`` (module docstring). ``u[k, j, 3]`` is the share of
+        joint ``j`` in vertex ``k``; the shares of a vertex sum to 1."""
+        if level not in self._blend:
+            S = self._level(level).S
+            homogeneous = np.c_[self.local_vertices, np.ones(self.n_base_vertices)]
+            u = np.zeros((S.shape[0], N_JOINTS, 4))
+            for j in range(N_JOINTS):
+                mask = self.vertex_joint == j
+                if mask.any():
+                    u[:, j] = S[:, mask] @ homogeneous[mask]
+            self._blend[level] = u
+        return self._blend[level]
+
+    def faces_at(self, level=DEFAULT_LEVEL):
+        """Quads (F, 4) of a subdivision level."""
+        return self._level(level).faces
+
+    def triangles_at(self, level=DEFAULT_LEVEL):
+        """Triangles (2 F, 3) of a subdivision level."""
+        return triangulate(self._level(level).faces)
+
+    def _level(self, level):
+        if not 0 <= level < len(self.levels):
+            raise ValueError(f"subdivision level must be 0..{len(self.levels) - 1}, got {level}")
+        return self.levels[level]
+
+    def joint_transforms(self, poses, visible=None):
+        """World joint transforms (P, 12, 4, 4) with hidden parts collapsed."""
+        T, _ = forward_kinematics(poses, self.shape, up=self.up)
+        if T.ndim == 3:
+            T = T[None]
+        return apply_visibility(T, visible, self.shape)
+
+    def joint_positions(self, poses):
+        """World joint positions (P, 12, 3) or (12, 3), metres."""
+        return forward_kinematics(poses, self.shape, up=self.up)[1]
+
+    def cage(self, poses, visible=None):
+        """Posed base mesh vertices (P, N, 3), metres (eq. 5 for every skin point)."""
+        T = self.joint_transforms(poses, visible)[:, self.vertex_joint]
+        return np.einsum("pnab,nb->pna", T[..., :3, :3], self.local_vertices) + T[..., :3, 3]
+
+    def vertices(self, poses, level=DEFAULT_LEVEL, visible=None):
+        """Posed, subdivided vertices (P, K, 3) float64, metres, for poses (P, 20) or (20,)."""
+        T = self.joint_transforms(poses, visible)
+        return np.einsum("pjab,kjb->pka", T[:, :, :3, :], self.blend_weights(level))
+
+    def vertex_parts(self, level=DEFAULT_LEVEL):
+        """Index into :data:`PART_NAMES` of the dominant part of each vertex (K,)."""
+        share = self.blend_weights(level)[:, :, 3]
+        part_of_joint = np.array([PART_NAMES.index(JOINT_PART[j]) for j in JOINT_NAMES])
+        totals = np.zeros((len(share), len(PART_NAMES)))
+        np.add.at(totals.T, part_of_joint, share.T)
+        return totals.argmax(axis=1)
+
+    def topology(self, level=DEFAULT_LEVEL):
+        """:func:`glpose.subdivision.topology_report` of a level."""
+        lv = self._level(level)
+        return topology_report(lv.faces, lv.S.shape[0])
+
+
+def export_mesh(path, vertices, faces, overwrite=False):
+    """Write a mesh as OBJ, PLY or GLB (by extension) through trimesh, atomically.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    vertices : (K, 3) float
+        Metres, world frame.
+    faces : (F, 4) or (F, 3) int
+        Quads are split into triangles.
+    """
+    import trimesh
+
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower().lstrip(".")
+    if ext not in ("obj", "ply", "glb"):
+        raise InputError("unsupported mesh format; use .obj, .ply or .glb", path)
+    if os.path.exists(path) and not overwrite:
+        raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
+    faces = np.asarray(faces)
+    tris = triangulate(faces) if faces.shape[1] == 4 else faces
+    mesh = trimesh.Trimesh(np.asarray(vertices), tris, process=False)
+    data = mesh.export(file_type=ext)
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode("utf-8"))
+    os.replace(tmp, path)
+
+
+def save_joints(path, positions, pose=None, overwrite=False):
+    """Write joint positions (12, 3) metres as ``{"units": "m", "joints": {name: [x, y, z]}}``."""
+    data = {
+        "units": "m",
+        "joints": {n: [float(c) for c in p] for n, p in zip(JOINT_NAMES, np.asarray(positions))},
+    }
+    if pose is not None:
+        data["dof"] = pose.to_dict()
+    write_json(path, data, overwrite=overwrite)

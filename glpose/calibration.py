@@ -1,0 +1,605 @@
+"""Camera rigs (an ordered, named set of :class:`~glpose.camera.Camera`) and their file formats.
+
+Formats read by :func:`load_rig` (auto-detected from the path):
+
+- **TOML**, the layout shared by anipose, Pose2Sim, Caliscope and FreeMoCap: one table per camera
+  (``[cam_0]`` ...) with ``name``, ``size = [w, h]``, ``matrix`` (3x3), ``distortions``,
+  ``rotation`` (Rodrigues vector or 3x3 matrix, world->camera) and ``translation``. An optional
+  ``[metadata]`` table may hold ``glpose_units`` and ``up = [x, y, z]``. glpose writes this
+  format (:func:`save_toml`) with translations in metres.
+- **OpenCV FileStorage** (XML/YAML), one file per camera with ``CameraMatrix``,
+  ``DistortionCoeffs``, ``Rotation`` (Rodrigues 3x1 or 3x3) and ``Translation``: either
+  ``DIR/<cam>/config.xml`` (the Utrecht layout; name = folder) or ``DIR/<cam>.xml|yml|yaml``.
+- **EasyMocap** ``intri.yml`` + ``extri.yml``.
+- **Svoboda MultiCamSelfCal** ``camera<N>.Pmat.cal`` (3x4 world->pixel matrices, taken as
+  0-based pixels as they are, no shift) with optional ``Res.dat`` image sizes; no distortion.
+
+Every loader takes ``units``, the length unit of the file's translations (one of
+:data:`UNITS`), and returns translations in metres. Malformed input raises
+:class:`~glpose.errors.InputError` naming the file and camera.
+"""
+
+import json
+import os
+import re
+import tempfile
+import tomllib
+from pathlib import Path
+
+import cv2
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from .camera import Camera, decompose_projection
+from .errors import InputError
+
+UNITS = {"m": 1.0, "metres": 1.0, "meters": 1.0, "cm": 0.01, "mm": 0.001}  # metres per unit
+_VIDEO_SUFFIXES = (".avi", ".mp4", ".mov", ".mkv", ".mpg", ".mpeg", ".webm")
+_IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+_OPENCV_SUFFIXES = (".xml", ".yml", ".yaml")
+_PMAT = re.compile(r"^camera(\d+)\.Pmat\.cal$", re.IGNORECASE)
+_FORMATS = (
+    "TOML (*.toml), OpenCV FileStorage (DIR/<cam>/config.xml or DIR/*.xml|yml|yaml), "
+    "EasyMocap (intri.yml + extri.yml), Svoboda MultiCamSelfCal (camera<N>.Pmat.cal)"
+)
+
+
+class Rig:
+    """An ordered set of uniquely named cameras sharing one world frame (metres).
+
+    Parameters
+    ----------
+    cameras : iterable of Camera
+        At least one; names must be unique.
+    up : (3,) array_like of float, optional
+        World up direction (normalised here), or None when unknown.
+    source : str, optional
+        Where the rig was read from (for messages).
+    """
+
+    def __init__(self, cameras, up=None, source=""):
+        self.cameras = list(cameras)
+        if not self.cameras:
+            raise ValueError("a rig needs at least one camera, found none")
+        for cam in self.cameras:
+            if not isinstance(cam, Camera):
+                raise TypeError(f"a rig holds Camera objects, found {type(cam).__name__}")
+        names = self.names
+        dupes = sorted({n for n in names if names.count(n) > 1})
+        if dupes:
+            raise ValueError(f"camera names must be unique, found duplicates {dupes}")
+        if up is not None:
+            up = np.array(up, dtype=np.float64).ravel()
+            if up.shape != (3,) or not np.all(np.isfinite(up)) or np.linalg.norm(up) == 0:
+                raise ValueError(f"up must be a non-zero finite 3-vector, found {up.tolist()}")
+            up = up / np.linalg.norm(up)
+        self.up = up
+        self.source = str(source)
+
+    @property
+    def names(self):
+        """list of str: camera names in rig order."""
+        return [cam.name for cam in self.cameras]
+
+    def __len__(self):
+        return len(self.cameras)
+
+    def __iter__(self):
+        return iter(self.cameras)
+
+    def __getitem__(self, key):
+        """A camera by name (str) or position (int)."""
+        if isinstance(key, str):
+            for cam in self.cameras:
+                if cam.name == key:
+                    return cam
+            raise KeyError(f"no camera named {key!r}; the rig has {self.names}")
+        return self.cameras[key]
+
+    def scaled(self, factor):
+        """The rig with every camera :meth:`~glpose.camera.Camera.scaled` by ``factor``."""
+        return Rig([cam.scaled(factor) for cam in self.cameras], self.up, self.source)
+
+    def __repr__(self):
+        return f"Rig({self.names}, source={self.source!r})"
+
+
+def metres_per_unit(units, path=None):
+    """The length of one ``units`` in metres; InputError listing :data:`UNITS` when unknown."""
+    key = str(units).strip().lower()
+    if key not in UNITS:
+        raise InputError(f"unknown units {units!r}; valid units are {', '.join(UNITS)}", path)
+    return UNITS[key]
+
+
+def _natural_key(text):
+    return [int(part) if part.isdigit() else part.lower() for part in re.split(r"(\d+)", text)]
+
+
+def _numbers(value, shape, what, path, camera):
+    """``value`` as a finite float64 array of ``shape`` (None = any 1-D length), or InputError."""
+    where = f"camera {camera!r}: " if camera is not None else ""
+    if value is None:
+        raise InputError(f"{where}{what} is missing", path)
+    try:
+        arr = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}{what} must be numbers, found {value!r}", path) from None
+    if shape is None:
+        arr = arr.ravel()
+    elif arr.shape != shape and len(shape) == 1 and arr.size == shape[0] and arr.ndim == 2:
+        arr = arr.reshape(shape)  # OpenCV's column/row vectors
+    if shape is not None and arr.shape != shape:
+        expected = "x".join(map(str, shape))
+        raise InputError(f"{where}{what} must be {expected}, found shape {arr.shape}", path)
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{where}{what} has non-finite numbers: {arr.tolist()}", path)
+    return arr
+
+
+def _rotation(value, path, camera):
+    """World->camera rotation from a Rodrigues 3-vector or a 3x3 matrix."""
+    arr = _numbers(value, None, "rotation", path, camera)
+    if arr.size == 3:
+        return Rotation.from_rotvec(arr).as_matrix()
+    if arr.size == 9:
+        return arr.reshape(3, 3)
+    raise InputError(
+        f"camera {camera!r}: rotation must be a Rodrigues 3-vector or a 3x3 matrix, found "
+        f"{arr.size} numbers",
+        path,
+    )
+
+
+def _camera(path, name, K, dist, R, t, size, scale):
+    try:
+        return Camera(name, K, dist, R, np.asarray(t) * scale, size)
+    except ValueError as exc:
+        raise InputError(str(exc), path) from None
+
+
+def _rig(cameras, up, source):
+    try:
+        return Rig(cameras, up, str(source))
+    except ValueError as exc:
+        raise InputError(str(exc), source) from None
+
+
+# --- TOML -----------------------------------------------------------------------------------
+
+
+def load_toml(path, units=None):
+    """Read a TOML rig (anipose / Pose2Sim / Caliscope / FreeMoCap / glpose layout).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    units : str, optional
+        Unit of the translations; None means ``[metadata] glpose_units`` if present, else metres.
+
+    Returns
+    -------
+    Rig
+        With ``up`` from ``[metadata] up`` when present.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise InputError("rig file not found", path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise InputError(f"not valid TOML: {exc}", path) from None
+    meta = data.get("metadata", {})
+    meta = meta if isinstance(meta, dict) else {}
+    scale = metres_per_unit(meta.get("glpose_units", "m") if units is None else units, path)
+    keys = ("size", "matrix", "distortions", "rotation", "translation")
+    cameras = []
+    for key, table in data.items():
+        if key == "metadata" or not isinstance(table, dict):
+            continue
+        if "matrix" not in table and not key.lower().startswith("cam"):
+            continue  # another tool's settings table, e.g. Caliscope's [charuco]
+        name = str(table.get("name", key))
+        missing = [k for k in keys if k not in table]
+        if missing:
+            raise InputError(
+                f"camera table [{key}] ({name!r}) lacks {missing}; expected {list(keys)}", path
+            )
+        if table.get("fisheye", False):
+            raise InputError(f"camera {name!r}: fisheye calibrations are not supported", path)
+        cameras.append(
+            _camera(
+                path,
+                name,
+                _numbers(table["matrix"], (3, 3), "matrix", path, name),
+                _numbers(table["distortions"], None, "distortions", path, name),
+                _rotation(table["rotation"], path, name),
+                _numbers(table["translation"], (3,), "translation", path, name),
+                _numbers(table["size"], (2,), "size", path, name),
+                scale,
+            )
+        )
+    if not cameras:
+        raise InputError(
+            "no camera tables found; expected one [cam_N] table per camera with "
+            f"{', '.join(keys)}",
+            path,
+        )
+    up = meta.get("up")
+    up = None if up is None else _numbers(up, (3,), "[metadata] up", path, None)
+    return _rig(cameras, up, path)
+
+
+def _toml_value(value):
+    if isinstance(value, str):
+        return json.dumps(value)  # JSON string escapes are valid TOML basic-string escapes
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    arr = np.asarray(value)
+    if arr.ndim == 0:
+        return repr(float(arr))  # shortest repr that round-trips exactly
+    return "[" + ", ".join(_toml_value(v) for v in arr) + "]"
+
+
+def save_toml(rig, path, overwrite=False):
+    """Write ``rig`` as TOML (translations in metres, ``[metadata] glpose_units = "m"``).
+
+    The file is written to a temporary file in the same folder and moved into place, so a
+    crash never leaves a half-written rig.
+
+    Raises
+    ------
+    FileExistsError
+        If ``path`` exists and ``overwrite`` is False.
+    """
+    path = Path(path)
+    if path.exists() and not overwrite:
+        raise FileExistsError(f"{path} already exists; pass overwrite=True to replace it")
+    if not path.parent.is_dir():
+        raise FileNotFoundError(f"cannot write {path}: folder {path.parent} does not exist")
+    lines = [
+        "# glpose camera rig, OpenCV conventions: rotation = world->camera Rodrigues vector",
+        "# (radians), translation = world->camera (metres), size = [width, height] (pixels).",
+        "",
+    ]
+    for i, cam in enumerate(rig):
+        lines += [
+            f"[cam_{i}]",
+            f"name = {_toml_value(cam.name)}",
+            f"size = [{cam.width}, {cam.height}]",
+            f"matrix = {_toml_value(cam.K)}",
+            f"distortions = {_toml_value(cam.dist)}",
+            f"rotation = {_toml_value(cam.rotation_vector)}",
+            f"translation = {_toml_value(cam.t)}",
+            "",
+        ]
+    lines += ["[metadata]", 'glpose_units = "m"']
+    if rig.up is not None:
+        lines.append(f"up = {_toml_value(rig.up)}")
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write("\n".join(lines) + "\n")
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+# --- OpenCV FileStorage ---------------------------------------------------------------------
+
+
+def _fs_open(path):
+    if not path.is_file():
+        raise InputError("calibration file not found", path)
+    try:
+        fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
+    except cv2.error as exc:
+        raise InputError(f"not a readable OpenCV FileStorage file ({exc.err})", path) from None
+    if not fs.isOpened():
+        raise InputError("could not be opened as an OpenCV FileStorage file", path)
+    return fs
+
+
+def _fs_value(fs, *keys):
+    """The value of the first present node among ``keys`` (matrix, number, string, list) or None."""
+    for key in keys:
+        node = fs.getNode(key)
+        if not node.empty() and not node.isNone():
+            return _node_value(node)
+    return None
+
+
+def _node_value(node):
+    if node.isSeq():
+        return [_node_value(node.at(i)) for i in range(node.size())]
+    if node.isInt() or node.isReal():
+        return node.real()
+    if node.isString():
+        return node.string()
+    return node.mat()  # None for a map that is not an opencv-matrix
+
+
+def _media_size(path, per_folder):
+    """(w, h) of a video/image beside ``path`` (same stem; any in the folder if ``per_folder``)."""
+    suffixes = _VIDEO_SUFFIXES + _IMAGE_SUFFIXES
+    media = [p for p in path.parent.iterdir() if p.suffix.lower() in suffixes and p.is_file()]
+    media.sort(
+        key=lambda p: (p.stem != path.stem, p.stem.lower() != "video",
+                       p.suffix.lower() not in _VIDEO_SUFFIXES, _natural_key(p.name))
+    )  # same stem first, then video.*, other videos, images
+    for p in media:
+        if p.stem != path.stem and not per_folder:
+            break
+        if p.suffix.lower() in _VIDEO_SUFFIXES:
+            cap = cv2.VideoCapture(str(p))
+            w, h = cap.get(cv2.CAP_PROP_FRAME_WIDTH), cap.get(cv2.CAP_PROP_FRAME_HEIGHT)
+            cap.release()
+        else:
+            image = cv2.imread(str(p), cv2.IMREAD_UNCHANGED)
+            h, w = image.shape[:2] if image is not None else (0, 0)
+        if w > 0 and h > 0:
+            return int(w), int(h)
+    return None
+
+
+def _size_for(path, name, found, size, reason):
+    """``found`` (from the files) if known, else the caller's ``size``, else InputError."""
+    if found is not None:
+        return found
+    if size is not None:
+        return size
+    raise InputError(
+        f"camera {name!r}: the image size is unknown ({reason}); pass --size W H", path
+    )
+
+
+def _load_opencv_file(path, name, scale, size, per_folder):
+    fs = _fs_open(path)
+    K = _fs_value(fs, "CameraMatrix", "camera_matrix", "K")
+    dist = _fs_value(fs, "DistortionCoeffs", "distortion_coefficients", "dist", "D")
+    rot = _fs_value(fs, "Rotation", "rotation", "R", "rvec")
+    t = _fs_value(fs, "Translation", "translation", "T", "tvec")
+    found = _fs_value(fs, "ImageSize", "image_size")
+    w, h = _fs_value(fs, "image_width", "ImageWidth"), _fs_value(fs, "image_height", "ImageHeight")
+    fs.release()
+    for value, key in ((K, "CameraMatrix"), (dist, "DistortionCoeffs"), (rot, "Rotation"),
+                       (t, "Translation")):
+        if value is None:
+            raise InputError(f"camera {name!r}: node {key} is missing", path)
+    if found is None and w is not None and h is not None:
+        found = (w, h)
+    if found is not None:
+        found = _numbers(found, (2,), "ImageSize", path, name)
+    found = found if found is not None else _media_size(path, per_folder)
+    hint = "no ImageSize or image_width/image_height node, no video or image beside the file"
+    return _camera(path, name, _numbers(K, (3, 3), "CameraMatrix", path, name),
+                   _numbers(dist, None, "DistortionCoeffs", path, name), _rotation(rot, path, name),
+                   _numbers(t, (3,), "Translation", path, name),
+                   _size_for(path, name, found, size, hint), scale)
+
+
+def _opencv_camera_files(folder):
+    """[(name, file, per_folder)] for ``folder/<cam>/config.*`` or else ``folder/*.xml|yml``."""
+    nested = []
+    for sub in (d for d in folder.iterdir() if d.is_dir()):
+        configs = [sub / f"config{s}" for s in _OPENCV_SUFFIXES if (sub / f"config{s}").is_file()]
+        if configs:
+            nested.append((sub.name, configs[0], True))
+    if nested:
+        return sorted(nested, key=lambda e: _natural_key(e[0]))
+    flat = []
+    for f in folder.iterdir():
+        is_opencv = f.suffix.lower() in _OPENCV_SUFFIXES and f.stem not in ("intri", "extri")
+        if is_opencv and f.is_file():
+            fs = _fs_open(f)
+            if _fs_value(fs, "CameraMatrix", "camera_matrix", "K") is not None:
+                flat.append((f.stem, f, False))  # e.g. a checkerboard.xml is not a camera
+            fs.release()
+    return sorted(flat, key=lambda e: _natural_key(e[0]))
+
+
+def load_opencv(path, units=None, size=None):
+    """Read OpenCV FileStorage camera files: a folder (see module docstring) or one file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    units : str, optional
+        Unit of ``Translation``; None means metres.
+    size : (int, int), optional
+        (width, height) pixels for cameras whose size is neither in the file nor in a
+        video/image beside it.
+    """
+    path = Path(path)
+    scale = metres_per_unit("m" if units is None else units, path)
+    if path.is_file() and path.stem == "config":  # DIR/<cam>/config.xml: name = folder
+        entries = [(path.parent.name, path, True)]
+    elif path.is_file():
+        entries = [(path.stem, path, False)]
+    elif path.is_dir():
+        entries = _opencv_camera_files(path)
+    else:
+        raise InputError("no such file or folder", path)
+    if not entries:
+        raise InputError("no OpenCV camera files (DIR/<cam>/config.xml or DIR/*.xml|yml)", path)
+    cameras = [_load_opencv_file(f, name, scale, size, per) for name, f, per in entries]
+    return _rig(cameras, None, path)
+
+
+# --- EasyMocap ------------------------------------------------------------------------------
+
+
+def _find_yml(folder, stem):
+    for suffix in (".yml", ".yaml"):
+        if (folder / f"{stem}{suffix}").is_file():
+            return folder / f"{stem}{suffix}"
+    return None
+
+
+def load_easymocap(path, units=None, size=None):
+    """Read EasyMocap ``intri.yml`` + ``extri.yml`` (``path``: their folder or either file).
+
+    ``size`` (width, height) is used for cameras without ``W_<cam>``/``H_<cam>`` nodes; ``units``
+    (None = metres) is the unit of ``T_<cam>``.
+    """
+    path = Path(path)
+    folder = path if path.is_dir() else path.parent
+    intri, extri = _find_yml(folder, "intri"), _find_yml(folder, "extri")
+    if intri is None or extri is None:
+        raise InputError("EasyMocap calibration needs both intri.yml and extri.yml here", folder)
+    scale = metres_per_unit("m" if units is None else units, folder)
+    fi, fe = _fs_open(intri), _fs_open(extri)
+    names = _fs_value(fi, "names")
+    if not isinstance(names, list) or not names:
+        raise InputError("the 'names' list of cameras is missing or empty", intri)
+    names = [n if isinstance(n, str) else f"{n:g}" for n in names]
+    cameras = []
+    for name in names:
+        for fs, key, file in ((fi, f"K_{name}", intri), (fi, f"dist_{name}", intri),
+                              (fe, f"T_{name}", extri)):
+            if _fs_value(fs, key) is None:
+                raise InputError(f"camera {name!r}: node {key} is missing", file)
+        rot = _fs_value(fe, f"R_{name}", f"Rot_{name}")
+        if rot is None:
+            raise InputError(f"camera {name!r}: neither R_{name} nor Rot_{name} is present", extri)
+        w, h = _fs_value(fi, f"W_{name}"), _fs_value(fi, f"H_{name}")
+        found = None if w is None or h is None else (w, h)
+        cameras.append(_camera(
+            intri, name, _numbers(_fs_value(fi, f"K_{name}"), (3, 3), f"K_{name}", intri, name),
+            _numbers(_fs_value(fi, f"dist_{name}"), None, f"dist_{name}", intri, name),
+            _rotation(rot, extri, name),
+            _numbers(_fs_value(fe, f"T_{name}"), (3,), f"T_{name}", extri, name),
+            _size_for(intri, name, found, size, f"no W_{name}/H_{name} nodes"), scale))
+    fi.release()
+    fe.release()
+    return _rig(cameras, None, folder)
+
+
+# --- Svoboda MultiCamSelfCal ----------------------------------------------------------------
+
+
+def load_svoboda(path, units=None, size=None):
+    """Read Svoboda MultiCamSelfCal ``camera<N>.Pmat.cal`` files (a folder, or one file).
+
+    Each P (3x4, world -> pixels) is decomposed into K, R, t by RQ; its pixels are taken as they
+    are (0-based, no shift for MATLAB's 1-based origin). Sizes come from ``Res.dat`` (one
+    ``width height`` line per camera, in camera-number order) or ``size``. No distortion.
+    """
+    path = Path(path)
+    folder = path if path.is_dir() else path.parent
+    scale = metres_per_unit("m" if units is None else units, folder)
+    files = sorted((int(m.group(1)), f) for f in folder.iterdir() if (m := _PMAT.match(f.name)))
+    if not files:
+        raise InputError("no camera<N>.Pmat.cal files", folder)
+    sizes = [None] * len(files)
+    res = folder / "Res.dat"
+    if res.is_file():
+        rows = [line.split() for line in res.read_text().splitlines() if line.strip()]
+        if len(rows) != len(files):
+            raise InputError(f"has {len(rows)} lines but there are {len(files)} cameras", res)
+        sizes = [_numbers(row[:2], (2,), f"line {i + 1}", res, None) for i, row in enumerate(rows)]
+    cameras = []
+    for (number, f), found in zip(files, sizes):
+        if path.is_file() and f != path:
+            continue
+        name = f"camera{number}"
+        P = _numbers(f.read_text().split(), (12,), "P (3 lines of 4 numbers)", f, name)
+        try:
+            K, R, t = decompose_projection(P.reshape(3, 4))
+        except ValueError as exc:
+            raise InputError(f"camera {name!r}: {exc}", f) from None
+        hint = "no Res.dat with one 'width height' line per camera"
+        found = _size_for(f, name, found, size, hint)
+        cameras.append(_camera(f, name, K, None, R, t, found, scale))
+    return _rig(cameras, None, path)
+
+
+# --- detection and summaries ----------------------------------------------------------------
+
+
+def detect_format(path):
+    """'toml', 'opencv', 'easymocap' or 'svoboda' for ``path``, or None when none matches."""
+    path = Path(path)
+    if path.is_file():
+        name, suffix = path.name, path.suffix.lower()
+        if suffix == ".toml":
+            return "toml"
+        if _PMAT.match(name):
+            return "svoboda"
+        if path.stem in ("intri", "extri") and suffix in (".yml", ".yaml"):
+            return "easymocap"
+        return "opencv" if suffix in _OPENCV_SUFFIXES else None
+    if not path.is_dir():
+        return None
+    if _find_yml(path, "intri") and _find_yml(path, "extri"):
+        return "easymocap"
+    if any(_PMAT.match(f.name) for f in path.iterdir()):
+        return "svoboda"
+    return "opencv" if _opencv_camera_files(path) else None
+
+
+def load_rig(path, units=None, size=None):
+    """Load a rig from any supported format (see the module docstring), translations in metres.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A file or folder.
+    units : str, optional
+        Unit of the file's translations (:data:`UNITS`); None means the TOML file's
+        ``glpose_units`` metadata if any, else metres.
+    size : (int, int), optional
+        Image (width, height) in pixels for formats or cameras that do not record it.
+
+    Raises
+    ------
+    InputError
+        If the path is missing, matches no format, or is malformed.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise InputError("no such calibration file or folder", path)
+    fmt = detect_format(path)
+    if fmt is None:
+        raise InputError(f"no camera calibration recognised; tried {_FORMATS}", path)
+    if fmt == "toml":
+        return load_toml(path, units)
+    loader = {"opencv": load_opencv, "easymocap": load_easymocap, "svoboda": load_svoboda}[fmt]
+    return loader(path, units, size)
+
+
+def average_up(rig):
+    """(3,) float64 unit vector: the normalised mean of the cameras' image-up directions.
+
+    A heuristic for world up (cameras are usually mounted upright).
+    """
+    mean = np.mean([cam.up_direction for cam in rig], axis=0)
+    norm = np.linalg.norm(mean)
+    if norm < 1e-9:
+        raise ValueError("the cameras' up directions cancel out; world up cannot be guessed")
+    return mean / norm
+
+
+def describe_rig(rig):
+    """A text table of the cameras: name, size, fx fy (px), centre (m), viewing direction."""
+
+    def vec(v):
+        return "(" + ", ".join(f"{x:7.3f}" for x in v) + ")"
+
+    header = ["camera", "size (px)", "fx (px)", "fy (px)", "centre (m)", "viewing direction"]
+    rows = [[c.name, f"{c.width}x{c.height}", f"{c.K[0, 0]:.1f}", f"{c.K[1, 1]:.1f}",
+             vec(c.center), vec(c.viewing_direction)] for c in rig]
+    widths = [max(len(r[i]) for r in [header] + rows) for i in range(len(header))]
+    lines = [f"{len(rig)} cameras from {rig.source or '(memory)'}"]
+    for row in [header] + rows:
+        lines.append("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
+    if rig.up is not None:
+        lines.append(f"world up: {vec(rig.up)}")
+    else:
+        try:
+            lines.append(f"world up: unknown (mean camera up {vec(average_up(rig))})")
+        except ValueError:
+            lines.append("world up: unknown")
+    return "\n".join(lines)

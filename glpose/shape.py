@@ -1,0 +1,127 @@
+"""Subject shape: fixed segment lengths and girths (paper §V-B: "Limb lengths are fixed").
+
+A shape scales the skeleton's bones (:func:`glpose.skeleton.joint_offsets`) and the skin
+(:meth:`SubjectShape.local_scale`). Defaults describe an average adult; a user measures
+their own subject and writes a JSON file ``{"torso_length": 0.5, ...}`` (metres; missing
+entries keep the defaults, unknown ones are errors).
+"""
+
+from dataclasses import asdict, dataclass, fields
+
+import numpy as np
+
+from .errors import InputError
+from .skeleton import JOINT_NAMES, _read_json, write_json
+
+
+@dataclass(frozen=True)
+class SubjectShape:
+    """Segment lengths and girths, all in metres.
+
+    Lengths are joint-to-joint distances of the skeleton; girths are circumferences
+    (tape-measure values). Every value must be positive and finite.
+    """
+
+    torso_length: float = 0.48  # root (waist) to clavicle (top of the sternum)
+    shoulder_width: float = 0.36  # between the two shoulder joints
+    shoulder_drop: float = 0.03  # shoulder joints below the clavicle
+    neck_length: float = 0.10  # clavicle to head base (skull base, at jaw level)
+    head_height: float = 0.20  # head base to the top of the head
+    upper_arm_length: float = 0.29  # shoulder to elbow
+    forearm_length: float = 0.26  # elbow to wrist
+    waist_girth: float = 0.84
+    chest_girth: float = 0.96
+    neck_girth: float = 0.37
+    head_girth: float = 0.57
+    upper_arm_girth: float = 0.29
+    forearm_girth: float = 0.25
+
+    def __post_init__(self):
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"shape entry {f.name!r} must be a number, got {value!r}")
+            if not np.isfinite(value) or value <= 0:
+                raise ValueError(f"shape entry {f.name!r} must be positive and finite, got {value!r}")
+
+    # --- files ---------------------------------------------------------------------
+    def to_dict(self):
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data, path=None):
+        """Build from ``{name: metres}``; missing names keep the defaults.
+
+        Raises
+        ------
+        InputError
+            On unknown names (listing the valid ones) or invalid values.
+        """
+        if not isinstance(data, dict):
+            raise InputError("a shape file is a JSON object of name: metres", path)
+        data = dict(data)
+        data.pop("units", None)
+        valid = [f.name for f in fields(cls)]
+        unknown = sorted(set(data) - set(valid))
+        if unknown:
+            raise InputError(
+                f"unknown shape entries {', '.join(unknown)}; valid: {', '.join(valid)}", path
+            )
+        try:
+            return cls(**data)
+        except ValueError as e:
+            raise InputError(str(e), path) from None
+
+    @classmethod
+    def load(cls, path):
+        """Read a shape JSON file (metres)."""
+        return cls.from_dict(_read_json(path), path)
+
+    def save(self, path, overwrite=False):
+        """Write the shape as JSON atomically (refuses to overwrite unless asked)."""
+        write_json(path, {"units": "m", **self.to_dict()}, overwrite=overwrite)
+
+    # --- skin scaling --------------------------------------------------------------
+    def local_scale(self, joint, local, reference):
+        """Scale skin points from the reference shape to this one, in a joint's frame.
+
+        A skin point bound to a joint (eq. 4) is stored in that joint's local frame for the
+        reference shape; along the bone (local ``y``) it scales with the segment length,
+        across it with the girth. Torso points blend waist and chest girth by height.
+
+        Parameters
+        ----------
+        joint : str
+            Joint name the points are bound to.
+        local : (N, 3) float
+            Points in the joint's frame for ``reference``, metres.
+        reference : SubjectShape
+            The shape the points were modelled for.
+
+        Returns
+        -------
+        (N, 3) float64
+            The points for this shape.
+        """
+        local = np.asarray(local, dtype=np.float64)
+        ratio = {f.name: getattr(self, f.name) / getattr(reference, f.name) for f in fields(self)}
+        sx = sz = np.ones(len(local))
+        if joint == "root":
+            sy = ratio["torso_length"]
+            t = np.clip(local[:, 1] / (0.55 * reference.torso_length), 0.0, 1.0)
+            sx = sz = (1 - t) * ratio["waist_girth"] + t * ratio["chest_girth"]
+        elif joint == "clavicle_neck":
+            sy, sx = ratio["neck_length"], np.full(len(local), ratio["neck_girth"])
+        elif joint in ("head_base", "head_top"):
+            sy, sx = ratio["head_height"], np.full(len(local), ratio["head_girth"])
+        elif joint in ("clavicle_left", "clavicle_right"):
+            sy, sx = ratio["shoulder_width"], np.full(len(local), ratio["chest_girth"])
+        elif joint.endswith("_shoulder"):
+            sy, sx = ratio["upper_arm_length"], np.full(len(local), ratio["upper_arm_girth"])
+        elif joint.endswith(("_elbow", "_wrist")):
+            sy, sx = ratio["forearm_length"], np.full(len(local), ratio["forearm_girth"])
+        else:
+            raise ValueError(f"unknown joint {joint!r}; joints: {', '.join(JOINT_NAMES)}")
+        if joint != "root":
+            sz = sx
+        return local * np.stack([sx, np.full(len(local), sy), sz], axis=1)

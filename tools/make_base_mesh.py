@@ -1,0 +1,235 @@
+"""Generate the coarse all-quad base mesh of the body model (paper Fig. 1) into assets/body/.
+
+Run once by a developer (the package never generates the mesh at import time):
+
+    python tools/make_base_mesh.py [--out assets/body]
+
+Construction ("box modelling"): the torso is a rounded box with a 4 x 5 x 2 quad grid
+(across x height x depth); the neck and head are extruded ring by ring from the middle 2x2
+patch of its top, each arm from a 2x2 patch at the top of a side. Extrusion keeps the mesh
+all-quad, closed and manifold. Limb rings are placed in their joint's local frame in the
+bind pose (arms abducted 60 deg, elbows straight), so each ring follows the bone; every
+vertex is bound to exactly one joint (eq. 4). Writes ``base_mesh.obj`` (model frame, metres,
+bind pose) and ``binding.json`` (joint per vertex, bind pose, reference shape).
+"""
+
+import argparse
+import sys
+import json
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run from a checkout
+
+from glpose.shape import SubjectShape
+from glpose.skeleton import DOF_NAMES, JOINT_INDEX, JOINT_NAMES, Pose, forward_kinematics
+
+NX, NY, NZ = 4, 5, 2  # torso grid: across, up, depth
+# torso levels: height y, half width a, half depth b, forward offset dz (metres, model frame)
+TORSO_LEVELS = [
+    (-0.05, 0.145, 0.110, 0.000),
+    (0.08, 0.142, 0.108, 0.005),
+    (0.20, 0.152, 0.115, 0.015),
+    (0.31, 0.165, 0.120, 0.020),
+    (0.40, 0.175, 0.105, 0.010),
+    (0.47, 0.155, 0.070, -0.010),
+]
+SUPERELLIPSE = 2.6  # > 2 makes the torso cross-section boxier than an ellipse
+RING_SHRINK = 0.92  # Catmull-Clark pulls an 8-vertex ring in by about this factor
+
+# rings: (joint, local y, half width x, half depth z, centre x, centre z), in joint frames
+NECK_HEAD = [
+    ("clavicle_neck", 0.035, 0.062, 0.062, 0.0, -0.012),
+    ("clavicle_neck", 0.085, 0.058, 0.060, 0.0, -0.010),
+    ("head_base", -0.020, 0.066, 0.078, 0.0, 0.030),
+    ("head_base", 0.040, 0.082, 0.098, 0.0, 0.018),
+    ("head_base", 0.100, 0.088, 0.106, 0.0, 0.006),
+    ("head_base", 0.155, 0.078, 0.092, 0.0, 0.000),
+    ("head_top", -0.012, 0.048, 0.058, 0.0, -0.002),
+]
+HEAD_CAP = ("head_top", 0.004)
+ARM = [  # left arm; the right one is its mirror image (x negated in the local frame)
+    ("clavicle_left", 0.020, 0.062, 0.062, 0.0, 0.0),
+    ("l_shoulder", 0.090, 0.054, 0.054, 0.0, 0.0),
+    ("l_shoulder", 0.190, 0.049, 0.049, 0.0, 0.0),
+    ("l_elbow", -0.005, 0.043, 0.045, 0.0, 0.0),
+    ("l_elbow", 0.070, 0.046, 0.041, 0.0, 0.0),
+    ("l_elbow", 0.160, 0.040, 0.033, 0.0, 0.0),
+    ("l_wrist", -0.015, 0.032, 0.023, 0.0, 0.0),
+]
+ARM_CAP = ("l_wrist", 0.012)
+BIND_POSE = {"gamma3": 60.0, "gamma6": 60.0}
+
+
+class QuadBuilder:
+    """Vertices, quads and joint bindings with face-region extrusion."""
+
+    def __init__(self):
+        self.v, self.faces, self.joint = [], [], []
+
+    def add(self, p, joint):
+        self.v.append(np.asarray(p, float))
+        self.joint.append(JOINT_INDEX[joint])
+        return len(self.v) - 1
+
+    def boundary_loop(self, region):
+        """Ordered boundary loop of the faces ``region``, following their orientation."""
+        rf = [self.faces[f] for f in region]
+        directed = {(f[i], f[(i + 1) % 4]) for f in rf for i in range(4)}
+        boundary = {a: b for a, b in directed if (b, a) not in directed}
+        loop = [min(boundary)]
+        while boundary[loop[-1]] != loop[0]:
+            loop.append(boundary[loop[-1]])
+        return loop
+
+    def extrude(self, region):
+        """Extrude the faces ``region`` by one ring of side quads.
+
+        Returns the map old vertex -> new vertex for the region's vertices; the region's
+        faces now use the new vertices, the old interior vertices become unused.
+        """
+        loop = self.boundary_loop(region)
+        verts = sorted({v for f in region for v in self.faces[f]})
+        new = {v: self.add(self.v[v], JOINT_NAMES[self.joint[v]]) for v in verts}
+        for a, b in zip(loop, loop[1:] + loop[:1]):
+            self.faces.append([a, b, new[b], new[a]])
+        for f in region:
+            self.faces[f] = [new[v] for v in self.faces[f]]
+        return new
+
+    def compact(self):
+        used = sorted({v for f in self.faces for v in f})
+        remap = {v: i for i, v in enumerate(used)}
+        self.v = [self.v[v] for v in used]
+        self.joint = [self.joint[v] for v in used]
+        self.faces = [[remap[v] for v in f] for f in self.faces]
+
+
+def _torso(builder, root_joint_for):
+    """Rounded box torso; returns a dict (face name) -> {(a, b): face index}."""
+    index = {}
+
+    def vid(i, j, k):
+        key = (i, j, k)
+        if key not in index:
+            y, a, b, dz = TORSO_LEVELS[j]
+            u, w = 2 * i / NX - 1, 2 * k / NZ - 1
+            if j in (0, NY) and 0 < i < NX and 0 < k < NZ:  # cap interior
+                p = (0.85 * a * u, y + (0.01 if j == NY else -0.02), dz + 0.85 * b * w)
+            else:
+                t = np.arctan2(w, u)
+                c, s = np.cos(t), np.sin(t)
+                e = 2.0 / SUPERELLIPSE
+                p = (a * np.sign(c) * abs(c) ** e, y, dz + b * np.sign(s) * abs(s) ** e)
+            index[key] = builder.add(p, root_joint_for(i, j, k))
+        return index[key]
+
+    grids = {}
+
+    def grid(name, na, nb, point):
+        cells = {}
+        for a in range(na):
+            for b in range(nb):
+                quad = [point(a, b), point(a + 1, b), point(a + 1, b + 1), point(a, b + 1)]
+                cells[(a, b)] = len(builder.faces)
+                builder.faces.append([vid(*q) for q in quad])
+        grids[name] = cells
+
+    # outward orientation: first grid axis x second grid axis = outward normal
+    grid("+x", NY, NZ, lambda a, b: (NX, a, b))
+    grid("-x", NZ, NY, lambda a, b: (0, b, a))
+    grid("+y", NZ, NX, lambda a, b: (b, NY, a))
+    grid("-y", NX, NZ, lambda a, b: (a, 0, b))
+    grid("+z", NX, NY, lambda a, b: (a, b, NZ))
+    grid("-z", NY, NX, lambda a, b: (b, a, 0))
+    return grids
+
+
+def _ring_angles(points_local):
+    """Uniform angles matched to the loop's own angles around the limb axis."""
+    c = points_local[:, [0, 2]] - points_local[:, [0, 2]].mean(0)
+    phi = np.arctan2(c[:, 1], c[:, 0])
+    step = np.angle(np.exp(1j * np.diff(np.r_[phi, phi[0]])))
+    direction = np.sign(step.sum())
+    m = np.arange(len(phi))
+    offset = np.angle(np.exp(1j * (phi - direction * 2 * np.pi * m / len(phi))).mean())
+    return offset + direction * 2 * np.pi * m / len(phi)
+
+
+def _limb(builder, region, rings, cap, bind_T, mirror=False):
+    """Extrude ``region`` ring by ring along a limb and close it with a cap."""
+    ring = builder.boundary_loop(region)
+    inv = np.linalg.inv(bind_T[JOINT_INDEX[rings[0][0]]])
+    local = np.array([builder.v[v] for v in ring]) @ inv[:3, :3].T + inv[:3, 3]
+    phi = _ring_angles(local)
+    sx = -1.0 if mirror else 1.0
+    for joint, y, rx, rz, cx, cz in rings:
+        new = builder.extrude(region)
+        ring = [new[v] for v in ring]
+        T = bind_T[JOINT_INDEX[joint]]
+        for m, v in enumerate(ring):
+            p = np.array([sx * cx + rx / RING_SHRINK * np.cos(phi[m]), y,
+                          cz + rz / RING_SHRINK * np.sin(phi[m])])
+            builder.v[v] = T[:3, :3] @ p + T[:3, 3]
+            builder.joint[v] = JOINT_INDEX[joint]
+    cap_joint, cap_y = cap
+    T = bind_T[JOINT_INDEX[cap_joint]]
+    last = rings[-1]
+    for v in {v for f in region for v in builder.faces[f]} - set(ring):
+        builder.v[v] = T[:3, :3] @ np.array([sx * last[4], cap_y, last[5]]) + T[:3, 3]
+        builder.joint[v] = JOINT_INDEX[cap_joint]
+
+
+def build(shape=None):
+    shape = shape or SubjectShape()
+    pose = Pose.zeros()
+    for name, value in BIND_POSE.items():
+        pose[name] = value
+    bind_T, _ = forward_kinematics(pose.vector, shape, base=np.eye(3))
+    b = QuadBuilder()
+
+    def torso_joint(i, j, k):
+        if j >= NY - 1 and i == NX:
+            return "clavicle_left"
+        if j >= NY - 1 and i == 0:
+            return "clavicle_right"
+        return "root"
+
+    grids = _torso(b, torso_joint)
+    neck_region = [grids["+y"][(k, i)] for k in range(NZ) for i in (1, 2)]
+    left_region = [grids["+x"][(j, k)] for j in (NY - 2, NY - 1) for k in range(NZ)]
+    right_region = [grids["-x"][(k, j)] for j in (NY - 2, NY - 1) for k in range(NZ)]
+    _limb(b, neck_region, NECK_HEAD, HEAD_CAP, bind_T)
+    _limb(b, left_region, ARM, ARM_CAP, bind_T)
+    right = [(j.replace("l_", "r_").replace("_left", "_right"), *rest) for j, *rest in ARM]
+    _limb(b, right_region, right, ("r_wrist", ARM_CAP[1]), bind_T, mirror=True)
+    b.compact()
+    return np.array(b.v), np.array(b.faces), np.array(b.joint), pose, shape
+
+
+def write(out):
+    vertices, faces, joint, pose, shape = build()
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "base_mesh.obj", "w") as f:
+        f.write("# glpose base mesh: model frame (x left, y up, z forward), metres, bind pose\n")
+        f.write("# generated by tools/make_base_mesh.py; joint binding in binding.json\n")
+        for p in vertices:
+            f.write(f"v {p[0]:.6f} {p[1]:.6f} {p[2]:.6f}\n")
+        for q in faces + 1:
+            f.write(f"f {q[0]} {q[1]} {q[2]} {q[3]}\n")
+    binding = {
+        "description": "joint of every base-mesh vertex (eq. 4), in OBJ vertex order",
+        "joints": list(JOINT_NAMES),
+        "vertex_joint": [JOINT_NAMES[j] for j in joint],
+        "bind_pose": {"dof": {n: pose[n] for n in DOF_NAMES}},
+        "reference_shape": shape.to_dict(),
+    }
+    (out / "binding.json").write_text(json.dumps(binding, indent=1) + "\n")
+    print(f"{len(vertices)} vertices, {len(faces)} quads -> {out}")
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=Path(__file__).parents[1] / "assets" / "body")
+    write(parser.parse_args().out)
