@@ -1,0 +1,3 @@
+"""Subcommands of the ``glpose`` CLI, one module each (see :mod:`glpose.cli`)."""
+
+COMMANDS = ["model", "calib", "demo"]

@@ -1,0 +1,43 @@
+"""``glpose calib``: convert calibration files and show what a rig contains."""
+
+from pathlib import Path
+
+from ..calibration import Rig, describe_rig, save_toml
+from ._common import UNIT_CHOICES, load_rig_arg
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "calib", help="convert or inspect camera calibrations",
+        description="Read any supported calibration (glpose/anipose TOML, OpenCV XML/YAML "
+        "per camera, EasyMocap intri/extri.yml, Svoboda *.Pmat.cal) and convert it to the "
+        "native TOML, or print each camera's centre, viewing direction, focal length and size.")
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    for name, text in (("convert", "convert a calibration to the native TOML (metres)"),
+                       ("show", "print each camera's centre, viewing direction, focal, size")):
+        a = actions.add_parser(name, help=text, description=text)
+        a.add_argument("calib", type=Path, metavar="IN", help="calibration file or folder")
+        if name == "convert":
+            a.add_argument("out", type=Path, metavar="OUT.toml", help="output TOML file")
+            a.add_argument("--up", type=float, nargs=3, metavar=("X", "Y", "Z"),
+                           help="world up direction to record in the file")
+            a.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")
+        a.add_argument("--units", choices=UNIT_CHOICES, default=None,
+                       help="length unit of IN (default: its metadata, else metres)")
+        a.add_argument("--size", type=int, nargs=2, metavar=("W", "H"),
+                       help="image size, for formats that do not store it")
+        a.set_defaults(func=run_convert if name == "convert" else run_show)
+
+
+def run_convert(args):
+    rig = load_rig_arg(args)
+    if args.up:
+        rig = Rig(rig.cameras, up=args.up, source=rig.source)
+    save_toml(rig, args.out, overwrite=args.overwrite)
+    print(f"wrote {args.out}: {len(rig)} cameras ({', '.join(rig.names)}), metres")
+    return 0
+
+
+def run_show(args):
+    print(describe_rig(load_rig_arg(args)))
+    return 0

@@ -1,0 +1,40 @@
+"""``glpose model``: write the posed, subdivided body model and its joint positions."""
+
+from pathlib import Path
+
+from ..body import MAX_LEVEL, BodyModel, export_mesh, save_joints
+from ._common import add_shape_arg, add_up_arg, load_pose_arg, load_shape_arg, world_up
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "model", help="export the posed subdivision body model as a mesh",
+        description="Pose the layered subdivision body model (skeleton + Catmull-Clark skin) "
+        "and write it as OBJ, PLY or GLB, optionally with the joint positions as JSON.")
+    add_shape_arg(p)
+    p.add_argument("--pose", type=Path, metavar="POSE.json",
+                   help='pose file {"dof": {name: value}}, degrees and metres '
+                   "(default: the neutral seated pose)")
+    p.add_argument("--level", type=int, default=MAX_LEVEL, choices=range(MAX_LEVEL + 1),
+                   help=f"Catmull-Clark subdivision level (default {MAX_LEVEL})")
+    add_up_arg(p)
+    p.add_argument("--export", type=Path, required=True, metavar="MESH.{obj,ply,glb}",
+                   help="output mesh file (metres, world frame)")
+    p.add_argument("--joints", type=Path, metavar="JOINTS.json", help="also write joint positions")
+    p.add_argument("--overwrite", action="store_true", help="replace existing output files")
+    p.set_defaults(func=run)
+
+
+def run(args):
+    shape = load_shape_arg(args)
+    pose = load_pose_arg(args.pose)
+    model = BodyModel(shape, up=world_up(args), max_level=args.level)
+    vertices = model.vertices(pose.vector, level=args.level)[0]
+    faces = model.faces_at(args.level)
+    export_mesh(args.export, vertices, faces, overwrite=args.overwrite)
+    print(f"wrote {args.export}: level {args.level}, {len(vertices)} vertices, "
+          f"{len(faces)} quads ({2 * len(faces)} triangles)")
+    if args.joints:
+        save_joints(args.joints, model.joint_positions(pose.vector), pose, overwrite=args.overwrite)
+        print(f"wrote {args.joints}: 12 joint positions (metres)")
+    return 0
