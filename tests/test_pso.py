@@ -141,3 +141,16 @@ def test_bad_bounds():
         PSO(np.zeros(3))
     with pytest.raises(ValueError, match="lower bound"):
         PSO(np.array([[1.0], [0.0]]))
+
+
+def test_fitness_functions():
+    from glpose.fitness import get_fitness
+
+    T = np.array([100, 200])
+    model = np.array([[100, 200], [150, 200], [50, 100]])
+    overlap = np.array([[100, 200], [100, 200], [50, 100]])
+    np.testing.assert_allclose(get_fitness("paper")(model, overlap, T), [-2, -2, -1])
+    np.testing.assert_allclose(get_fitness("xor")(model, overlap, T), [0, 0.5, 1.0])
+    np.testing.assert_allclose(get_fitness("iou")(model, overlap, T), [-2, -(100 / 150 + 1), -1])
+    with pytest.raises(ValueError, match="valid: paper, xor, iou"):
+        get_fitness("dice")

@@ -1,56 +1,80 @@
-"""``glpose demo``: the main job on the embedded default data."""
+"""``glpose demo``: the main job on the embedded default data.
 
+The default studio rig and the ground-truth seated pose from ``assets/``; silhouettes are
+rendered from that pose and damaged (boundary noise, holes, specks), then fitted with the
+``combined`` schedule. Prints and writes the result, the overlap dumps and the error against
+the ground truth (MPJPE and per-joint errors, millimetres).
+"""
+
+import os
 from pathlib import Path
 
 import cv2
 import numpy as np
 
-from ..body import DEFAULT_LEVEL, BodyModel, export_mesh, save_joints
+from ..body import DEFAULT_LEVEL, BodyModel, export_mesh
 from ..calibration import load_rig
+from ..evaluator import Evaluator
+from ..pipeline import fit_silhouettes, mpjpe, result_dict
+from ..progress import StageProgress
 from ..resources import asset_path
-from ..skeleton import PARENTS, Pose
+from ..skeleton import JOINT_NAMES, Pose, write_json
+from ..synthetic import damage_mask
+from .fit import add_fit_args, check_outputs, write_dumps
 
 
 def add_parser(sub):
     p = sub.add_parser(
-        "demo", help="run glpose on the embedded default data",
-        description="Pose the default body model in the embedded ground-truth seated pose, "
-        "view it through the default four-camera studio rig and write the results.")
-    p.add_argument("--out", type=Path, default=Path("glpose-demo"), help="output folder")
+        "demo", help="run the main job on the embedded default data",
+        description=__doc__.strip().splitlines()[0] + " Renders damaged silhouettes of a "
+        "ground-truth seated pose in the default studio rig, fits them and reports the error.")
+    p.add_argument("--out", type=Path, default=Path("glpose-demo"), help="output folder "
+                   "(default ./glpose-demo)")
+    add_fit_args(p)
     p.add_argument("--overwrite", action="store_true", help="replace files in --out")
-    p.add_argument("--quiet", action="store_true", help="no progress output")
     p.set_defaults(func=run)
 
 
-def preview(camera, vertices, triangles, joints):
-    """CPU preview (h, w, 3) uint8: filled projected triangles and the skeleton."""
-    w, h = camera.size
-    image = np.full((h, w, 3), 255, np.uint8)
-    uv = camera.project(vertices)
-    pts = np.round(uv[triangles] * 16).astype(np.int32)  # 4 fractional bits
-    for tri in pts:
-        cv2.fillConvexPoly(image, tri, (190, 170, 150), lineType=cv2.LINE_8, shift=4)
-    ju = np.round(camera.project(joints)).astype(int)
-    for j, parent in enumerate(PARENTS):
-        if parent >= 0:
-            cv2.line(image, tuple(ju[parent]), tuple(ju[j]), (40, 40, 200), 2, cv2.LINE_AA)
-    cv2.putText(image, camera.name, (8, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.7, (0, 0, 0), 2)
-    return image
-
-
 def run(args):
+    out = args.out
+    result_path = out / "result.json"
+    check_outputs([result_path, out / "model.glb"], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
-    pose = Pose.load(asset_path("poses", "seated_ground_truth.json"))
-    model = BodyModel(up=rig.up if rig.up is not None else (0, 0, 1), max_level=DEFAULT_LEVEL)
-    args.out.mkdir(parents=True, exist_ok=True)
-    vertices = model.vertices(pose.vector)[0]
-    joints = model.joint_positions(pose.vector)
-    export_mesh(args.out / "model.glb", vertices, model.faces_at(), overwrite=args.overwrite)
-    save_joints(args.out / "joints.json", joints, pose, overwrite=args.overwrite)
-    sheet = np.hstack([preview(c, vertices, model.triangles_at(), joints) for c in rig])
-    path = args.out / "views.png"
-    if path.exists() and not args.overwrite:
-        raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
-    cv2.imwrite(str(path), sheet)
-    print(f"wrote {args.out}/model.glb, joints.json, views.png ({len(rig)} cameras)")
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
+    model = BodyModel(up=rig.up, max_level=args.level)
+    rng = np.random.default_rng(args.seed)
+    with Evaluator(model, rig, level=DEFAULT_LEVEL, scale=1.0) as ev:  # the "camera images"
+        clean = ev.render_masks(truth.vector)[0]
+    masks = [damage_mask(m[: c.height, : c.width], rng) for m, c in zip(clean, rig)]
+    os.makedirs(out / "masks", exist_ok=True)
+    for camera, mask in zip(rig, masks):
+        path = out / "masks" / f"{camera.name}.png"
+        check_outputs([path], args.overwrite)
+        cv2.imwrite(str(path), mask.astype(np.uint8) * 255)
+    if not args.quiet:
+        print(f"rendered damaged silhouettes of {len(rig)} cameras into {out / 'masks'}; fitting "
+              f"({args.method}, {args.fitness} fitness, {args.particles} particles, scale "
+              f"{args.scale})")
+    progress = StageProgress(args.quiet)
+    with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
+        ev.set_observed(masks)
+        fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
+                                         args.particles, args.seed, progress,
+                                         batched=not args.sequential)
+        progress.close()
+        error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
+        result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
+                             args.fitness, args.seed, args.scale, ground_truth=truth.to_dict(),
+                             mpjpe_mm=error, joint_errors_mm=per_joint)
+        write_json(result_path, result, overwrite=args.overwrite)
+        dumps = write_dumps(ev, fit, masks, out / "dump", args.overwrite)
+    export_mesh(out / "model.glb", model.vertices(fit.pose, level=args.level)[0],
+                model.faces_at(args.level), overwrite=args.overwrite)
+    print(f"\nMPJPE {error:.1f} mm over {len(JOINT_NAMES)} joints; {fit.evaluations} evaluations "
+          f"in {fit.seconds:.1f} s; cost {fit.cost:.4f} (paper -E {result['paper_fitness']:.4f})")
+    print("joint errors (mm): " + ", ".join(f"{n} {e:.0f}" for n, e in per_joint.items()))
+    for name, c in result["cameras"].items():
+        print(f"  {name:<8} IoU {c['iou']:.3f}  overlap {c['overlap_pixels']:6d}  model "
+              f"{c['model_pixels']:6d}  silhouette {c['silhouette_pixels']:6d}")
+    print(f"wrote {result_path}, {out / 'model.glb'}, {len(dumps)} pictures in {out / 'dump'}")
     return 0

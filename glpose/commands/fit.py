@@ -1,0 +1,105 @@
+"""``glpose fit``: estimate the pose from one silhouette per camera."""
+
+import os
+from pathlib import Path
+
+import cv2
+
+from ..body import DEFAULT_LEVEL, MAX_LEVEL, BodyModel
+from ..evaluator import Evaluator
+from ..fitness import FITNESSES
+from ..fitting import SCHEDULES
+from ..overlap import dump_pose
+from ..pipeline import fit_silhouettes, load_masks, result_dict, undistort_masks
+from ..plot import convergence_plot
+from ..progress import StageProgress
+from ..skeleton import write_json
+from ._common import (
+    add_rig_args,
+    add_shape_arg,
+    add_up_arg,
+    load_rig_arg,
+    load_shape_arg,
+    positive_int,
+    world_up,
+)
+
+SCALES = (1.0, 0.5, 0.25)
+
+
+def add_fit_args(p):
+    p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
+                   help="fitting schedule: the paper's 7-stage hierarchy, one 20-D PSO, or the "
+                   "hierarchy followed by a 20-D PSO around its result (default combined)")
+    p.add_argument("--fitness", choices=tuple(FITNESSES), default="xor",
+                   help="paper = eq. 9 overlap only; xor = also penalises model pixels outside "
+                   "the silhouette (default); iou")
+    p.add_argument("--particles", type=positive_int, default=10, help="swarm size (default 10)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--scale", type=float, choices=SCALES, default=0.5,
+                   help="evaluate at this fraction of the camera resolution (default 0.5)")
+    p.add_argument("--level", type=int, choices=range(MAX_LEVEL + 1), default=DEFAULT_LEVEL,
+                   help=f"subdivision level rendered (default {DEFAULT_LEVEL})")
+    p.add_argument("--sequential", action="store_true",
+                   help="run independent sub-chains one after another as in the paper "
+                   "(default: together in one GPU batch)")
+    p.add_argument("--quiet", action="store_true", help="no progress output")
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "fit", help="estimate the pose from silhouette masks",
+        description="Fit the body model to one binary silhouette per camera (PNG named after "
+        "the camera) with particle swarm optimisation; writes the pose, joint positions, "
+        "fitness and per-camera overlap figures as JSON.")
+    add_rig_args(p)
+    p.add_argument("--masks", type=Path, required=True, metavar="DIR",
+                   help="folder with <camera>.png silhouettes (white = person)")
+    add_shape_arg(p)
+    add_up_arg(p)
+    add_fit_args(p)
+    p.add_argument("--out", type=Path, required=True, metavar="RESULT.json")
+    p.add_argument("--dump", type=Path, metavar="DIR",
+                   help="also write overlap images of the final pose and a convergence plot")
+    p.add_argument("--overwrite", action="store_true", help="replace existing outputs")
+    p.set_defaults(func=run)
+
+
+def check_outputs(paths, overwrite):
+    for path in paths:
+        if path is not None and os.path.exists(path) and not overwrite:
+            raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
+
+
+def write_dumps(evaluator, fit, masks, folder, overwrite):
+    files = dump_pose(evaluator, fit.pose, folder, observed=masks, overwrite=overwrite)
+    plot = os.path.join(folder, "convergence.png")
+    check_outputs([plot], overwrite)
+    cv2.imwrite(plot + ".tmp.png", convergence_plot(fit.stages))
+    os.replace(plot + ".tmp.png", plot)
+    return files + [plot]
+
+
+def run(args):
+    check_outputs([args.out], args.overwrite)
+    rig = load_rig_arg(args)
+    masks = load_masks(args.masks, rig)
+    rig, masks = undistort_masks(rig, masks)
+    model = BodyModel(load_shape_arg(args), up=world_up(args, rig), max_level=args.level)
+    progress = StageProgress(args.quiet)
+    with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
+        ev.set_observed(masks)
+        fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
+                                         args.particles, args.seed, progress,
+                                         batched=not args.sequential)
+        progress.close()
+        result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
+                             args.fitness, args.seed, args.scale)
+        write_json(args.out, result, overwrite=args.overwrite)
+        if args.dump:
+            write_dumps(ev, fit, masks, args.dump, args.overwrite)
+    ious = ", ".join(f"{n} {c['iou']:.3f}" for n, c in result["cameras"].items())
+    print(f"wrote {args.out}: {args.method}/{args.fitness}, cost {fit.cost:.4f} "
+          f"(paper -E {result['paper_fitness']:.4f}), {fit.evaluations} evaluations, "
+          f"{fit.seconds:.1f} s; IoU {ious}")
+    return 0

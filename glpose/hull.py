@@ -1,0 +1,110 @@
+"""Search bounds for the root location from the silhouettes themselves (no per-scene tuning).
+
+1. Triangulate the silhouettes' centroids: the least-squares point closest to every camera's
+   back-projected centroid ray.
+2. Carve a voxel visual hull around it: a voxel is kept when it projects inside the silhouette
+   (dilated by a few pixels for segmentation noise) in every camera that sees it, and at least
+   two cameras see it.
+3. The head top is the hull's highest point along world up. An upright-to-leaning seated torso
+   puts the root (waist) ``H = torso + neck + head`` below it, give or take the lean: the root
+   height band is ``[top - H - 0.15, top - H + 0.15]`` m. Horizontally the root lies within
+   the hull's footprint in the band from ``top - H`` to ``top - H + 0.3`` m (the lower torso),
+   plus a 5 cm margin, and within 0.35 m of the triangulated centroid (four views leave
+   "ghost" volumes in a visual hull; the upper body's centroid is never far from the waist).
+"""
+
+import cv2
+import numpy as np
+
+VOXEL = 0.03  # metres: hull voxel size
+HALF_EXTENT = 1.2  # metres: half side of the carved cube around the triangulated centroid
+DILATE_PX = 3  # pixels: tolerance of the carving to silhouette noise
+HEIGHT_SLACK = 0.15  # metres: root height band half-width (covers ~40 deg of forward lean)
+CENTROID_RADIUS = 0.35  # metres: max horizontal distance of the root from the centroid
+MARGIN = 0.05  # metres: added around the horizontal footprint
+
+
+def _pixels_to_rays(camera, uv):
+    """Unit world directions (N, 3) of the rays through pixels ``uv`` (N, 2)."""
+    pts = cv2.undistortPoints(np.asarray(uv, np.float64).reshape(-1, 1, 2), camera.K,
+                              camera.dist).reshape(-1, 2)
+    d = np.c_[pts, np.ones(len(pts))] @ camera.R  # R^T @ d_cam for each row
+    return d / np.linalg.norm(d, axis=1, keepdims=True)
+
+
+def triangulate_centroids(rig, masks):
+    """Least-squares 3-D point (3,) closest to the rays through each silhouette's centroid."""
+    A, b = np.zeros((3, 3)), np.zeros(3)
+    for camera, mask in zip(rig, masks):
+        v, u = np.nonzero(mask)
+        if len(u) == 0:
+            raise ValueError(f"camera {camera.name!r}: the silhouette is empty")
+        d = _pixels_to_rays(camera, [[u.mean(), v.mean()]])[0]
+        P = np.eye(3) - np.outer(d, d)
+        A += P
+        b += P @ camera.center
+    return np.linalg.solve(A, b)
+
+
+def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
+    """Voxel centres (N, 3) of the silhouettes' visual hull around ``centre`` (metres)."""
+    centre = triangulate_centroids(rig, masks) if centre is None else np.asarray(centre)
+    axis = np.arange(-half_extent, half_extent + 1e-9, voxel)
+    grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3) + centre
+    kernel = np.ones((2 * DILATE_PX + 1,) * 2, np.uint8)
+    keep = np.ones(len(grid), bool)
+    seen = np.zeros(len(grid), np.int64)
+    for camera, mask in zip(rig, masks):
+        mask = cv2.dilate(np.asarray(mask, np.uint8), kernel)
+        cam = camera.world_to_camera(grid)
+        uv = np.round(camera.project(grid)).astype(np.int64)
+        h, w = mask.shape
+        inside = (cam[:, 2] > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
+        seen += inside
+        hit = np.zeros(len(grid), bool)
+        hit[inside] = mask[uv[inside, 1], uv[inside, 0]] > 0
+        keep &= hit | ~inside
+    return grid[keep & (seen >= 2)]
+
+
+def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
+    """Root location search box from the silhouettes (module docstring).
+
+    Parameters
+    ----------
+    rig : glpose.calibration.Rig
+    masks : list of (h, w) bool, in rig order, at the cameras' resolution
+    shape : glpose.shape.SubjectShape
+    up : (3,) world up
+
+    Returns
+    -------
+    low, high : (3,) float64
+        Corners of an axis-aligned world box (metres) that contains the root.
+    """
+    up = np.asarray(up, float) / np.linalg.norm(up)
+    centre = triangulate_centroids(rig, masks)
+    hull = visual_hull(rig, masks, centre)
+    if len(hull) < 10:
+        raise ValueError("the silhouettes do not intersect in 3-D: check the calibration, its "
+                         "units and the masks' camera names")
+    height = hull @ up
+    H = shape.torso_length + shape.neck_length + shape.head_height
+    top = height.max()
+    band = (height >= top - H - HEIGHT_SLACK) & (height <= top - H + 0.3)
+    footprint = hull[band] if band.sum() >= 5 else hull
+    # horizontal extent of the footprint, height band along up; combine in world axes
+    flat = footprint - np.outer(footprint @ up, up)
+    c_flat = centre - (centre @ up) * up
+    lo_h = np.maximum(flat.min(0) - MARGIN, c_flat - CENTROID_RADIUS)
+    hi_h = np.minimum(flat.max(0) + MARGIN, c_flat + CENTROID_RADIUS)
+    z_lo, z_hi = top - H - HEIGHT_SLACK, top - H + HEIGHT_SLACK
+    corners = []
+    for a in (lo_h, hi_h):
+        for b in (lo_h, hi_h):
+            for c in (lo_h, hi_h):
+                base = np.array([a[0], b[1], c[2]])
+                base = base - (base @ up) * up
+                corners += [base + z_lo * up, base + z_hi * up]
+    corners = np.array(corners)
+    return corners.min(0), corners.max(0)

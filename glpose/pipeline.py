@@ -1,0 +1,134 @@
+"""From silhouettes to a pose: the steps shared by ``glpose fit``, ``demo`` and the benchmarks."""
+
+import os
+import time
+
+import cv2
+import numpy as np
+
+from . import __version__
+from .body import PART_NAMES
+from .errors import InputError
+from .fitness import per_camera_report
+from .fitting import Fitter
+from .hull import root_bounds
+from .skeleton import JOINT_NAMES, Pose, dof_bounds
+
+
+def load_masks(folder, rig):
+    """Binary masks (h, w) bool in rig order from ``folder/<camera name>.png``.
+
+    Raises
+    ------
+    InputError
+        If a camera's PNG is missing or unreadable, or its size differs from the camera's.
+    """
+    masks = []
+    for camera in rig:
+        path = os.path.join(folder, f"{camera.name}.png")
+        if not os.path.exists(path):
+            raise InputError(f"no mask for camera {camera.name!r} (expected one PNG per camera: "
+                             f"{', '.join(n + '.png' for n in rig.names)})", path)
+        image = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
+        if image is None:
+            raise InputError("not a readable image", path)
+        if (image.shape[1], image.shape[0]) != tuple(camera.size):
+            raise InputError(f"mask is {image.shape[1]}x{image.shape[0]} but camera "
+                             f"{camera.name!r} is {camera.size[0]}x{camera.size[1]}", path)
+        mask = image > 127
+        if not mask.any():
+            raise InputError("the silhouette is empty", path)
+        masks.append(mask)
+    return masks
+
+
+def search_bounds(rig, masks, model):
+    """(2, 20) search box: anatomical angle ranges and the root box from the silhouettes."""
+    lo, hi = root_bounds(rig, masks, model.shape, model.up)
+    return dof_bounds(lo, hi)
+
+
+def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xor",
+                    particles=10, seed=0, progress=None, batched=True, bounds=None,
+                    start_pose=None):
+    """Fit the model to observed masks already set on ``evaluator``.
+
+    Returns
+    -------
+    fit : glpose.fitting.FitResult
+    counts : (model (C,), overlap (C,)) pixel counts of the final pose, all parts visible
+    bounds : (2, 20) the search box used
+    """
+    bounds = search_bounds(rig, masks, model) if bounds is None else bounds
+    fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles, seed=seed,
+                    progress=progress)
+    t0 = time.perf_counter()
+    fit = fitter.fit(method, start_pose=start_pose, batched=batched)
+    fit.seconds = time.perf_counter() - t0
+    m, o = evaluator.evaluate_transforms(model.joint_transforms(fit.pose[None], PART_NAMES))
+    return fit, (m[0], o[0]), bounds
+
+
+def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale, **extra):
+    """The ``glpose fit`` result layout (JSON-ready)."""
+    pose = Pose(fit.pose)
+    joints = model.joint_positions(fit.pose)
+    m, o = counts
+    T = np.asarray(observed, float)
+    return {
+        "glpose_version": __version__,
+        "method": method,
+        "fitness": fitness,
+        "cost": fit.cost,
+        "paper_fitness": float(-(np.asarray(o) / T).sum()),  # -E of eq. 9, as the paper reports
+        "units": {"dof": "degrees; root_x/y/z in metres", "joints": "metres"},
+        "dof": pose.to_dict(),
+        "joints": {n: [float(c) for c in p] for n, p in zip(JOINT_NAMES, joints)},
+        "cameras": per_camera_report(rig.names, m, o, observed),
+        "evaluations": int(fit.evaluations),
+        "seconds": float(fit.seconds),
+        "seed": seed,
+        "scale": scale,
+        "stages": [{"name": r.stage, "iterations": int(r.iterations),
+                    "evaluations": int(r.evaluations), "best_cost": float(r.best_cost),
+                    "hit_iteration_cap": bool(r.hit_iteration_cap)} for r in fit.stages],
+        **extra,
+    }
+
+
+def mpjpe(joints, truth):
+    """Mean per-joint position error and per-joint errors, millimetres.
+
+    Parameters
+    ----------
+    joints, truth : (12, 3) metres
+    """
+    err = 1000.0 * np.linalg.norm(np.asarray(joints) - np.asarray(truth), axis=-1)
+    return float(err.mean()), {n: float(e) for n, e in zip(JOINT_NAMES, err)}
+
+
+def undistort_masks(rig, masks):
+    """Masks of distorted cameras resampled into pinhole cameras with the same K.
+
+    The evaluator renders pinhole cameras; a camera with lens distortion gets its mask
+    remapped (``cv2.initUndistortRectifyMap`` with ``newCameraMatrix = K``, nearest pixel) and
+    is replaced by :meth:`~glpose.camera.Camera.undistorted`.
+
+    Returns
+    -------
+    rig : glpose.calibration.Rig
+        The pinhole rig.
+    masks : list of (h, w) bool
+    """
+    from .calibration import Rig
+
+    cams, out = [], []
+    for camera, mask in zip(rig, masks):
+        if np.any(camera.dist != 0):
+            w, h = camera.size
+            mx, my = cv2.initUndistortRectifyMap(camera.K, camera.dist, None, camera.K, (w, h),
+                                                 cv2.CV_32FC1)
+            mask = cv2.remap(np.asarray(mask, np.uint8) * 255, mx, my, cv2.INTER_NEAREST) > 127
+        cams.append(camera.undistorted())
+        out.append(np.asarray(mask, bool))
+    return Rig(cams, up=rig.up, source=rig.source), out

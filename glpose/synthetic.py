@@ -1,0 +1,50 @@
+"""Realistic damage for synthetic silhouettes: boundary noise, holes and specks.
+
+Used by ``glpose demo`` and the accuracy benchmark so that a fit is never judged on the
+exact silhouettes it renders itself.
+"""
+
+import cv2
+import numpy as np
+
+
+def damage_mask(mask, rng, boundary_noise=1.5, holes=3, specks=6, hole_radius=(2, 5),
+                speck_radius=(1, 4)):
+    """A damaged copy of a binary mask.
+
+    Parameters
+    ----------
+    mask : (h, w) bool
+    rng : numpy.random.Generator
+    boundary_noise : float
+        Standard deviation (pixels) of the smooth random displacement of the boundary; 0 = none.
+    holes, specks : int
+        Number of random discs cleared inside / set outside the silhouette.
+    hole_radius, speck_radius : (int, int)
+        Radius ranges, pixels.
+
+    Returns
+    -------
+    (h, w) bool
+    """
+    mask = np.asarray(mask, bool)
+    h, w = mask.shape
+    out = mask.copy()
+    if boundary_noise > 0:
+        # signed distance to the boundary, perturbed by smooth noise of the given amplitude
+        inside = cv2.distanceTransform(mask.astype(np.uint8), cv2.DIST_L2, 3)
+        outside = cv2.distanceTransform((~mask).astype(np.uint8), cv2.DIST_L2, 3)
+        sdf = inside - outside
+        noise = cv2.GaussianBlur(rng.standard_normal((h, w)).astype(np.float32), (0, 0), 4.0)
+        noise *= boundary_noise / max(float(noise.std()), 1e-6)
+        out = sdf + noise > 0.5
+    ys, xs = np.nonzero(mask)
+    canvas = out.astype(np.uint8)
+    for _ in range(holes if len(ys) else 0):
+        i = rng.integers(len(ys))
+        cv2.circle(canvas, (int(xs[i]), int(ys[i])), int(rng.integers(*hole_radius, endpoint=True)), 0, -1)
+    oys, oxs = np.nonzero(~mask)
+    for _ in range(specks if len(oys) else 0):
+        i = rng.integers(len(oys))
+        cv2.circle(canvas, (int(oxs[i]), int(oys[i])), int(rng.integers(*speck_radius, endpoint=True)), 1, -1)
+    return canvas.astype(bool)
