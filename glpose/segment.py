@@ -1,0 +1,399 @@
+"""Silhouettes from camera images (paper §VI-A: backdrop, segmentation, binarisation).
+
+Three ways to tell the person from the scene, one clean-up, one API (:class:`Segmenter`):
+
+``chroma``
+    A coloured backdrop keyed in HSV: a pixel is backdrop when its hue lies in the preset's band
+    and it is saturated and bright enough (shadows on the backdrop keep hue and saturation, so
+    the value bound is low). Presets: ``blue`` (the paper's) and ``green``.
+``background``
+    Difference against a clean plate (the per-pixel median of a background video,
+    :func:`glpose.video.background_plate`, or one image) in Horprasert et al.'s (ICCV FRAME-RATE
+    1999) brightness/chromaticity decomposition: the observed colour ``I`` is
+    ``alpha * B + d``, ``alpha = I.B / B.B`` the *brightness ratio* against the plate colour
+    ``B`` and ``|d|`` the *chromaticity distortion*. Shadows and exposure drift scale the colour
+    (``alpha`` within ``brightness`` = (0.5, 1.3), small ``|d|``) and stay background; a pixel
+    is foreground when ``alpha`` leaves that band or ``|d|`` exceeds
+    ``max(chroma_min, chroma_rel * |alpha B|)`` grey levels. Near-black plate pixels, where
+    ``alpha`` means nothing, use the plain colour distance ``|I - B| > dark_diff`` instead.
+``mog2``
+    OpenCV's adaptive Gaussian-mixture subtractor (``cv2.createBackgroundSubtractorMOG2``) for
+    footage without a clean plate: one model per camera, updated by every frame it sees (so
+    call it on consecutive frames, starting before the person enters if possible); with the
+    default fixed ``learning_rate`` 0.002 a pixel the person covers for ~50 frames (1 s at
+    50 fps) fades into the background, so it suits moving people, not a still seated one.
+    Pixels it labels as shadow (127) are background.
+
+Every raw mask is then cleaned (:func:`clean_mask`): morphological opening (specks) and closing
+(cracks), only the connected components at least ``keep_fraction`` of the largest one kept,
+and background holes under ``hole_fraction`` of the image area filled. ``keep_fraction`` 0.3
+keeps a second person-sized object but drops debris and furniture that moved since the plate
+was recorded (a lone forearm is under 10 % of a silhouette, so it is lost at any fraction that
+drops debris; the closing usually keeps it attached). Images are blurred with a ``blur_sigma``
+Gaussian first (sensor noise and compression blocks). Lengths are pixels of the image as given;
+images are BGR uint8 (h, w, 3), masks (h, w) bool, OpenCV row order.
+
+Masks are made on the *observed* (distorted) images -- the plate is observed too -- and
+undistorted afterwards with :class:`glpose.undistort.Undistorter`.
+
+Mask files (:func:`save_masks`, :func:`load_mask_sequence`): ``<folder>/<camera>/<frame:06d>.png``,
+8-bit grey, 255 = person, 0 = not (any value > 127 reads as person, so a mask touched up in a
+paint program with anti-aliased brushes still reads back).
+"""
+
+import os
+import tempfile
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .errors import InputError
+from .video import background_plate, select_frames
+
+METHODS = ("chroma", "background", "mog2")
+# OpenCV hue runs 0..180 (degrees / 2); blue backdrops sit near 120, green ones near 60.
+CHROMA_PRESETS = {"blue": (95, 135), "green": (35, 85)}
+DEFAULTS = {
+    "chroma": {"backdrop": "blue", "hue": None,
+               "sat_min": 70,  # 0..255: greyer pixels (skin, white, black) are never backdrop
+               "val_min": 35},  # 0..255: backdrop in deep shadow still keys out
+    "background": {"plates": None,
+                   "chroma_min": 12.0,  # grey levels: chromaticity distortion always foreground
+                   "chroma_rel": 0.07,  # times |alpha B|: ~4 degrees of colour angle
+                   "brightness": (0.5, 1.3),  # alpha band: shadows (0.5) to highlights (1.3)
+                   "dark": 30.0,  # |B| below this (grey levels) uses the colour distance
+                   "dark_diff": 30.0},  # grey levels
+    "mog2": {"history": 500,  # frames; used by OpenCV only with learning_rate = -1
+             "var_threshold": 25.0,  # squared Mahalanobis distance: 5 sigma (OpenCV: 16)
+             "shadow_threshold": 0.5,  # OpenCV's tau: darker by up to this factor = shadow
+             # per-frame update weight: a pixel covered for ln(0.9) / ln(1 - rate) ~ 50 frames
+             # becomes background; OpenCV's automatic rate (-1, 1 / frames seen) absorbs a
+             # person who stops after a handful of frames when the footage is short
+             "learning_rate": 0.002},
+}
+# blur 0.5 px: 1 px moves boundaries (synthetic IoU 0.98-0.99 -> 0.97-0.98); none leaves about
+# twice the specks in the raw masks of MPEG-4 footage (the clean-up removes them either way)
+CLEANUP = {"blur_sigma": 0.5,  # pixels: Gaussian pre-blur; 0 = none
+           "open_radius": 1,  # pixels: opening removes specks thinner than ~2 r + 1
+           "close_radius": 2,  # pixels: closing bridges cracks narrower than ~2 r + 1
+           "keep_fraction": 0.3,  # components smaller than this share of the largest are dropped
+           "hole_fraction": 5e-4}  # holes smaller than this share of the image are filled
+
+
+def _disc(radius):
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * radius + 1, 2 * radius + 1))
+
+
+def blur(image, sigma):
+    """Gaussian blur with ``sigma`` pixels (0 returns the image unchanged)."""
+    return cv2.GaussianBlur(image, (0, 0), sigma) if sigma > 0 else image
+
+
+def chroma_key(image, hue=CHROMA_PRESETS["blue"], sat_min=70, val_min=35):
+    """Raw foreground of an image over a coloured backdrop, keyed in HSV.
+
+    Parameters
+    ----------
+    image : (h, w, 3) uint8
+        BGR image.
+    hue : (int, int)
+        Backdrop hue band ``(lo, hi)``, OpenCV units (0..180 = degrees / 2), inclusive;
+        ``lo > hi`` wraps through 0 (a red backdrop: ``(170, 10)``).
+    sat_min, val_min : int
+        Minimum saturation and value (0..255) of a backdrop pixel.
+
+    Returns
+    -------
+    (h, w) bool
+        True where the pixel is not backdrop.
+    """
+    hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV)
+    lo, hi = int(hue[0]), int(hue[1])
+    bands = [(lo, hi)] if lo <= hi else [(lo, 180), (0, hi)]
+    backdrop = np.zeros(hsv.shape[:2], bool)
+    for a, b in bands:
+        backdrop |= cv2.inRange(hsv, (a, int(sat_min), int(val_min)), (b, 255, 255)) > 0
+    return ~backdrop
+
+
+def background_difference(image, plate, chroma_min=12.0, chroma_rel=0.07, brightness=(0.5, 1.3),
+                          dark=30.0, dark_diff=30.0):
+    """Raw foreground against a clean plate (brightness ratio + chromaticity distortion).
+
+    Parameters
+    ----------
+    image, plate : (h, w, 3) uint8 or float32
+        Observed image and background plate, same shape (BGR).
+    chroma_min, chroma_rel, brightness, dark, dark_diff
+        Thresholds, see the module docstring (grey levels; ``brightness`` is a ratio band).
+
+    Returns
+    -------
+    (h, w) bool
+    """
+    if image.shape != plate.shape:
+        raise ValueError(f"image {image.shape} and plate {plate.shape} differ in shape")
+    I = image.astype(np.float32)  # noqa: E741 - Horprasert's I and B
+    B = plate.astype(np.float32)
+    bb = np.einsum("hwc,hwc->hw", B, B)
+    alpha = np.einsum("hwc,hwc->hw", I, B) / np.maximum(bb, 1.0)
+    distortion = np.linalg.norm(I - alpha[..., None] * B, axis=-1)
+    norm_b = np.sqrt(bb)
+    fg = distortion > np.maximum(chroma_min, chroma_rel * alpha * norm_b)
+    fg |= (alpha < brightness[0]) | (alpha > brightness[1])
+    is_dark = norm_b < dark
+    fg[is_dark] = np.linalg.norm(I - B, axis=-1)[is_dark] > dark_diff
+    return fg
+
+
+def clean_mask(mask, open_radius=1, close_radius=2, keep_fraction=0.3, hole_fraction=5e-4):
+    """Morphological clean-up of a raw mask (the order is: open, close, keep, fill).
+
+    Parameters
+    ----------
+    mask : (h, w) bool
+    open_radius, close_radius : int
+        Radii (pixels) of the elliptical opening and closing; 0 skips a step.
+    keep_fraction : float
+        Keep the 8-connected components whose area is at least this share of the largest one
+        (1.0 keeps only the largest; 0 keeps all).
+    hole_fraction : float
+        Fill 4-connected background regions not touching the image border whose area is below
+        this share of the image area (0 fills none).
+
+    Returns
+    -------
+    (h, w) bool
+    """
+    m = np.asarray(mask, bool).astype(np.uint8)
+    if open_radius > 0:
+        m = cv2.morphologyEx(m, cv2.MORPH_OPEN, _disc(int(open_radius)))
+    if close_radius > 0:
+        m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _disc(int(close_radius)),
+                             borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(m, connectivity=8)
+    if n > 1:
+        areas = stats[1:, cv2.CC_STAT_AREA]
+        keep = np.r_[False, areas >= keep_fraction * areas.max()]
+        m = keep[labels].astype(np.uint8)
+    if hole_fraction > 0:
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(1 - m, connectivity=4)
+        border = np.unique(np.r_[labels[0], labels[-1], labels[:, 0], labels[:, -1]])
+        small = stats[:, cv2.CC_STAT_AREA] < hole_fraction * m.size
+        small[border] = False
+        small[0] = False  # label 0 of the complement is the foreground
+        m = np.where(small[labels] & (m == 0), 1, m)
+    return m.astype(bool)
+
+
+class Segmenter:
+    """Silhouettes by one method with one set of options, for any number of cameras.
+
+    Parameters
+    ----------
+    method : {"chroma", "background", "mog2"}
+    **options
+        The method's options (:data:`DEFAULTS`; ``backdrop`` picks a :data:`CHROMA_PRESETS`
+        hue band unless ``hue`` is given) and the clean-up options (:data:`CLEANUP`).
+        ``background`` takes ``plates``: ``{camera name: (h, w, 3) uint8 plate, or the path
+        of a background video, image folder or image}`` (or use :meth:`set_plate`).
+
+    Raises
+    ------
+    ValueError
+        On an unknown method or backdrop (the message lists the valid ones).
+    TypeError
+        On an option the method does not take (the message lists those it takes).
+    """
+
+    def __init__(self, method, **options):
+        if method not in METHODS:
+            raise ValueError(f"unknown segmentation method {method!r}; valid: {', '.join(METHODS)}")
+        valid = {**DEFAULTS[method], **CLEANUP}
+        unknown = sorted(set(options) - set(valid))
+        if unknown:
+            raise TypeError(f"segmentation method {method!r} takes no option(s) {unknown}; "
+                            f"valid: {', '.join(valid)}")
+        self.method = method
+        self.options = {**valid, **options}
+        self.cleanup = {k: self.options[k] for k in CLEANUP if k != "blur_sigma"}
+        self._plates, self._subtractors = {}, {}
+        if method == "chroma":
+            backdrop = self.options["backdrop"]
+            if self.options["hue"] is None and backdrop not in CHROMA_PRESETS:
+                raise ValueError(f"unknown backdrop {backdrop!r}; valid: "
+                                 f"{', '.join(CHROMA_PRESETS)} (or give hue=(lo, hi))")
+            self.hue = self.options["hue"] or CHROMA_PRESETS[backdrop]
+        for name, plate in (self.options.pop("plates", None) or {}).items():
+            self.set_plate(name, plate)
+
+    def set_plate(self, camera_name, plate, max_frames=None):
+        """Set the clean plate of a camera (``background`` method).
+
+        Parameters
+        ----------
+        camera_name : str
+        plate : (h, w, 3) uint8 or str or os.PathLike
+            The plate, or a background video / image folder / image whose per-pixel median
+            (:func:`glpose.video.background_plate`, ``max_frames`` frames) is the plate.
+        """
+        if isinstance(plate, (str, os.PathLike)):
+            plate = background_plate(plate, **({} if max_frames is None else
+                                               {"max_frames": max_frames}))
+        plate = np.asarray(plate)
+        if plate.ndim != 3 or plate.shape[2] != 3:
+            raise ValueError(f"camera {camera_name!r}: a plate is (h, w, 3) BGR, found "
+                             f"shape {plate.shape}")
+        self._plates[camera_name] = blur(plate.astype(np.float32), self.options["blur_sigma"])
+
+    def raw_mask(self, image, camera_name):
+        """The method's (h, w) bool foreground before clean-up (mog2: updates its model)."""
+        image = np.asarray(image)
+        if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+            raise ValueError(f"camera {camera_name!r}: expected a (h, w, 3) uint8 BGR image, "
+                             f"found {image.dtype} of shape {image.shape}")
+        smooth = blur(image, self.options["blur_sigma"])
+        o = self.options
+        if self.method == "chroma":
+            return chroma_key(smooth, self.hue, o["sat_min"], o["val_min"])
+        if self.method == "background":
+            if camera_name not in self._plates:
+                raise InputError(f"no background plate for camera {camera_name!r}; plates are "
+                                 f"set for {sorted(self._plates) or 'no camera'}")
+            plate = self._plates[camera_name]
+            if plate.shape != image.shape:
+                raise InputError(f"camera {camera_name!r}: the plate is {plate.shape[1]}x"
+                                 f"{plate.shape[0]} but the image is {image.shape[1]}x"
+                                 f"{image.shape[0]}")
+            return background_difference(smooth, plate, o["chroma_min"], o["chroma_rel"],
+                                         o["brightness"], o["dark"], o["dark_diff"])
+        return self._mog2(camera_name).apply(smooth, learningRate=o["learning_rate"]) == 255
+
+    def _mog2(self, camera_name):
+        if camera_name not in self._subtractors:
+            o = self.options
+            sub = cv2.createBackgroundSubtractorMOG2(int(o["history"]), float(o["var_threshold"]),
+                                                     True)
+            sub.setShadowThreshold(float(o["shadow_threshold"]))
+            self._subtractors[camera_name] = sub
+        return self._subtractors[camera_name]
+
+    def mask(self, image, camera_name):
+        """The cleaned silhouette (h, w) bool of a BGR uint8 image from camera ``camera_name``."""
+        return clean_mask(self.raw_mask(image, camera_name), **self.cleanup)
+
+    def masks(self, images):
+        """``{name: mask}`` for ``{name: image}`` (one synchronised frame)."""
+        return {name: self.mask(image, name) for name, image in images.items()}
+
+
+# --- mask files -----------------------------------------------------------------------------
+
+
+def mask_path(folder, camera_name, frame_index):
+    """``<folder>/<camera>/<frame:06d>.png``."""
+    return Path(folder) / str(camera_name) / f"{int(frame_index):06d}.png"
+
+
+def _write_png(path, mask):
+    ok, data = cv2.imencode(".png", np.asarray(mask, bool).astype(np.uint8) * 255)
+    if not ok:
+        raise OSError(f"{path}: PNG encoding failed")
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data.tobytes())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_masks(folder, frame_index, masks, overwrite=False):
+    """Write one frame's masks as ``<folder>/<camera>/<frame:06d>.png`` (module docstring).
+
+    Each file is written to a temporary file beside it and moved into place (atomic). Camera
+    folders are created as needed.
+
+    Parameters
+    ----------
+    folder : str or os.PathLike
+    frame_index : int
+    masks : dict of str to (h, w) bool
+    overwrite : bool
+        Replace existing files; otherwise an existing file raises before anything is written.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
+    for name in masks:
+        if not str(name) or Path(str(name)).name != str(name) or str(name) in (".", ".."):
+            raise ValueError(f"camera name {name!r} cannot be a folder name")
+    paths = {name: mask_path(folder, name, frame_index) for name in masks}
+    existing = [str(p) for p in paths.values() if p.exists()]
+    if existing and not overwrite:
+        raise FileExistsError(f"{', '.join(existing)} already exist(s); pass overwrite=True "
+                              "(--overwrite) to replace")
+    for name, path in paths.items():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        _write_png(path, masks[name])
+    return list(paths.values())
+
+
+def load_mask(path, camera):
+    """A mask file as (h, w) bool, checked against ``camera.size``."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"mask of camera {camera.name!r} not found", path)
+    image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    if image is None:
+        raise InputError("not a readable image", path)
+    if image.shape[1::-1] != tuple(camera.size):
+        raise InputError(f"mask is {image.shape[1]}x{image.shape[0]} but camera {camera.name!r} "
+                         f"is {camera.size[0]}x{camera.size[1]}", path)
+    return image > 127
+
+
+def mask_frames(folder, rig):
+    """Sorted frame indices for which every rig camera has a mask file in ``folder``."""
+    common = None
+    for name in rig.names:
+        sub = Path(folder) / name
+        files = sub.glob("*.png") if sub.is_dir() else ()
+        found = {int(p.stem) for p in files if p.stem.isdigit()}
+        common = found if common is None else common & found
+    return sorted(common)
+
+
+def load_mask_sequence(folder, rig, frames=None):
+    """Read masks back: yields ``(frame index, {camera name: (h, w) bool})`` in frame order.
+
+    Parameters
+    ----------
+    folder : str or os.PathLike
+        Layout of :func:`save_masks`.
+    rig : glpose.calibration.Rig
+    frames : str, slice, iterable of int or None
+        Explicit indices are read as given (a missing file raises InputError naming it); a
+        ``START:STOP:STEP`` string or slice selects among the frame *numbers* ``0..max`` present
+        for every camera (:func:`mask_frames`); None reads every such frame.
+    """
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise InputError("mask folder not found", folder)
+    if frames is None or isinstance(frames, (str, slice)):
+        available = mask_frames(folder, rig)
+        if not available:
+            raise InputError(f"no frame has a mask for every camera ({', '.join(rig.names)}); "
+                             "expected <camera>/<frame:06d>.png", folder)
+        present = set(available)
+        frames = [i for i in select_frames(frames, available[-1] + 1) if i in present]
+        if not frames:
+            raise InputError("the frame selection picks no frame that has masks", folder)
+    for index in frames:
+        yield int(index), {cam.name: load_mask(mask_path(folder, cam.name, index), cam)
+                           for cam in rig}
