@@ -3,8 +3,8 @@
 1. Triangulate the silhouettes' centroids: the least-squares point closest to every camera's
    back-projected centroid ray.
 2. Carve a voxel visual hull around it: a voxel is kept when it projects inside the silhouette
-   (dilated by a few pixels for segmentation noise) in every camera that sees it, and at least
-   two cameras see it.
+   (dilated by a few pixels for segmentation noise) in every camera that sees it, and all
+   cameras but one (at least two) see it: space outside most views is unknown, not occupied.
 3. The head top is the hull's highest point along world up. An upright-to-leaning seated torso
    puts the root (waist) ``H = torso + neck + head`` below it, give or take the lean: the root
    height band is ``[top - H - 0.15, top - H + 0.15]`` m. Horizontally the root lies within
@@ -64,7 +64,7 @@ def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
         hit = np.zeros(len(grid), bool)
         hit[inside] = mask[uv[inside, 1], uv[inside, 0]] > 0
         keep &= hit | ~inside
-    return grid[keep & (seen >= 2)]
+    return grid[keep & (seen >= max(2, len(masks) - 1))]
 
 
 def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
@@ -108,3 +108,37 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
                 corners += [base + z_lo * up, base + z_hi * up]
     corners = np.array(corners)
     return corners.min(0), corners.max(0)
+
+
+def crop_to_upper_body(rig, masks, shape, up=(0.0, 0.0, 1.0), below=0.12, voxel=VOXEL):
+    """Remove silhouette pixels explained only by the hull below the waist (legs, chair).
+
+    The body model ends at the waist, real silhouettes do not. The visual hull's highest
+    point is taken as the head top; hull voxels higher than ``top - H - below`` (``H`` =
+    torso + neck + head, the root height band's lower edge) are splatted back into every
+    camera, and the silhouette is kept only where that splat (dilated by a voxel) covers it.
+    Pixels where the legs or chair are seen *through* the upper body stay, as they must.
+
+    Returns
+    -------
+    list of (h, w) bool, and the cut height (metres along up)
+    """
+    up = np.asarray(up, float) / np.linalg.norm(up)
+    hull = visual_hull(rig, masks, voxel=voxel)
+    if len(hull) < 10:
+        return [np.asarray(m, bool) for m in masks], None
+    height = hull @ up
+    cut = height.max() - (shape.torso_length + shape.neck_length + shape.head_height) - below
+    keep = hull[height >= cut]
+    out = []
+    for camera, mask in zip(rig, masks):
+        h, w = np.asarray(mask).shape
+        roi = np.zeros((h, w), np.uint8)
+        uv = np.round(camera.project(keep)).astype(np.int64)
+        depth = camera.world_to_camera(keep)[:, 2]
+        radius = np.clip(np.ceil(camera.K[0, 0] * voxel / np.maximum(depth, 1e-3)), 1, 50).astype(int)
+        ok = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
+        for (u, v), r in zip(uv[ok], radius[ok]):
+            cv2.circle(roi, (int(u), int(v)), int(r), 1, -1)
+        out.append(np.asarray(mask, bool) & (roi > 0))
+    return out, float(cut)

@@ -1,3 +1,3 @@
 """Subcommands of the ``glpose`` CLI, one module each (see :mod:`glpose.cli`)."""
 
-COMMANDS = ["model", "calib", "fit", "demo", "boundary"]
+COMMANDS = ["model", "calib", "render", "fit", "demo", "boundary", "track", "info", "bench"]

@@ -1,0 +1,118 @@
+"""Tracking over a sequence (paper §VII: "some form of tracking, possibly with PSO").
+
+The first frame is fitted with the ``combined`` schedule. Every next frame starts from the
+previous pose: the same hierarchical stages run in a search box around it (root ±6 cm, angles
+±15° by default, clipped to the anatomical bounds), each swarm initialised around the previous
+values with a lower starting inertia (w = 0.7) and a coarser inertia sampling (N = 8), then a
+short 20-D refinement (N = 10, w = 0.5). When the fitted frame's mean IoU over the cameras
+falls below ``reinit_ratio`` times the IoU of the last frame fitted from scratch, the frame is
+fitted again from scratch with ``combined`` (a relative test: real silhouettes with legs and
+chairs never reach the IoU of synthetic ones).
+"""
+
+import dataclasses
+import time
+
+import numpy as np
+
+from .body import PART_NAMES
+from .fitting import COMBINED_STEP, HIERARCHICAL, Fitter
+from .pipeline import fit_silhouettes, search_bounds
+from .skeleton import DOF_NAMES
+
+TRACK_BOX_ROOT = 0.06  # metres: half-size of the root search box around the previous frame
+TRACK_BOX_ANGLE = np.radians(15.0)  # radians: half-size of the angle search box
+TRACK_STAGES = tuple(dataclasses.replace(s, n_changes=8, w_start=0.7, init_sigma=0.15)
+                     for s in HIERARCHICAL) + (
+    dataclasses.replace(COMBINED_STEP, n_changes=10),)
+REINIT_RATIO = 0.85  # re-fit from scratch below this share of the reference mean IoU
+
+
+def tracking_bounds(previous, global_bounds, root=TRACK_BOX_ROOT, angle=TRACK_BOX_ANGLE):
+    """(2, 20) box around ``previous`` (20,), clipped to ``global_bounds`` (2, 20)."""
+    half = np.r_[np.full(3, root), np.full(len(DOF_NAMES) - 3, angle)]
+    lo = np.maximum(previous - half, global_bounds[0])
+    hi = np.minimum(previous + half, global_bounds[1])
+    return np.stack([lo, np.maximum(hi, lo)])
+
+
+def mean_iou(model_px, overlap_px, observed):
+    union = np.asarray(model_px) + np.asarray(observed) - np.asarray(overlap_px)
+    return float(np.mean(np.asarray(overlap_px) / np.maximum(union, 1)))
+
+
+class Tracker:
+    """Fits a sequence frame by frame (module docstring).
+
+    Parameters
+    ----------
+    evaluator : glpose.evaluator.Evaluator
+    model : glpose.body.BodyModel
+    rig : glpose.calibration.Rig (pinhole)
+    fitness : str
+    seed : int
+    progress : callable, optional (see :class:`glpose.fitting.Fitter`)
+    reinit_ratio : float
+    """
+
+    def __init__(self, evaluator, model, rig, fitness="xor", seed=0, progress=None,
+                 reinit_ratio=REINIT_RATIO, particles=10):
+        self.evaluator, self.model, self.rig = evaluator, model, rig
+        self.fitness, self.seed, self.progress = fitness, seed, progress
+        self.reinit_ratio, self.particles = reinit_ratio, particles
+        self.previous = None
+        self.reference_iou = None
+        self.frames_done = 0
+
+    def fit_frame(self, masks):
+        """Fit one frame's masks (already undistorted, rig order).
+
+        Returns
+        -------
+        fit : glpose.fitting.FitResult
+        counts : (model (C,), overlap (C,))
+        reinitialised : bool
+        """
+        self.evaluator.set_observed(masks)
+        seed = self.seed + self.frames_done
+        self.frames_done += 1
+        global_bounds = search_bounds(self.rig, masks, self.model)
+        if self.previous is not None:
+            t0 = time.perf_counter()
+            bounds = tracking_bounds(self.previous, global_bounds)
+            fitter = Fitter(self.evaluator, self.model, bounds, self.fitness, self.particles,
+                            seed, self.progress)
+            fit = fitter.run_stages(TRACK_STAGES, np.clip(self.previous, bounds[0], bounds[1]))
+            fit.seconds = time.perf_counter() - t0
+            m, o = self.evaluator.evaluate_transforms(
+                self.model.joint_transforms(fit.pose[None], PART_NAMES))
+            iou = mean_iou(m[0], o[0], self.evaluator.observed_pixels)
+            if iou >= self.reinit_ratio * self.reference_iou:
+                self.previous = fit.pose
+                return fit, (m[0], o[0]), False
+            spent = fit.evaluations
+        else:
+            spent = 0
+        fit, counts, _ = fit_silhouettes(self.evaluator, self.model, self.rig, masks, "combined",
+                                         self.fitness, self.particles, seed, self.progress,
+                                         bounds=global_bounds)
+        fit.evaluations += spent
+        self.previous = fit.pose
+        self.reference_iou = mean_iou(*counts, self.evaluator.observed_pixels)
+        return fit, counts, self.frames_done > 1
+
+
+def smooth_poses(poses, window=5):
+    """Centred moving average of DOF vectors (F, 20) over ``window`` frames (odd); the window
+    shrinks at the ends. Angles are unwrapped first so ±180° does not average to 0."""
+    poses = np.asarray(poses, float)
+    if window < 1 or window % 2 == 0:
+        raise ValueError(f"the smoothing window must be a positive odd number, got {window}")
+    x = poses.copy()
+    x[:, 3:] = np.unwrap(x[:, 3:], axis=0)
+    half = window // 2
+    out = np.empty_like(x)
+    for i in range(len(x)):
+        out[i] = x[max(0, i - half) : i + half + 1].mean(axis=0)
+    out[:, 3:] = (out[:, 3:] + np.pi) % (2 * np.pi) - np.pi
+    return out

@@ -1,0 +1,141 @@
+"""Fitting on synthetic silhouettes: root bounds from the hull, schedules, tracking, CLI."""
+
+import json
+
+import numpy as np
+import pytest
+
+from glpose.body import BodyModel
+from glpose.calibration import load_rig
+from glpose.cli import main
+from glpose.evaluator import Evaluator
+from glpose.fitting import HIERARCHICAL, SCHEDULES, get_schedule
+from glpose.hull import root_bounds, triangulate_centroids
+from glpose.pipeline import fit_silhouettes, mpjpe
+from glpose.resources import asset_path
+from glpose.skeleton import DOF_NAMES, Pose
+from glpose.synthetic import damage_mask
+from glpose.tracking import Tracker, smooth_poses, tracking_bounds
+
+pytestmark = pytest.mark.gl
+
+
+@pytest.fixture(scope="module")
+def rig():
+    return load_rig(asset_path("rigs", "studio.toml"))
+
+
+@pytest.fixture(scope="module")
+def model(rig):
+    return BodyModel(up=rig.up, max_level=2)
+
+
+@pytest.fixture(scope="module")
+def truth():
+    return Pose.load(asset_path("poses", "seated_ground_truth.json"))
+
+
+def render(gl_session, model, rig, poses, seed=0, noise=1.5):
+    with Evaluator(model, rig, scale=1.0, ctx=gl_session) as ev:
+        clean = ev.render_masks(np.atleast_2d(poses))
+    rng = np.random.default_rng(seed)
+    return [[damage_mask(m[: c.height, : c.width], rng, boundary_noise=noise) for m, c in
+             zip(frame, rig)] for frame in clean]
+
+
+def test_schedules_are_data_with_table_two_stages():
+    dofs = [s.dofs for s in HIERARCHICAL]
+    assert dofs == [("root_x", "root_y", "root_z"), ("alpha0", "beta0", "gamma0"),
+                    ("alpha1", "gamma1"), ("alpha2", "gamma2", "alpha3", "gamma3"),
+                    ("alpha5", "gamma5", "alpha6", "gamma6"), ("beta3", "alpha4"),
+                    ("beta6", "alpha7")]
+    assert sorted(sum(dofs, ())) == sorted(DOF_NAMES)  # every DOF exactly once
+    combined = get_schedule("combined")
+    assert combined[:-1] == HIERARCHICAL and combined[-1].w_start == 0.5
+    assert set(combined[-1].dofs) == set(DOF_NAMES)
+    assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
+        s.n_changes for s in HIERARCHICAL if len(s.dofs) < 4)  # denser for the 4-DOF stages
+    with pytest.raises(ValueError, match="valid: hierarchical, full, combined"):
+        get_schedule("greedy")
+    assert set(SCHEDULES) == {"hierarchical", "full", "combined"}
+
+
+def test_root_bounds_from_silhouettes_contain_the_root(gl_session, model, rig, truth):
+    rng = np.random.default_rng(3)
+    poses = np.repeat(truth.vector[None], 4, axis=0)
+    poses[:, :3] += rng.uniform(-0.15, 0.15, (4, 3))
+    poses[:, 4] = np.radians(rng.uniform(-40, 40, 4))
+    for masks, pose in zip(render(gl_session, model, rig, poses), poses):
+        lo, hi = root_bounds(rig, masks, model.shape, model.up)
+        assert (lo <= pose[:3]).all() and (pose[:3] <= hi).all()
+        assert (hi - lo).max() < 0.8  # a useful box, not the whole room
+        c = triangulate_centroids(rig, masks)
+        assert np.linalg.norm((c - pose[:3])[:2]) < 0.25
+
+
+def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth):
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fit, counts, bounds = fit_silhouettes(ev, model, rig, masks, "combined", "xor", seed=1)
+    error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
+    assert error < 45.0, per_joint  # mm, at a quarter of the resolution (160 x 120)
+    assert fit.evaluations < 6000
+    assert [r.stage for r in fit.stages][-1] == "combined"
+    assert np.all((fit.pose >= bounds[0] - 1e-12) & (fit.pose <= bounds[1] + 1e-12))
+
+
+def test_tracking_follows_a_smooth_motion(gl_session, model, rig, truth):
+    frames = np.repeat(truth.vector[None], 3, axis=0)
+    for k in range(3):
+        frames[k, 0] += 0.01 * k
+        frames[k, DOF_NAMES.index("alpha4")] += np.radians(4.0 * k)
+    sequence = render(gl_session, model, rig, frames, seed=5)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        tracker = Tracker(ev, model, rig, seed=2)
+        out = [tracker.fit_frame(m) for m in sequence]
+    errors = [mpjpe(model.joint_positions(f.pose), model.joint_positions(t))[0]
+              for (f, _, _), t in zip(out, frames)]
+    assert max(errors) < 50.0
+    assert all(e < out[0][0].evaluations / 2 for e in [f.evaluations for f, _, re in out[1:] if not re])
+
+
+def test_tracking_box_and_smoothing():
+    b = np.array([[-1.0] * 20, [1.0] * 20])
+    box = tracking_bounds(np.full(20, 0.98), b)
+    assert (box[1] <= 1.0).all() and (box[0] < box[1]).all()
+    poses = np.zeros((7, 20))
+    poses[:, 4] = np.radians([179, -179, 179, -179, 179, -179, 179])  # wraps around ±180
+    smooth = smooth_poses(poses, 3)
+    assert np.all(np.abs(np.degrees(smooth[:, 4])) > 178)
+    with pytest.raises(ValueError, match="odd"):
+        smooth_poses(poses, 4)
+
+
+def test_fit_command_writes_result_and_dumps(gl_session, model, rig, truth, tmp_path, capsys):
+    import cv2
+
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    folder = tmp_path / "masks"
+    folder.mkdir()
+    for cam, m in zip(rig, masks):
+        cv2.imwrite(str(folder / f"{cam.name}.png"), m.astype(np.uint8) * 255)
+    out = tmp_path / "result.json"
+    argv = ["fit", "--calib", str(asset_path("rigs", "studio.toml")), "--masks", str(folder),
+            "--method", "hierarchical", "--scale", "0.25", "--quiet", "--out", str(out),
+            "--dump", str(tmp_path / "dump")]
+    assert main(argv) == 0
+    result = json.loads(out.read_text())
+    assert set(result["dof"]) == set(DOF_NAMES) and len(result["joints"]) == 12
+    assert set(result["cameras"]) == set(rig.names)
+    for c in result["cameras"].values():
+        assert 0.6 < c["iou"] <= 1.0 and c["overlap_pixels"] <= c["model_pixels"]
+    assert result["paper_fitness"] < -2.4 and result["evaluations"] > 0
+    assert result["glpose_version"] and result["seed"] == 0
+    assert (tmp_path / "dump" / "convergence.png").exists()
+    assert (tmp_path / "dump" / "overlap_sheet.png").exists()
+    assert main(argv) == 2  # never overwrites without --overwrite
+    assert "already exists" in capsys.readouterr().err
+    (folder / "top.png").unlink()
+    assert main(argv + ["--overwrite"]) == 2
+    assert "no mask for camera 'top'" in capsys.readouterr().err

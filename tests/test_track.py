@@ -1,0 +1,62 @@
+"""``glpose track`` on a synthetic mask sequence and on a few frames of the real recording."""
+
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from glpose.body import BodyModel
+from glpose.calibration import load_rig
+from glpose.cli import main
+from glpose.evaluator import Evaluator
+from glpose.resources import asset_path
+from glpose.segment import save_masks
+from glpose.skeleton import DOF_NAMES, Pose
+
+pytestmark = pytest.mark.gl
+UTRECHT = Path(__file__).resolve().parents[2] / "shared" / "data" / "utrecht"
+
+
+def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
+    rig = load_rig(asset_path("rigs", "studio.toml"))
+    model = BodyModel(up=rig.up, max_level=2)
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    frames = np.repeat(truth[None], 2, axis=0)
+    frames[1, DOF_NAMES.index("alpha7")] += np.radians(5)
+    with Evaluator(model, rig, ctx=gl_session) as ev:
+        masks = ev.render_masks(frames)
+    for k in range(2):
+        save_masks(tmp_path / "masks", 10 * k, {c.name: masks[k, i, : c.height, : c.width]
+                                               for i, c in enumerate(rig)})
+    out = tmp_path / "out"
+    argv = ["track", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
+            str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--smooth", "3", "--out", str(out)]
+    assert main(argv) == 0
+    rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
+    assert [r["frame"] for r in rows] == [0, 10]
+    assert all(min(c["iou"] for c in r["cameras"].values()) > 0.7 for r in rows)
+    assert rows[1]["evaluations"] < rows[0]["evaluations"]  # tracked, not re-fitted
+    assert "MOTION\nFrames: 2" in (out / "motion.bvh").read_text()
+    assert len((out / "joints.csv").read_text().splitlines()) == 3
+    assert len((out / "smoothed.jsonl").read_text().splitlines()) == 2
+    assert main(argv) == 2  # refuses to overwrite
+
+
+@pytest.mark.skipif(not UTRECHT.is_dir(), reason=f"the real recording is not at {UTRECHT}")
+def test_track_real_recording_two_frames(gl_session, tmp_path):
+    out = tmp_path / "utrecht"
+    argv = ["track", "--calib", str(UTRECHT), "--units", "mm", "--up", "0", "0", "-1",
+            "--video-dir", str(UTRECHT), "--frames", "200:206:5", "--scale", "0.25", "--quiet",
+            "--save-masks", str(tmp_path / "masks"), "--out", str(out)]
+    assert main(argv) == 0
+    rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
+    assert [r["frame"] for r in rows] == [200, 205]
+    for r in rows:
+        for name, c in r["cameras"].items():
+            assert c["precision"] > 0.9, (name, c)  # the model lies inside the person
+            assert c["recall"] > 0.25, (name, c)
+    video = cv2.VideoCapture(str(out / "overlay_cam1.mp4"))
+    assert int(video.get(cv2.CAP_PROP_FRAME_COUNT)) == 2
+    assert len(list((tmp_path / "masks" / "cam2").glob("*.png"))) == 2
