@@ -1,0 +1,304 @@
+"""``glpose bench``: particle evaluations per second of the GL evaluator against a pyrender loop.
+
+One evaluation = one pose against all cameras of the default studio rig (4 x 640 x 480) at the
+default subdivision level: the model and overlap pixel counts of eq. 9. The glpose figure is
+measured for P = 10, 40, 160 particles per batch at resolution scales 1, 1/2, 1/4; the
+baseline is what a user would write without glpose: skin on the CPU, then with pyrender one
+render per particle per camera, the depth read back and the counts taken in numpy. pyrender
+runs in a subprocess (its EGL platform terminates the shared EGL display when a renderer is
+deleted, which can break the evaluator's context). ``--soak N`` runs N batches and reports the
+resident memory (VmRSS) at the start, middle and end.
+"""
+
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .. import __version__
+from ..body import DEFAULT_LEVEL, BodyModel
+from ..calibration import load_rig
+from ..evaluator import Evaluator
+from ..glcontext import context_info, create_context
+from ..overlap import prepare_mask
+from ..resources import asset_path
+from ..skeleton import neutral_seated_pose
+
+PARTICLES = (10, 40, 160)
+SCALES = (1.0, 0.5, 0.25)
+SPLIT_PARTICLES = (10, 160)  # where the time goes is shown for these, at scale 1
+STAGES = ("kinematics", "upload_skin", "draw", "count", "readback")
+
+
+def add_parser(sub):
+    p = sub.add_parser(
+        "bench", help="measure evaluations/s of the GL evaluator against a pyrender loop",
+        description="Measure particle evaluations per second (one pose against all four cameras "
+        "of the default rig, 640x480, default subdivision level) for P = 10, 40, 160 and "
+        "resolution scales 1, 1/2, 1/4, and the same fitness computed with a pyrender loop "
+        "(one render per particle per camera, depth read back, counted in numpy) in a "
+        "subprocess; print a table with the ratios and where the time goes.")
+    p.add_argument("--json", type=Path, metavar="FILE", help="also write the figures as JSON")
+    p.add_argument("--soak", type=int, default=0, metavar="N",
+                   help="run N batches of P = 10 and report resident memory (e.g. 10000)")
+    p.add_argument("--soak-scale", type=float, default=0.25, metavar="S",
+                   help="resolution scale of the soak batches (default 0.25)")
+    p.add_argument("--quick", action="store_true",
+                   help="short measurements (about 0.3 s each) for a smoke test")
+    p.add_argument("--seconds", type=float, default=2.0,
+                   help="minimum time per measurement (default 2)")
+    p.add_argument("--no-pyrender", action="store_true", help="skip the pyrender baseline")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --json file")
+    p.set_defaults(func=run)
+
+
+class Progress:
+    """``[#####.....] done/total label`` on one updating stderr line."""
+
+    def __init__(self, total, quiet=False, width=24):
+        self.total, self.done, self.quiet, self.width = total, 0, quiet, width
+
+    def step(self, label, n=1):
+        self.done += n
+        if self.quiet:
+            return
+        filled = int(self.width * self.done / max(self.total, 1))
+        sys.stderr.write(f"\r[{'#' * filled}{'.' * (self.width - filled)}] "
+                         f"{self.done}/{self.total} {label:<40}")
+        sys.stderr.flush()
+
+    def close(self):
+        if not self.quiet:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def resident_mib():
+    """VmRSS of this process from /proc/self/status, MiB (None where there is no /proc)."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return None
+
+
+def bench_poses(n, seed=0):
+    """(n, 20) poses around the neutral seated pose (radians, metres)."""
+    rng = np.random.default_rng(seed)
+    poses = np.repeat(neutral_seated_pose().vector[None], n, axis=0)
+    poses[:, 3:] += np.radians(rng.uniform(-20.0, 20.0, (n, 17)))
+    poses[:, :3] += rng.uniform(-0.05, 0.05, (n, 3))
+    return poses
+
+
+def measure(ev, poses, seconds):
+    """Evaluations per second over at least ``seconds`` of back-to-back batches."""
+    ev.evaluate(poses)  # warm up (allocation, shader variants)
+    batches, t0 = 0, time.perf_counter()
+    while True:
+        ev.evaluate(poses)
+        batches += 1
+        elapsed = time.perf_counter() - t0
+        if elapsed >= seconds and batches >= 2:
+            return len(poses) * batches / elapsed, 1e3 * elapsed / batches
+
+
+def split(ev, poses, batches):
+    """Milliseconds per stage (GPU waited for after each, so they add up)."""
+    ev.profile = True
+    totals = dict.fromkeys(STAGES, 0.0)
+    try:
+        for _ in range(batches):
+            ev.evaluate(poses)
+            for key in STAGES:
+                totals[key] += ev.last_timings.get(key, 0.0)
+    finally:
+        ev.profile = False
+    return {k: 1e3 * v / batches for k, v in totals.items()}
+
+
+def pyrender_baseline(rig_path, observed, scales, seconds, level):
+    """Run :func:`_pyrender_worker` in a subprocess; returns {scale: evaluations/s}."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        np.savez(Path(tmp) / "observed.npz", *observed)
+        job = {"rig": str(rig_path), "observed": str(Path(tmp) / "observed.npz"),
+               "scales": list(scales), "seconds": seconds, "level": level, "particles": 10}
+        env = {**os.environ, "PYOPENGL_PLATFORM": "egl"}
+        code = "from glpose.commands.bench import _pyrender_worker; _pyrender_worker()"
+        done = subprocess.run([sys.executable, "-c", code], input=json.dumps(job), text=True,
+                              capture_output=True, env=env, timeout=1800)
+    if done.returncode != 0:
+        raise RuntimeError(f"the pyrender baseline failed:\n{done.stderr[-3000:]}")
+    return {float(k): v for k, v in json.loads(done.stdout.strip().splitlines()[-1]).items()}
+
+
+def _pyrender_worker():
+    """The baseline (subprocess side): reads a job as JSON on stdin, prints the result."""
+    import pyrender
+    import trimesh
+
+    job = json.loads(sys.stdin.read())
+    rig = load_rig(job["rig"])
+    model = BodyModel(up=rig.up)
+    triangles = model.triangles_at(job["level"])
+    loaded = np.load(job["observed"])
+    observed = [loaded[f"arr_{i}"] for i in range(len(loaded.files))]
+    poses = bench_poses(job["particles"], seed=1)
+    result = {}
+    for scale in job["scales"]:
+        cams = [c.undistorted().scaled(scale) for c in rig]
+        obs = [prepare_mask(o, c.size) for o, c in zip(observed, cams)]
+        scene = pyrender.Scene()
+        nodes = [scene.add(pyrender.IntrinsicsCamera(c.K[0, 0], c.K[1, 1], c.K[0, 2] + 0.5,
+                                                     c.K[1, 2] + 0.5, znear=0.05, zfar=20.0),
+                           pose=np.linalg.inv(c.view_matrix_gl())) for c in cams]
+        renderer = pyrender.OffscreenRenderer(*cams[0].size)
+
+        def batch():
+            vertices = model.vertices(poses, job["level"])  # CPU skinning
+            counts = []
+            for v in vertices:
+                node = scene.add(pyrender.Mesh.from_trimesh(
+                    trimesh.Trimesh(v, triangles, process=False)))
+                for cam_node, o in zip(nodes, obs):
+                    scene.main_camera_node = cam_node
+                    depth = renderer.render(scene, flags=pyrender.RenderFlags.DEPTH_ONLY)
+                    covered = depth > 0
+                    counts.append((np.count_nonzero(covered), np.count_nonzero(covered & o)))
+                scene.remove_node(node)
+            return counts
+
+        batch()
+        n, t0 = 0, time.perf_counter()
+        while n < 1 or time.perf_counter() - t0 < job["seconds"]:
+            batch()
+            n += 1
+        result[scale] = len(poses) * n / (time.perf_counter() - t0)
+        renderer.delete()
+    print(json.dumps(result))
+
+
+def machine():
+    model = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as f:
+            names = [ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")]
+        model = names[0] if names else model
+    except OSError:
+        pass
+    return {"cpu": model, "cpus": os.cpu_count(), "python": platform.python_version(),
+            "system": platform.platform()}
+
+
+def run(args):
+    seconds = 0.3 if args.quick else args.seconds
+    if args.json is not None and args.json.exists() and not args.overwrite:
+        raise FileExistsError(f"{args.json}: already exists (pass --overwrite to replace it)")
+    rig_path = asset_path("rigs", "studio.toml")
+    rig = load_rig(rig_path)
+    model = BodyModel(up=rig.up)
+    poses = bench_poses(max(PARTICLES))
+    ctx = create_context()
+    gl = context_info(ctx)
+    steps = len(SCALES) * len(PARTICLES) + len(SPLIT_PARTICLES) + (not args.no_pyrender)
+    progress = Progress(steps + (args.soak > 0), args.quiet)
+    rows, splits = [], {}
+    try:
+        with Evaluator(model, rig, ctx=ctx) as ev:
+            observed = list(ev.render_masks(neutral_seated_pose())[0])
+            triangles = ev.n_triangles
+        for scale in SCALES:
+            with Evaluator(model, rig, scale=scale, ctx=ctx) as ev:
+                ev.set_observed(observed)
+                for P in PARTICLES:
+                    rate, ms = measure(ev, poses[:P], seconds)
+                    rows.append({"scale": scale, "size": list(ev.tile_size), "particles": P,
+                                 "glpose_evals_per_s": rate, "ms_per_batch": ms})
+                    progress.step(f"glpose scale {scale:g} P={P}")
+                if scale == 1.0:
+                    for P in SPLIT_PARTICLES:
+                        splits[P] = split(ev, poses[:P], 3 if args.quick or P > 40 else 10)
+                        progress.step(f"time split P={P}")
+        baseline = {}
+        if not args.no_pyrender:
+            baseline = pyrender_baseline(rig_path, observed, SCALES, seconds, DEFAULT_LEVEL)
+            progress.step("pyrender baseline")
+        soak = run_soak(model, rig, ctx, observed, args, progress) if args.soak else None
+    finally:
+        progress.close()
+        ctx.release()
+    for row in rows:
+        base = baseline.get(row["scale"])
+        row["pyrender_evals_per_s"] = base
+        row["ratio"] = row["glpose_evals_per_s"] / base if base else None
+    report = {"glpose": __version__, "machine": machine(), "gl": gl, "level": DEFAULT_LEVEL,
+              "triangles_per_view": triangles, "cameras": len(rig), "results": rows,
+              "time_split_ms": {str(k): v for k, v in splits.items()}, "soak": soak}
+    print_report(report)
+    if args.json is not None:
+        from ..skeleton import write_json
+
+        write_json(args.json, report, overwrite=args.overwrite)
+        print(f"wrote {args.json}")
+    return 0
+
+
+def run_soak(model, rig, ctx, observed, args, progress):
+    """N batches of P = 10; VmRSS after warm-up, at the middle and at the end."""
+    poses = bench_poses(10, seed=2)
+    marks = {}
+    with Evaluator(model, rig, scale=args.soak_scale, ctx=ctx) as ev:
+        ev.set_observed(observed)
+        for _ in range(20):
+            ev.evaluate(poses)
+        marks["start"] = resident_mib()
+        t0 = time.perf_counter()
+        for i in range(args.soak):
+            ev.evaluate(poses)
+            if i + 1 == args.soak // 2:
+                marks["middle"] = resident_mib()
+            if not args.quiet and (i + 1) % 100 == 0:
+                sys.stderr.write(f"\rsoak {i + 1}/{args.soak} batches, VmRSS "
+                                 f"{resident_mib():.1f} MiB   ")
+        marks["end"] = resident_mib()
+        elapsed = time.perf_counter() - t0
+    progress.step(f"soak {args.soak} batches")
+    return {"batches": args.soak, "particles": 10, "scale": args.soak_scale,
+            "seconds": elapsed, "vmrss_mib": marks}
+
+
+def print_report(r):
+    gl, m = r["gl"], r["machine"]
+    print(f"glpose {r['glpose']} bench: {r['cameras']} cameras, level {r['level']} "
+          f"({r['triangles_per_view']} triangles per view), one evaluation = one pose x all "
+          "cameras")
+    print(f"machine: {m['cpu']}, {m['cpus']} CPUs; GL: {gl['renderer']} ({gl['version']}, "
+          f"{gl['backend']})")
+    print(f"{'scale':>5} {'size':>9} {'P':>4} {'glpose ev/s':>12} {'ms/batch':>9} "
+          f"{'pyrender ev/s':>14} {'ratio':>7}")
+    for row in r["results"]:
+        base = row["pyrender_evals_per_s"]
+        print(f"{row['scale']:>5g} {'x'.join(map(str, row['size'])):>9} {row['particles']:>4} "
+              f"{row['glpose_evals_per_s']:>12.1f} {row['ms_per_batch']:>9.1f} "
+              + (f"{base:>14.1f} {row['ratio']:>6.1f}x" if base else f"{'-':>14} {'-':>7}"))
+    for P, s in r["time_split_ms"].items():
+        total = sum(s.values())
+        parts = ", ".join(f"{k} {v:.1f}" for k, v in s.items())
+        print(f"time split at scale 1, P={P} (ms per batch, GPU waited for after each stage; "
+              f"total {total:.1f}): {parts}")
+    if r["soak"]:
+        s = r["soak"]
+        rss = ", ".join(f"{k} {v:.1f}" for k, v in s["vmrss_mib"].items() if v is not None)
+        print(f"soak: {s['batches']} batches of P={s['particles']} at scale {s['scale']:g} in "
+              f"{s['seconds']:.0f} s; VmRSS (MiB): {rss}")

@@ -1,0 +1,537 @@
+"""The GL silhouette evaluator: many poses x all cameras -> exact pixel counts (paper eq. 9).
+
+Per batch of P poses the CPU computes the (P, 12, 4, 4) joint transforms and uploads them
+(the only per-batch upload besides a few bytes of counter resets); the rest stays on the GPU:
+
+1. **Skinning, once per particle** (``shaders/skin.comp``): a compute shader evaluates the
+   skinned subdivision surface ``p_k = sum_j T_j u_kj`` (:mod:`glpose.body`) from a fixed sparse
+   blend table (at most ``BLEND_SLOTS`` joints per vertex) into a (P * K) vec4 buffer;
+   ``bounds.comp`` bounds every (particle, camera) silhouette in pixels from the posed cage.
+2. **A few instanced draws per chunk** (``silhouette.vert``): instance = (particle, camera);
+   each instance is projected with its camera's ``P @ V`` into its own tile of an atlas
+   framebuffer (tiles of the largest camera size, several rows), clip distances keeping it in
+   its tile. The chunk is split into at most ``DRAWS_PER_CHUNK`` draws with a ``glFlush``
+   after each: llvmpipe bins triangles on the calling thread and rasterises a flushed scene on
+   its worker threads, so the split overlaps the two (about 15 % faster at P = 10 on two
+   cores than one draw per chunk).
+   The atlas is depth-only: every fragment has the same depth ``d``, the test is LESS with
+   ``early_fragment_tests``, so a covered pixel holds ``d`` and any other an older, larger
+   depth. Draw ``e`` uses ``d = 1 - e 2^-16``, so the atlas is cleared once per 65,535 draws.
+3. **Exact reduction** (``count.comp``): a compute pass counts, inside each instance's box,
+   the pixels at depth ``d`` (each pixel once, however many triangles covered it) and those
+   of them inside the observed silhouette. Only the (P, C, 2) counters are read back.
+
+Why not count in the fragment shader (``atomicAdd`` per surviving fragment)? It is exact too,
+but on llvmpipe the per-fragment atomics (and the varyings they need) cost more than the whole
+depth-only draw; the compute pass touches each box pixel once with no atomics per pixel.
+
+Back faces are culled: the subdivision surface is closed and consistently oriented
+(``BodyModel.topology``), so its front faces alone cover its silhouette (tested against
+``cull=False``). :meth:`Evaluator.render_masks` adds an R8 colour attachment written by the
+fragment shader, for tests and dumps. Lens distortion is not modelled: cameras are used
+:meth:`~glpose.camera.Camera.undistorted`, so masks must come from undistorted images.
+"""
+
+import logging
+import math
+import time
+
+import moderngl
+import numpy as np
+
+from .body import DEFAULT_LEVEL
+from .camera import DEFAULT_Z_FAR, DEFAULT_Z_NEAR
+from .glcontext import activate, create_context, flush
+from .overlap import prepare_mask
+from .shaders import load_program, release_programs
+
+log = logging.getLogger(__name__)
+
+ATLAS_MEMORY_LIMIT = 256 * 2**20  # bytes of depth buffer per atlas (4 B/pixel): caps tiles/draw
+DEPTH_STEP = 2.0**-16  # depth decrement per draw, far above the 2^-24 step of a D24 buffer
+GROUP = 64  # local_size_x of skin.comp and count.comp
+DRAWS_PER_CHUNK = 16  # instanced draws per chunk, each flushed: binning overlaps rasterising
+_GL_CLIP_DISTANCE0 = 0x3000
+_N_CLIP = 5  # clip distances written by silhouette.vert
+
+
+def blend_table(u):
+    """The sparse form of the blend vectors that ``skin.comp`` reads.
+
+    Parameters
+    ----------
+    u : (K, 12, 4) float
+        ``BodyModel.blend_weights(level)``; joint ``j`` takes part in vertex ``k`` when
+        ``u[k, j, 3] != 0``.
+
+    Returns
+    -------
+    joints : (K, M) int32
+        The joints of each vertex, padded with joint 0.
+    weights : (K, M, 4) float32
+        The matching ``u[k, j]``, padded with zeros (which add nothing). ``M`` is the largest
+        number of joints of any vertex.
+    """
+    u = np.asarray(u, dtype=np.float64)
+    if u.ndim != 3 or u.shape[1:] != (12, 4):
+        raise ValueError(f"blend weights must have shape (K, 12, 4), found {u.shape}")
+    used = u[:, :, 3] != 0
+    M = max(int(used.sum(axis=1).max()), 1)
+    joints = np.zeros((len(u), M), dtype=np.int32)
+    weights = np.zeros((len(u), M, 4), dtype=np.float32)
+    for k, row in enumerate(used):
+        js = np.flatnonzero(row)
+        joints[k, : len(js)] = js
+        weights[k, : len(js)] = u[k, js]
+    return joints, weights
+
+
+def atlas_layout(n_tiles, tile_size, max_size, memory_limit=ATLAS_MEMORY_LIMIT, bytes_per_px=4):
+    """How many tiles an atlas holds and how they are arranged.
+
+    Parameters
+    ----------
+    n_tiles : int
+        Tiles wanted (instances of one draw).
+    tile_size : (2,) int
+        (width, height) of a tile, pixels.
+    max_size : int
+        Largest framebuffer side the driver allows, pixels (GL_MAX_TEXTURE_SIZE etc.).
+    memory_limit : int
+        Bytes the atlas may take at ``bytes_per_px``.
+
+    Returns
+    -------
+    tiles_per_row, rows : int
+        ``tiles_per_row * rows`` tiles (at least 1), no more than ``n_tiles`` rounded up to a
+        full row, within ``max_size`` and ``memory_limit``.
+    """
+    tw, th = int(tile_size[0]), int(tile_size[1])
+    if tw > max_size or th > max_size:
+        raise ValueError(f"a {tw}x{th} camera image exceeds the GL limit of {max_size} pixels")
+    by_memory = max(memory_limit // (tw * th * bytes_per_px), 1)
+    capacity = max(min(n_tiles, by_memory, (max_size // tw) * (max_size // th)), 1)
+    per_row = min(capacity, max_size // tw)
+    return per_row, math.ceil(capacity / per_row)
+
+
+class Evaluator:
+    """Silhouette pixel counts of many poses in every camera of a rig, on the GPU.
+
+    Parameters
+    ----------
+    model : glpose.body.BodyModel
+    rig : glpose.calibration.Rig or sequence of glpose.camera.Camera
+        Used undistorted and :meth:`~glpose.camera.Camera.scaled` by ``scale``.
+    level : int
+        Subdivision level drawn (default :data:`glpose.body.DEFAULT_LEVEL`).
+    scale : float
+        Resolution scale, e.g. 1, 0.5 or 0.25 of the camera images.
+    ctx : moderngl.Context, optional
+        Default: a context from :func:`glpose.glcontext.create_context`, owned (and released)
+        by the evaluator.
+    max_tiles : int, optional
+        Most (particle, camera) instances per draw; default as many as ``memory_limit`` bytes
+        of depth buffer and the GL size limit allow.
+    memory_limit : int
+        Bytes of atlas depth buffer (4 per pixel; +1 per pixel in :meth:`render_masks`).
+    cull : bool
+        Cull back faces (exact for the closed body surface; about half the fragments).
+
+    Attributes
+    ----------
+    cameras : list of Camera
+        The scaled, undistorted cameras rendered, in rig order (C).
+    tile_size : (2,) int
+        (width, height) of the largest camera image, pixels.
+    n_triangles : int
+        Triangles per view (per particle and camera).
+    observed_pixels : (C,) int64
+        Observed silhouette pixels T_c at the evaluated resolution (:meth:`set_observed`).
+    profile : bool
+        When True, :meth:`evaluate` waits for the GPU after each stage and stores seconds per
+        stage in :attr:`last_timings`: ``kinematics`` (CPU), ``upload_skin``, ``draw``,
+        ``count`` and ``readback``.
+
+    Examples
+    --------
+    >>> with Evaluator(BodyModel(up=rig.up), rig, scale=0.5) as ev:  # doctest: +SKIP
+    ...     ev.set_observed(masks)
+    ...     model_px, overlap_px = ev.evaluate(poses)
+    """
+
+    def __init__(self, model, rig, level=DEFAULT_LEVEL, scale=1.0, ctx=None, max_tiles=None,
+                 memory_limit=ATLAS_MEMORY_LIMIT, cull=True):
+        self.model, self.level, self.scale, self.cull = model, int(level), float(scale), cull
+        rig = list(rig)
+        if not rig:
+            raise ValueError("the rig has no cameras")
+        self.cameras = [cam.undistorted().scaled(scale) for cam in rig]
+        if any(np.any(cam.dist != 0) for cam in rig):
+            log.warning("the GL evaluator ignores lens distortion: use undistorted masks")
+        if max_tiles is not None and int(max_tiles) < 1:
+            raise ValueError(f"max_tiles must be a positive integer, found {max_tiles}")
+        self.max_tiles, self.memory_limit = max_tiles, int(memory_limit)
+        self.tile_size = (max(c.width for c in self.cameras), max(c.height for c in self.cameras))
+        joints, weights = blend_table(model.blend_weights(self.level))
+        cage_joint, cage = blend_table(model.blend_weights(0))  # one joint per cage vertex
+        triangles = model.triangles_at(self.level).astype(np.uint32)
+        self.n_vertices, self.n_triangles = len(joints), len(triangles)
+        self.profile, self.last_timings = False, {}
+        self.observed_pixels = np.zeros(len(self.cameras), dtype=np.int64)
+        self._owns_ctx = ctx is None
+        self.ctx = create_context() if ctx is None else ctx
+        info = self.ctx.info
+        self._max_size = min(int(info["GL_MAX_TEXTURE_SIZE"]),
+                             int(info["GL_MAX_RENDERBUFFER_SIZE"]),
+                             *map(int, info["GL_MAX_VIEWPORT_DIMS"]))
+        self._objects, self._atlas, self._mask_fbo, self._epoch = [], None, None, 0
+        self._chunk, self._counts_size, self._has_observed = 0, 0, False
+        self._joints = self._skinned = self._boxes = self._counts = None
+        ctx = activate(self.ctx)
+        self._skin = load_program(ctx, compute="skin.comp",
+                                  defines={"BLEND_SLOTS": joints.shape[1]})
+        self._bounds = load_program(ctx, compute="bounds.comp")
+        self._count = load_program(ctx, compute="count.comp")
+        programs = [load_program(ctx, "silhouette.vert", "silhouette.frag"),
+                    load_program(ctx, "silhouette.vert", "silhouette.frag",
+                                 defines={"WRITE_MASK": 1})]
+        self._blend_joint = self._new(ctx.buffer(joints.tobytes()))
+        self._blend_u = self._new(ctx.buffer(weights.tobytes()))
+        self._cage_joint = self._new(ctx.buffer(cage_joint.tobytes()))
+        self._cage = self._new(ctx.buffer(cage.tobytes()))
+        self.n_cage = len(cage)
+        self._cameras_buf = self._new(ctx.buffer(self._camera_records().tobytes()))
+        self._ibo = self._new(ctx.buffer(triangles.tobytes()))
+        self._vaos = [self._new(ctx.vertex_array(p, [], index_buffer=self._ibo,
+                                                 index_element_size=4)) for p in programs]
+        tw, th = self.tile_size
+        self._observed = self._new(ctx.texture_array((tw, th, len(self.cameras)), 1))
+
+    # --- resources ------------------------------------------------------------------------
+
+    def _new(self, obj):
+        self._objects.append(obj)
+        return obj
+
+    def _free(self, *objs):
+        for obj in objs:
+            if obj is not None:
+                self._objects.remove(obj)
+                obj.release()
+
+    def _camera_records(self):
+        """CameraGL records (glpose_common.glsl): clip_from_world, size."""
+        rec = np.zeros(len(self.cameras), dtype=[("pv", "<f4", (4, 4)), ("size", "<i4", 4)])
+        for i, cam in enumerate(self.cameras):
+            pv = cam.projection_matrix_gl(DEFAULT_Z_NEAR, DEFAULT_Z_FAR) @ cam.view_matrix_gl()
+            rec[i]["pv"] = pv.T  # GLSL mat4 is column-major
+            rec[i]["size"] = (cam.width, cam.height, 0, 0)
+        return rec
+
+    def _park(self):
+        """Bind framebuffer 0 so no released framebuffer stays bound (moderngl rebinds the
+        bound framebuffer after creating another: a GL error once it is deleted)."""
+        self.ctx.detect_framebuffer(0).use()
+
+    def _prepare(self, n_particles):
+        """Particles per draw for a batch; (re)allocates the atlas and buffers to fit."""
+        C, ctx = len(self.cameras), self.ctx
+        want = max(min(n_particles * C, self.max_tiles or n_particles * C), C)
+        per_row, rows = atlas_layout(want, self.tile_size, self._max_size, self.memory_limit)
+        if per_row * rows < C:
+            raise ValueError(f"an atlas of {per_row * rows} tiles cannot hold the {C} cameras of "
+                             "one particle; raise memory_limit or max_tiles")
+        if self._atlas is None or self._atlas[0] * self._atlas[1] < per_row * rows:
+            size = (per_row * self.tile_size[0], rows * self.tile_size[1])
+            depth = ctx.depth_texture(size)
+            depth.compare_func = ""  # plain depth values for texelFetch in count.comp
+            fbo = ctx.framebuffer(depth_attachment=depth)
+            fbo.clear(depth=1.0)
+            self._park()
+            self._free(*(self._atlas[2:] if self._atlas else ()), *(self._mask_fbo or ()))
+            self._mask_fbo = None
+            self._atlas, self._epoch = (per_row, rows, self._new(depth), self._new(fbo)), 0
+            log.debug("atlas %dx%d px: %d tiles of %s", *size, per_row * rows, self.tile_size)
+        chunk = min(self._atlas[0] * self._atlas[1] // C, n_particles)
+        if chunk > self._chunk:
+            self._free(self._joints, self._skinned, self._boxes)
+            self._joints = self._new(ctx.buffer(reserve=chunk * 12 * 64))
+            self._skinned = self._new(ctx.buffer(reserve=chunk * self.n_vertices * 16))
+            self._boxes = self._new(ctx.buffer(reserve=chunk * C * 16))
+            self._chunk = chunk
+        if 8 * n_particles * C > self._counts_size:
+            self._free(self._counts)
+            self._counts_size = 8 * n_particles * C
+            self._counts = self._new(ctx.buffer(reserve=self._counts_size))
+        self._counts.clear(size=8 * n_particles * C)
+        return chunk
+
+    def release(self):
+        """Free every GL object of the evaluator (and its context when it made it).
+
+        The compiled programs stay in :mod:`glpose.shaders`' cache of a context passed in.
+        Calling it twice is harmless; other methods afterwards raise RuntimeError.
+        """
+        if self.ctx is None:
+            return
+        activate(self.ctx)
+        self._park()
+        for obj in reversed(self._objects):
+            obj.release()
+        self._objects.clear()
+        if self._owns_ctx:
+            release_programs(self.ctx)
+            self.ctx.release()
+        self.ctx = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.release()
+
+    def _check_open(self):
+        if self.ctx is None:
+            raise RuntimeError("the evaluator was released; create a new one")
+
+    # --- observed silhouettes -------------------------------------------------------------
+
+    def set_observed(self, masks):
+        """Upload the observed silhouettes, one per camera (once per frame).
+
+        Parameters
+        ----------
+        masks : dict of str to (h, w) array, or sequence of (h, w) arrays in rig order
+            Binary masks, OpenCV row order (row 0 = top): bool or integer (non-zero = inside)
+            or float (>= 0.5 = inside), at the camera's resolution or any size of the same
+            aspect ratio; resampled by area to the evaluated resolution and thresholded at 0.5
+            (:func:`glpose.overlap.prepare_mask`).
+
+        Returns
+        -------
+        (C,) int64
+            :attr:`observed_pixels`.
+        """
+        self._check_open()
+        names = [c.name for c in self.cameras]
+        if isinstance(masks, dict):
+            missing, extra = [n for n in names if n not in masks], sorted(set(masks) - set(names))
+            if missing or extra:
+                raise ValueError(f"observed masks must be given for exactly the cameras {names}; "
+                                 f"missing {missing}, unknown {extra}")
+            masks = [masks[n] for n in names]
+        masks = list(masks)
+        if len(masks) != len(names):
+            raise ValueError(f"expected {len(names)} observed masks (cameras {names}), "
+                             f"found {len(masks)}")
+        tw, th = self.tile_size
+        layers = np.zeros((len(names), th, tw), dtype=np.uint8)
+        for layer, mask, cam in zip(layers, masks, self.cameras):
+            layer[: cam.height, : cam.width] = prepare_mask(mask, cam.size, cam.name) * 255
+        activate(self.ctx)
+        self._observed.write(layers.tobytes())
+        self._has_observed = True
+        self.observed_pixels = (layers > 0).sum(axis=(1, 2)).astype(np.int64)
+        return self.observed_pixels
+
+    # --- evaluation -----------------------------------------------------------------------
+
+    def evaluate(self, poses, visible=None):
+        """Silhouette pixel counts of every pose in every camera.
+
+        Parameters
+        ----------
+        poses : (P, 20) or (20,) array_like of float, or Pose
+            Eq. 8 vectors: root location in metres, angles in radians.
+        visible : iterable of str, optional
+            Visible body parts (:data:`glpose.body.PART_NAMES`); hidden ones add no pixels.
+
+        Returns
+        -------
+        model_pixels : (P, C) int64
+            Pixels covered by the model silhouette, each counted once.
+        overlap_pixels : (P, C) int64
+            Pixels covered by both the model and the observed silhouette (zero before
+            :meth:`set_observed`).
+        """
+        t0 = time.perf_counter()
+        T = self.model.joint_transforms(_check_poses(poses), visible)
+        counts, _ = self._run(T, write_mask=False)
+        self.last_timings["kinematics"] = self._t_start - t0
+        return counts[..., 0], counts[..., 1]
+
+    def evaluate_transforms(self, transforms):
+        """:meth:`evaluate` for world joint transforms (P, 12, 4, 4) float, metres, hidden
+        parts already collapsed (:meth:`glpose.body.BodyModel.joint_transforms`)."""
+        counts, _ = self._run(transforms, write_mask=False)
+        return counts[..., 0], counts[..., 1]
+
+    def render_masks(self, poses, visible=None, with_counts=False):
+        """The model silhouettes of the counting draw, read back (tests, debug dumps).
+
+        The fragment shader also writes an R8 colour attachment in this mode; the counts come
+        from the depth buffer as in :meth:`evaluate`, so the two are independent records.
+
+        Parameters
+        ----------
+        poses, visible
+            As for :meth:`evaluate`.
+        with_counts : bool
+            Also return the counts of the same draw.
+
+        Returns
+        -------
+        masks : (P, C, h, w) bool
+            OpenCV row order (row 0 = top), ``(w, h)`` = :attr:`tile_size`; a camera smaller
+            than the largest fills the top-left ``(height, width)`` corner.
+        model_pixels, overlap_pixels : (P, C) int64
+            Only with ``with_counts``.
+        """
+        T = self.model.joint_transforms(_check_poses(poses), visible)
+        counts, masks = self._run(T, write_mask=True)
+        return (masks, counts[..., 0], counts[..., 1]) if with_counts else masks
+
+    def _run(self, transforms, write_mask):
+        self._check_open()
+        T = np.asarray(transforms, dtype=np.float64)
+        if T.ndim != 4 or T.shape[1:] != (12, 4, 4):
+            raise ValueError(f"joint transforms must have shape (P, 12, 4, 4), found {T.shape}")
+        P, C, (tw, th) = len(T), len(self.cameras), self.tile_size
+        masks = np.zeros((P, C, th, tw), dtype=bool) if write_mask else None
+        self._t_start = mark = time.perf_counter()
+        self.last_timings = times = dict.fromkeys(("upload_skin", "draw", "count", "readback"), 0.0)
+        if P == 0:
+            return np.zeros((0, C, 2), dtype=np.int64), masks
+
+        def lap(key):
+            nonlocal mark
+            if self.profile:
+                self.ctx.finish()
+                now = time.perf_counter()
+                times[key] += now - mark
+                mark = now
+
+        gl_T = np.ascontiguousarray(T.transpose(0, 1, 3, 2), dtype=np.float32)  # column-major
+        activate(self.ctx)
+        previous = self.ctx.fbo  # rebound afterwards
+        chunk = self._prepare(P)
+        for p0 in range(0, P, chunk):
+            n = min(chunk, P - p0)
+            self._skin_chunk(gl_T[p0 : p0 + n])
+            lap("upload_skin")
+            self._draw_chunk(n, write_mask)
+            lap("draw")
+            self._count_chunk(n, p0 * C)
+            if write_mask:
+                self._read_masks(masks[p0 : p0 + n])
+            lap("count")
+        counts = np.frombuffer(self._counts.read(size=8 * P * C), dtype=np.uint32)
+        if previous is None or isinstance(previous.mglo, moderngl.InvalidObject):
+            self._park()
+        else:
+            previous.use()
+        lap("readback")
+        return counts.reshape(P, C, 2).astype(np.int64), masks
+
+    def _skin_chunk(self, gl_T):
+        n, C = len(gl_T), len(self.cameras)
+        self._joints.write(gl_T.tobytes())
+        for binding, buf in enumerate((self._joints, self._blend_joint, self._blend_u,
+                                       self._skinned, self._cameras_buf)):
+            buf.bind_to_storage_buffer(binding)
+        for binding, buf in ((6, self._boxes), (7, self._cage_joint), (8, self._cage)):
+            buf.bind_to_storage_buffer(binding)
+        self._skin["n_vertices"].value = self.n_vertices
+        self._skin.run(math.ceil(self.n_vertices / GROUP), n)
+        uniforms = {"n_instances": n * C, "n_cameras": C, "n_cage": self.n_cage,
+                    "z_near": DEFAULT_Z_NEAR}
+        for name, value in uniforms.items():
+            self._bounds[name].value = value
+        self._bounds.run(math.ceil(n * C / GROUP))
+        self.ctx.memory_barrier()
+
+    def _draw_chunk(self, n, write_mask):
+        ctx, C = self.ctx, len(self.cameras)
+        per_row, _, _, fbo = self._atlas
+        if write_mask:
+            fbo = self._mask_target()
+        self._epoch += 1
+        if write_mask or self._epoch * DEPTH_STEP >= 1.0:  # out of depth values: start over
+            fbo.clear(depth=1.0)
+            self._epoch = 1
+        depth = 1.0 - self._epoch * DEPTH_STEP
+        fbo.use()
+        fbo.viewport = (0, 0, *fbo.size)
+        vao = self._vaos[int(write_mask)]
+        uniforms = {"n_vertices": self.n_vertices, "n_cameras": C, "atlas_size": fbo.size,
+                    "z_near": DEFAULT_Z_NEAR, "tile_size": self.tile_size,
+                    "tiles_per_row": per_row}
+        for name, value in uniforms.items():
+            if name in vao.program:
+                vao.program[name].value = value
+        self._skinned.bind_to_storage_buffer(3)
+        self._cameras_buf.bind_to_storage_buffer(4)
+        ctx.enable_only(moderngl.DEPTH_TEST | (moderngl.CULL_FACE if self.cull else 0))
+        ctx.front_face, ctx.cull_face, ctx.depth_func = "ccw", "back", "<"
+        ctx.depth_clamp_range = (depth, depth)  # every fragment at exactly this depth
+        for i in range(_N_CLIP):
+            ctx.enable_direct(_GL_CLIP_DISTANCE0 + i)
+        try:
+            step = math.ceil(n / min(n, DRAWS_PER_CHUNK))  # particles per draw
+            for first in range(0, n, step):
+                vao.program["first_instance"].value = first * C
+                vao.render(moderngl.TRIANGLES, vertices=3 * self.n_triangles,
+                           instances=min(step, n - first) * C)
+                flush(ctx)  # rasterise these while the next ones are binned
+        finally:
+            for i in range(_N_CLIP):
+                ctx.disable_direct(_GL_CLIP_DISTANCE0 + i)
+            ctx.depth_clamp_range = None
+            ctx.enable_only(0)
+        self._covered_below = depth + DEPTH_STEP / 2
+
+    def _count_chunk(self, n, count_offset):
+        ctx, C, prog = self.ctx, len(self.cameras), self._count
+        ctx.memory_barrier()
+        uniforms = {"tile_size": self.tile_size, "tiles_per_row": self._atlas[0],
+                    "has_observed": self._has_observed, "covered_below": self._covered_below,
+                    "n_cameras": C, "count_offset": count_offset, "depth": 0, "observed": 1}
+        for name, value in uniforms.items():
+            if name in prog:
+                prog[name].value = value
+        self._atlas[2].use(0)
+        self._observed.use(1)
+        for binding, buf in ((4, self._cameras_buf), (5, self._counts), (6, self._boxes)):
+            buf.bind_to_storage_buffer(binding)
+        prog.run(math.ceil(self.tile_size[1] / (2 * GROUP)), n * C)  # 2 rows per invocation
+        ctx.memory_barrier()
+
+    def _mask_target(self):
+        if self._mask_fbo is None:
+            depth = self._atlas[2]
+            color = self._new(self.ctx.texture(depth.size, 1))
+            fbo = self._new(self.ctx.framebuffer(color_attachments=[color],
+                                                 depth_attachment=depth))
+            self._mask_fbo = (color, fbo)
+        return self._mask_fbo[1]
+
+    def _read_masks(self, out):
+        """Cut the chunk's tiles out of the R8 atlas into ``out`` (n, C, h, w), OpenCV rows."""
+        color, per_row, (tw, th), C = self._mask_fbo[0], self._atlas[0], self.tile_size, len(out[0])
+        image = np.frombuffer(color.read(alignment=1), np.uint8).reshape(color.height, -1)
+        for i in range(out.shape[0] * C):
+            x0, y0, cam = (i % per_row) * tw, (i // per_row) * th, self.cameras[i % C]
+            tile = image[y0 : y0 + cam.height, x0 : x0 + cam.width][::-1]
+            out[i // C, i % C, : cam.height, : cam.width] = tile > 0
+
+
+def _check_poses(poses):
+    poses = np.asarray(getattr(poses, "vector", poses), dtype=np.float64)
+    if poses.ndim == 1:
+        poses = poses[None]
+    if poses.ndim != 2 or poses.shape[1] != 20:
+        raise ValueError(f"poses must have shape (P, 20) or (20,), found {poses.shape}")
+    if not np.isfinite(poses).all():
+        raise ValueError("poses must be finite")
+    return poses

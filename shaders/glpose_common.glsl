@@ -1,0 +1,31 @@
+// Shared by the silhouette evaluator's shaders (glpose/evaluator.py): buffer binding points,
+// the per-camera record and the tile layout of the atlas framebuffer.
+//
+// Units: world positions in metres; pixel positions in atlas window coordinates (GL: origin
+// bottom-left, pixel centres at half-integers). Instances are numbered within a chunk as
+// i = particle * n_cameras + camera.
+
+#define BINDING_JOINTS 0       // (P, 12) mat4: world joint transforms of the chunk's particles
+#define BINDING_BLEND_JOINT 1  // (K * BLEND_SLOTS) int: joint of each blend slot
+#define BINDING_BLEND_U 2      // (K * BLEND_SLOTS) vec4: blend vector u_kj of each slot
+#define BINDING_SKINNED 3      // (P * K) vec4: posed subdivided vertices, world, w = 1
+#define BINDING_CAMERAS 4      // (C) CameraGL
+#define BINDING_COUNTS 5       // (P * C * 2) uint: model pixels, overlap pixels
+#define BINDING_BOXES 6        // (P * C) ivec4: pixel bounding box of each instance
+#define BINDING_CAGE_JOINT 7   // (N) int: joint of each base-mesh vertex
+#define BINDING_CAGE 8         // (N) vec4: base-mesh vertex in its joint's frame, w = 1
+
+#define N_JOINTS 12
+
+struct CameraGL {
+    mat4 clip_from_world;  // projection_matrix_gl @ view_matrix_gl of the scaled camera
+    ivec4 size;            // x, y: image width and height in pixels; z, w unused
+};
+
+uniform ivec2 tile_size;   // pixels: the largest camera image; one tile per instance
+uniform int tiles_per_row; // tiles side by side in the atlas
+
+// Bottom-left corner (pixels) of the atlas tile of chunk-local instance `i`.
+ivec2 tile_origin(int i) {
+    return ivec2(i % tiles_per_row, i / tiles_per_row) * tile_size;
+}

@@ -1,0 +1,244 @@
+"""The GL silhouette evaluator against independent oracles: a numpy count of its own read-back
+masks (exact), a CPU rasteriser of the same triangles (boundary pixels only), hidden parts,
+resolution scaling, and resource release."""
+
+import numpy as np
+import pytest
+
+from glpose.body import DEFAULT_LEVEL, BodyModel
+from glpose.calibration import load_rig
+from glpose.evaluator import DEPTH_STEP, Evaluator, atlas_layout, blend_table
+from glpose.resources import asset_path
+from glpose.skeleton import DOF_INDEX, neutral_seated_pose
+
+from _cpu_raster import boundary, edge_distance, silhouette
+
+pytestmark = pytest.mark.gl
+
+
+@pytest.fixture(scope="module")
+def rig():
+    return load_rig(asset_path("rigs", "studio.toml"))
+
+
+@pytest.fixture(scope="module")
+def model(rig):
+    return BodyModel(up=rig.up)
+
+
+def random_poses(n, seed, spread_deg=25.0, root_spread=0.05):
+    """Poses around the neutral seated pose (radians/metres), in view of the studio rig."""
+    rng = np.random.default_rng(seed)
+    base = neutral_seated_pose().vector
+    poses = np.repeat(base[None], n, axis=0)
+    poses[:, 3:] += np.radians(rng.uniform(-spread_deg, spread_deg, (n, 17)))
+    poses[:, :3] += rng.uniform(-root_spread, root_spread, (n, 3))
+    return poses
+
+
+@pytest.fixture(scope="module")
+def evaluator(gl_session, rig, model):
+    with Evaluator(model, rig, ctx=gl_session) as ev:
+        yield ev
+
+
+def test_counts_equal_numpy_count_of_read_back_masks(gl_ctx, rig, model):
+    """Exactness: every covered pixel counted once, in every tile, chunked or not."""
+    observed_pose = random_poses(1, seed=99)
+    for P, max_tiles in ((1, None), (7, None), (23, 12)):  # 12 tiles: 3 particles per draw
+        poses = random_poses(P, seed=P)
+        with Evaluator(model, rig, ctx=gl_ctx, max_tiles=max_tiles) as ev:
+            observed = ev.render_masks(observed_pose)[0]
+            ev.set_observed(list(observed))
+            assert np.array_equal(ev.observed_pixels, observed.sum(axis=(1, 2)))
+            masks, model_px, overlap_px = ev.render_masks(poses, with_counts=True)
+            assert masks.shape == (P, 4, 480, 640)
+            assert np.array_equal(model_px, masks.sum(axis=(2, 3)))
+            assert np.array_equal(overlap_px, (masks & observed[None]).sum(axis=(2, 3)))
+            assert model_px.min() > 5000  # the body is in view of every camera
+            fit_model, fit_overlap = ev.evaluate(poses)  # the depth-only fitting path
+            assert np.array_equal(fit_model, model_px)
+            assert np.array_equal(fit_overlap, overlap_px)
+            assert fit_model.dtype == np.int64
+
+
+def test_many_draws_reuse_depth_epochs_and_restart(gl_ctx, evaluator):
+    poses = random_poses(3, seed=5)
+    expected = evaluator.evaluate(poses)
+    evaluator._epoch = int(1 / DEPTH_STEP) - 2  # two draws before the depth values run out
+    for _ in range(4):
+        got = evaluator.evaluate(poses)
+        assert np.array_equal(got[0], expected[0]) and np.array_equal(got[1], expected[1])
+    assert evaluator._epoch < 5  # the atlas was cleared and the epochs restarted
+
+
+def assert_matches_cpu(ev, model, poses, visible=None, min_pixels=1):
+    """Tolerance: GL and the CPU rasteriser may only disagree on silhouette-boundary pixels
+    whose centres lie within 0.05 px of a CPU-projected triangle edge (GL's top-left rule,
+    llvmpipe's 1/256 px vertex snapping and float rounding decide those), at most 0.1 % of the
+    silhouette. That bounds the GPU projection's error against Camera.project_pinhole well
+    below the required 0.5 px: an error e would leave differing centres up to e from an edge."""
+    tri = model.triangles_at(ev.level)
+    masks = ev.render_masks(poses, visible)
+    verts = model.vertices(poses, ev.level, visible)
+    worst = 0.0
+    for p in range(len(poses)):
+        for c, cam in enumerate(ev.cameras):
+            gl = masks[p, c, : cam.height, : cam.width]
+            cpu = silhouette(cam, verts[p], tri)
+            assert cpu.sum() >= min_pixels
+            diff = np.argwhere(gl != cpu)
+            assert len(diff) <= 0.001 * cpu.sum() + 2
+            assert np.all(boundary(cpu)[gl != cpu])
+            if len(diff):
+                d = edge_distance(cam.project_pinhole(verts[p]), tri, diff[:, ::-1])
+                worst = max(worst, d.max())
+    assert worst <= 0.05
+    return masks
+
+
+def test_agrees_with_cpu_rasteriser_and_cpu_projection(gl_ctx, evaluator, model):
+    assert_matches_cpu(evaluator, model, random_poses(3, seed=11), min_pixels=5000)
+
+
+def test_partly_outside_the_image_stays_in_its_tile(gl_ctx, evaluator, model):
+    """Clip distances: a body crossing the image border spills nothing into the neighbour
+    tiles (particles 0 and 2 are in view, particle 1 is pushed sideways out of the frame)."""
+    poses = random_poses(3, seed=3, spread_deg=10)
+    poses[1, 0] += 0.9  # 0.9 m along world x: out of the centre camera's frame, partly
+    masks = assert_matches_cpu(evaluator, model, poses)
+    centre = [c.name for c in evaluator.cameras].index("centre")
+    assert masks[1, centre, :, -1].any()  # it really crosses the border
+
+
+def test_back_face_culling_changes_no_count(gl_ctx, rig, model):
+    poses = random_poses(6, seed=21, spread_deg=40)
+    with Evaluator(model, rig, ctx=gl_ctx, cull=False) as ev:
+        both = ev.evaluate(poses)[0]
+    with Evaluator(model, rig, ctx=gl_ctx, cull=True) as ev:
+        front = ev.evaluate(poses)[0]
+    assert np.array_equal(both, front)
+
+
+def test_hidden_parts_contribute_no_pixels(gl_ctx, evaluator, model):
+    """A hidden part's DOF change nothing. Compared tile by tile (particle i against the
+    base pose drawn as particle i): the same silhouette drawn in another tile of the atlas may
+    differ by a pixel whose centre lies on an edge (float rounding of the tile offset)."""
+    visible = ["torso", "head", "left_upper_arm", "right_upper_arm", "right_lower_arm"]
+    base = np.repeat(random_poses(1, seed=8), 5, axis=0)
+    poses = base.copy()
+    poses[:, DOF_INDEX["alpha4"]] = np.radians([0, 30, 60, 90, 140])  # the hidden elbow
+    model_px, _ = evaluator.evaluate(poses, visible)
+    assert np.array_equal(model_px, evaluator.evaluate(base, visible)[0])
+    assert np.abs(model_px - model_px[0]).max() <= 2
+    full_px, _ = evaluator.evaluate(poses)
+    assert np.abs(full_px - full_px[0]).max() > 100  # ... while it moves the full model
+    assert np.all(model_px < full_px)
+    # the hidden-arm silhouette is the CPU rasterisation of the collapsed mesh
+    assert_matches_cpu(evaluator, model, poses[:1], visible, min_pixels=5000)
+    # torso and head alone: no shoulder or elbow DOF matters (the clavicles are torso joints)
+    arms = [DOF_INDEX[n] for n in ("alpha3", "beta3", "gamma3", "alpha4", "alpha6", "beta6",
+                                   "gamma6", "alpha7")]
+    torso_base = np.repeat(random_poses(1, seed=9), 4, axis=0)
+    torso = torso_base.copy()
+    torso[:, arms] += np.radians(np.random.default_rng(0).uniform(-40, 40, (4, len(arms))))
+    torso_px, _ = evaluator.evaluate(torso, ["torso", "head"])
+    assert np.array_equal(torso_px, evaluator.evaluate(torso_base, ["torso", "head"])[0])
+    assert np.all(torso_px < evaluator.evaluate(torso)[0])
+
+
+@pytest.mark.parametrize("scale,tolerance", [(0.5, 0.02), (0.25, 0.05)])
+def test_counts_scale_with_resolution(gl_ctx, rig, model, evaluator, scale, tolerance):
+    """At scale s the silhouette has s^2 as many pixels up to sampling along its boundary:
+    for these ~18,000-pixel silhouettes that is within 2 % at 1/2 and 5 % at 1/4."""
+    poses = random_poses(4, seed=31)
+    full_masks = evaluator.render_masks(poses[:1])[0]
+    full, _ = evaluator.evaluate(poses)
+    with Evaluator(model, rig, ctx=gl_ctx, scale=scale) as ev:
+        assert ev.tile_size == (round(640 * scale), round(480 * scale))
+        small, _ = ev.evaluate(poses)
+        np.testing.assert_allclose(small / (full * scale**2), 1.0, atol=tolerance)
+        T = ev.set_observed(list(full_masks))  # full-size masks, area-downsampled
+        np.testing.assert_allclose(T / (full[0] * scale**2), 1.0, atol=tolerance)
+        m, o = ev.evaluate(poses[:1])
+        assert np.all(o / np.maximum(m, T) > 1 - 2 * tolerance)  # the same silhouette
+        assert_matches_cpu(ev, model, poses[1:2])
+
+
+def test_blend_table_and_atlas_layout(model):
+    joints, weights = blend_table(model.blend_weights(DEFAULT_LEVEL))
+    u = model.blend_weights(DEFAULT_LEVEL)
+    dense = np.zeros_like(u)
+    np.add.at(dense, (np.arange(len(u))[:, None].repeat(joints.shape[1], 1), joints), weights)
+    np.testing.assert_allclose(dense, u, atol=1e-6)
+    assert atlas_layout(40, (640, 480), 16384, 2**40) == (25, 2)
+    per_row, rows = atlas_layout(640, (640, 480), 16384, 256 * 2**20)
+    assert per_row * rows * 640 * 480 * 4 <= 256 * 2**20 + 25 * 640 * 480 * 4
+    with pytest.raises(ValueError, match="exceeds the GL limit"):
+        atlas_layout(1, (20000, 10), 16384)
+
+
+def test_input_errors(gl_ctx, evaluator):
+    with pytest.raises(ValueError, match=r"\(P, 20\)"):
+        evaluator.evaluate(np.zeros((3, 19)))
+    with pytest.raises(ValueError, match="finite"):
+        evaluator.evaluate(np.full(20, np.nan))
+    with pytest.raises(ValueError, match="missing \\['top'\\]"):
+        evaluator.set_observed({n: np.zeros((480, 640)) for n in ("left", "centre", "right")})
+    with pytest.raises(ValueError, match="aspect"):
+        evaluator.set_observed([np.zeros((480, 480))] * 4)
+    with pytest.raises(ValueError, match="expected 4 observed masks"):
+        evaluator.set_observed([np.zeros((480, 640))] * 3)
+    m, o = evaluator.evaluate(np.zeros((0, 20)))
+    assert m.shape == o.shape == (0, 4)
+
+
+def test_release_frees_gl_objects_and_the_context_stays_usable(gl_ctx, rig, model):
+    poses = random_poses(2, seed=1)
+    ev = Evaluator(model, rig, ctx=gl_ctx)
+    expected = ev.evaluate(poses)
+    ev.render_masks(poses)
+    objects = list(ev._objects)
+    assert len(objects) >= 10
+    ev.release()
+    ev.release()  # twice is harmless
+    assert all(type(o.mglo).__name__ == "InvalidObject" for o in objects)
+    assert gl_ctx.error == "GL_NO_ERROR"
+    with pytest.raises(RuntimeError, match="released"):
+        ev.evaluate(poses)
+    for _ in range(3):  # the context is reusable, and nothing lingers between evaluators
+        with Evaluator(model, rig, ctx=gl_ctx) as again:
+            got = again.evaluate(poses)
+        assert np.array_equal(got[0], expected[0])
+    # an evaluator that makes its own context releases it
+    with Evaluator(model, rig, level=1) as own:
+        own.evaluate(poses)
+        own_ctx = own.ctx
+    assert own.ctx is None and type(own_ctx.mglo).__name__ == "InvalidObject"
+
+
+def test_cameras_of_different_sizes_and_a_body_at_the_near_plane(gl_ctx, rig, model):
+    """Tiles take the largest camera; a smaller camera fills the corner of its tile. A body
+    reaching behind a camera is clipped at the near plane, and its box covers the image.
+    (Culling assumes no camera inside the body: from inside, every face is a back face.)"""
+    from glpose.calibration import Rig
+
+    left = rig["left"]
+    small = Rig([left, rig["centre"].resized((320, 240))])
+    poses = random_poses(3, seed=51)
+    centre = -left.R.T @ left.t  # most of the body behind the left camera, beside it
+    poses[2, :3] = centre + 0.1 * left.R[2] + 0.3 * left.R[0] + np.array([0.0, 0.0, -0.3])
+    depth = left.world_to_camera(model.vertices(poses[2], DEFAULT_LEVEL)[0])[:, 2]
+    assert (depth < 0.05).mean() > 0.5  # nearer than the near plane
+    with Evaluator(model, small, ctx=gl_ctx) as ev:
+        assert ev.tile_size == (640, 480)
+        masks, m, o = ev.render_masks(poses, with_counts=True)
+        assert np.array_equal(m, masks.sum(axis=(2, 3)))
+        assert not masks[:, 1, 240:].any() and not masks[:, 1, :, 320:].any()
+        assert m[2, 0] > 0
+        assert_matches_cpu(ev, model, poses[:2])
+        ev.set_observed([np.ones((480, 640), bool), np.ones((480, 640), bool)])
+        assert np.array_equal(ev.observed_pixels, [640 * 480, 320 * 240])
+        assert np.array_equal(ev.evaluate(poses)[1], m)
+    with Evaluator(model, small, ctx=gl_ctx, cull=False) as ev:
+        assert np.array_equal(ev.evaluate(poses)[0], m)
