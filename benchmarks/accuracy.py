@@ -30,7 +30,7 @@ from glpose.fitting import Fitter, get_schedule, default_start  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
-from glpose.skeleton import DOF_INDEX, N_DOF, Pose  # noqa: E402
+from glpose.skeleton import DOF_INDEX, N_DOF  # noqa: E402
 from glpose.synthetic import damage_mask  # noqa: E402
 
 # Plausible seated poses: uniform ranges in degrees (root in metres around the studio seat).

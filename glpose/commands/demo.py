@@ -15,12 +15,11 @@ import numpy as np
 from ..body import DEFAULT_LEVEL, BodyModel, export_mesh
 from ..calibration import load_rig
 from ..evaluator import Evaluator
-from ..pipeline import fit_silhouettes, mpjpe, result_dict
-from ..progress import StageProgress
+from ..pipeline import mpjpe, result_dict
 from ..resources import asset_path
 from ..skeleton import JOINT_NAMES, Pose, write_json
 from ..synthetic import damage_mask
-from .fit import add_fit_args, check_outputs, write_dumps
+from .fit import add_fit_args, check_outputs, fit_with_args, write_dumps
 
 
 def add_parser(sub):
@@ -55,13 +54,8 @@ def run(args):
         print(f"rendered damaged silhouettes of {len(rig)} cameras into {out / 'masks'}; fitting "
               f"({args.method}, {args.fitness} fitness, {args.particles} particles, scale "
               f"{args.scale})")
-    progress = StageProgress(args.quiet)
     with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
-        ev.set_observed(masks)
-        fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
-                                         args.particles, args.seed, progress,
-                                         batched=not args.sequential)
-        progress.close()
+        fit, counts = fit_with_args(ev, model, rig, masks, args)
         error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
         result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
                              args.fitness, args.seed, args.scale, ground_truth=truth.to_dict(),

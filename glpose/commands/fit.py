@@ -80,19 +80,26 @@ def write_dumps(evaluator, fit, masks, folder, overwrite):
     return files + [plot]
 
 
+def fit_with_args(ev, model, rig, masks, args):
+    """Set the observed masks, fit them with the command-line options, return the fit and
+    its pixel counts (shared by ``fit`` and ``demo``)."""
+    ev.set_observed(masks)
+    progress = StageProgress(args.quiet)
+    fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
+                                     args.particles, args.seed, progress,
+                                     batched=not args.sequential)
+    progress.close()
+    return fit, counts
+
+
 def run(args):
     check_outputs([args.out], args.overwrite)
     rig = load_rig_arg(args)
     masks = load_masks(args.masks, rig)
     rig, masks = undistort_masks(rig, masks)
     model = BodyModel(load_shape_arg(args), up=world_up(args, rig), max_level=args.level)
-    progress = StageProgress(args.quiet)
     with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
-        ev.set_observed(masks)
-        fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
-                                         args.particles, args.seed, progress,
-                                         batched=not args.sequential)
-        progress.close()
+        fit, counts = fit_with_args(ev, model, rig, masks, args)
         result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
                              args.fitness, args.seed, args.scale)
         write_json(args.out, result, overwrite=args.overwrite)
