@@ -139,3 +139,19 @@ def test_fit_command_writes_result_and_dumps(gl_session, model, rig, truth, tmp_
     (folder / "top.png").unlink()
     assert main(argv + ["--overwrite"]) == 2
     assert "no mask for camera 'top'" in capsys.readouterr().err
+
+
+def test_demo_and_boundary_commands(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path / "demo"), "--quiet"]) == 0  # as the README runs it
+    result = json.loads((tmp_path / "demo" / "result.json").read_text())
+    assert result["mpjpe_mm"] < 40.0 and len(result["joint_errors_mm"]) == 12
+    assert (tmp_path / "demo" / "model.glb").exists()
+    assert len(list((tmp_path / "demo" / "masks").glob("*.png"))) == 4
+    assert "MPJPE" in capsys.readouterr().out
+    out = tmp_path / "boundary"
+    assert main(["boundary", "--runs", "3", "--grid", "10", "--scale", "0.25", "--quiet",
+                 "--out", str(out)]) == 0
+    summary = json.loads((out / "boundary.json").read_text())
+    assert summary["runs"] == 3 and len(summary["optima_deg"]) == 3
+    assert summary["optimum_mean"] < -3.0  # close to a perfect cover of four cameras (-4)
+    assert (out / "surface.png").exists()

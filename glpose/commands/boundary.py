@@ -106,9 +106,10 @@ def run(args):
         grid = np.radians(np.stack([bb.ravel(), aa.ravel()], 1))
         F = np.concatenate([cost(grid[i : i + 2000]) for i in range(0, len(grid), 2000)])
         F = F.reshape(aa.shape)
+        truth_deg = np.array([truth[n] for n in FREE])
+        truth_cost = float(cost(np.radians(truth_deg)[None])[0])
     best = np.array([r.best_cost for r in results])
     found = np.degrees(np.array([r.best_position for r in results]))
-    truth_deg = np.array([truth[n] for n in FREE])
     ang = np.linalg.norm(found - truth_deg, axis=1)
     summary = {
         "free_dof": list(FREE), "runs": args.runs, "n_changes": args.n_changes,
@@ -117,7 +118,7 @@ def run(args):
         "paper_optimum_mean": -3.3079, "paper_optimum_std": 0.0054,
         "angular_error_mean_deg": float(ang.mean()),
         "within_2deg_share": float((ang <= 2.0).mean()),
-        "truth_deg": truth_deg.tolist(), "truth_cost": float(cost(np.radians(truth_deg)[None])[0]),
+        "truth_deg": truth_deg.tolist(), "truth_cost": truth_cost,
         "grid_minimum_cost": float(F.min()),
         "grid_minimum_deg": [float(bb.ravel()[F.argmin()]), float(aa.ravel()[F.argmin()])],
         "mean_evaluations_per_run": float(np.mean([r.evaluations for r in results])),
