@@ -42,6 +42,8 @@ class Stage:
     init_sigma : float or None
         If set, the swarm starts around the current pose: Gaussian with this standard deviation
         as a fraction of each DOF's range (clipped), the current pose itself is particle 0.
+    restarts : int
+        Independent swarms run together in the same batch; the best one is kept.
     """
 
     name: str
@@ -51,16 +53,21 @@ class Stage:
     group: str
     w_start: float = None
     init_sigma: float = None
+    restarts: int = 1
 
 
 # N per stage: the paper samples the 4-DOF upper-arm stages more densely (§VI-D); we use
-# N = 20 for 2-3 DOF stages and N = 35 for the 4-DOF ones (chosen on the accuracy benchmark).
+# N = 20 for 2-3 DOF stages and N = 35 for the 4-DOF ones, and run two independent swarms for
+# each 4-DOF stage in the same batch, keeping the better (beyond the paper: on the accuracy
+# benchmark this removed most upper-arm local minima for ~1,100 more evaluations per pose).
 HIERARCHICAL = (
     Stage("root location", ("root_x", "root_y", "root_z"), ("torso",), 20, "torso-location"),
     Stage("root orientation", ("alpha0", "beta0", "gamma0"), ("torso",), 20, "torso-orientation"),
     Stage("neck and head", ("alpha1", "gamma1"), ("head",), 20, "upper"),
-    Stage("left upper arm", ("alpha2", "gamma2", "alpha3", "gamma3"), ("left_upper_arm",), 35, "upper"),
-    Stage("right upper arm", ("alpha5", "gamma5", "alpha6", "gamma6"), ("right_upper_arm",), 35, "upper"),
+    Stage("left upper arm", ("alpha2", "gamma2", "alpha3", "gamma3"), ("left_upper_arm",), 35,
+          "upper", restarts=2),
+    Stage("right upper arm", ("alpha5", "gamma5", "alpha6", "gamma6"), ("right_upper_arm",), 35,
+          "upper", restarts=2),
     Stage("left lower arm", ("beta3", "alpha4"), ("left_lower_arm",), 20, "lower"),
     Stage("right lower arm", ("beta6", "alpha7"), ("right_lower_arm",), 20, "lower"),
 )
@@ -153,6 +160,23 @@ class Fitter:
         schedule = ExponentialInertia(stage.n_changes, w_start=stage.w_start)
         return idx, PSO(bounds, self.n_particles, schedule, self.rng.integers(2**63), init)
 
+    def _evaluate_swarms(self, items, pose, swarms, visible, names):
+        """Costs of the active swarms' positions ``items`` [(i, X_i)], in one batch."""
+        evaluated = []
+        for i, X in items:
+            poses = np.repeat(pose[None], len(X), axis=0)
+            poses[:, swarms[i][0]] = X
+            evaluated.append((poses, visible[i]))
+        costs = self.costs_batch(evaluated)
+        if self.progress:  # one line per batch: the best of its active swarms
+            live = [swarms[i][1] for i, _ in items]
+            best = min(min(sw.gbest_cost, float(c.min())) for sw, c in zip(live, costs))
+            label = sorted({names[i] for i, _ in items}, key=names.index)
+            self.progress(" + ".join(label) if len(label) < 3 else f"{len(label)} sub-chains",
+                          max(sw.iterations for sw in live), best,
+                          max(sw.schedule.w for sw in live), self.evaluations)
+        return costs
+
     def run_stages(self, stages, start_pose, batched=True):
         """Run ``stages`` from ``start_pose`` (20,); returns a :class:`FitResult`."""
         t0, evals0 = time.perf_counter(), self.evaluations
@@ -167,42 +191,24 @@ class Fitter:
                 groups.append([stage])
         for group in groups:
             before = set(fitted)
-            swarms = [self._swarm(s, pose) for s in group]
-            visible = []
-            for s in group:
-                visible.append(tuple(sorted((before if batched else fitted) | set(s.parts))))
+            # batched: the whole group in one lockstep batch; sequential: stage by stage
+            for unit in ([group] if batched else [[s] for s in group]):
+                members = [k for k, st in enumerate(unit) for _ in range(st.restarts)]
+                swarms = [self._swarm(unit[k], pose) for k in members]
+                visible = [tuple(sorted((before if batched else fitted) | set(unit[k].parts)))
+                           for k in members]
+                out = run_swarms_batched(
+                    lambda items, sw=swarms, vis=visible, names=[unit[k].name for k in members]:
+                    self._evaluate_swarms(items, pose, sw, vis, names), [sw for _, sw in swarms])
+                for k, st in enumerate(unit):  # keep the best restart of every stage
+                    best = min((j for j, m in enumerate(members) if m == k),
+                               key=lambda j: out[j].best_cost)
+                    pose[swarms[best][0]] = out[best].best_position
+                    out[best].stage = st.name
+                    results.append(out[best])
                 if not batched:
-                    fitted |= set(s.parts)
-
-            def f_batch(items, swarms=swarms, visible=visible, group=group):
-                evaluated = []
-                for i, X in items:
-                    idx = swarms[i][0]
-                    poses = np.repeat(pose[None], len(X), axis=0)
-                    poses[:, idx] = X
-                    evaluated.append((poses, visible[i]))
-                costs = self.costs_batch(evaluated)
-                if self.progress:  # one line per group: the best of its active swarms
-                    live = [swarms[i][1] for i, _ in items]
-                    best = min(min(sw.gbest_cost, float(c.min())) for sw, c in zip(live, costs))
-                    self.progress(" + ".join(group[i].name for i, _ in items) if len(items) < 3
-                                  else f"{len(items)} sub-chains", max(sw.iterations for sw in live),
-                                  best, max(sw.schedule.w for sw in live), self.evaluations)
-                return costs
-
-            if batched:
-                out = run_swarms_batched(f_batch, [sw for _, sw in swarms])
-            else:  # one after another: each stage sees the parts fitted before it
-                out = []
-                for i in range(len(swarms)):
-                    out += run_swarms_batched(
-                        lambda items, i=i: f_batch([(i, X) for _, X in items]), [swarms[i][1]])
-                    pose[swarms[i][0]] = out[-1].best_position
-            for (idx, _), s, r in zip(swarms, group, out):
-                pose[idx] = r.best_position
-                r.stage = s.name
-                results.append(r)
-            fitted |= {p for s in group for p in s.parts}
+                    fitted |= {p for st in unit for p in st.parts}
+            fitted |= {p for st in group for p in st.parts}
         final_cost = float(self.costs(pose[None], PART_NAMES)[0])
         return FitResult(pose, final_cost, results, self.evaluations - evals0,
                          time.perf_counter() - t0)
