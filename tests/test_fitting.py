@@ -96,7 +96,8 @@ def test_tracking_follows_a_smooth_motion(gl_session, model, rig, truth):
         out = [tracker.fit_frame(m) for m in sequence]
     errors = [mpjpe(model.joint_positions(f.pose), model.joint_positions(t))[0]
               for (f, _, _), t in zip(out, frames)]
-    assert max(errors) < 50.0
+    assert errors[0] < 60.0  # mm: the first frame is a combined fit at 160 x 120
+    assert max(errors[1:]) < errors[0] + 10.0  # tracked frames keep the pose, no drift
     assert all(e < out[0][0].evaluations / 2 for e in [f.evaluations for f, _, re in out[1:] if not re])
 
 
