@@ -1,9 +1,10 @@
 """Argument helpers shared by the subcommands."""
 
 import argparse
+import logging
 from pathlib import Path
 
-from ..calibration import load_rig
+from ..calibration import average_up, load_rig
 from ..resources import asset_path
 from ..shape import SubjectShape
 from ..skeleton import Pose
@@ -47,10 +48,18 @@ def add_up_arg(parser):
 
 
 def world_up(args, rig=None):
+    """World up: ``--up``, else the rig file's ``[metadata] up``, else the cameras' mean up
+    direction (a heuristic: cameras are usually mounted upright), else +z."""
     if getattr(args, "up", None):
         return tuple(args.up)
     if rig is not None and rig.up is not None:
         return tuple(rig.up)
+    if rig is not None and len(rig):
+        up = average_up(rig)
+        logging.getLogger("glpose").warning(
+            "the calibration has no world up; using the cameras' mean up direction "
+            "(%.2f, %.2f, %.2f) — pass --up X Y Z to set it", *up)
+        return tuple(up)
     return (0.0, 0.0, 1.0)
 
 
