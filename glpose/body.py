@@ -22,6 +22,7 @@ import os
 import numpy as np
 
 from .errors import InputError
+from .fileio import check_writable, write_bytes_atomic, write_json
 from .resources import asset_path
 from .shape import SubjectShape
 from .skeleton import (
@@ -30,7 +31,6 @@ from .skeleton import (
     N_JOINTS,
     Pose,
     forward_kinematics,
-    write_json,
 )
 from .subdivision import subdivision_levels, topology_report, triangulate
 
@@ -302,16 +302,12 @@ def export_mesh(path, vertices, faces, overwrite=False):
     ext = os.path.splitext(path)[1].lower().lstrip(".")
     if ext not in ("obj", "ply", "glb"):
         raise InputError("unsupported mesh format; use .obj, .ply or .glb", path)
-    if os.path.exists(path) and not overwrite:
-        raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
+    check_writable(path, overwrite)
     faces = np.asarray(faces)
     tris = triangulate(faces) if faces.shape[1] == 4 else faces
     mesh = trimesh.Trimesh(np.asarray(vertices), tris, process=False)
     data = mesh.export(file_type=ext)
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "wb") as f:
-        f.write(data if isinstance(data, bytes) else data.encode("utf-8"))
-    os.replace(tmp, path)
+    write_bytes_atomic(path, data if isinstance(data, bytes) else data.encode("utf-8"), overwrite)
 
 
 def save_joints(path, positions, pose=None, overwrite=False):

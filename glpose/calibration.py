@@ -20,9 +20,7 @@ Every loader takes ``units``, the length unit of the file's translations (one of
 """
 
 import json
-import os
 import re
-import tempfile
 import tomllib
 from pathlib import Path
 
@@ -32,6 +30,7 @@ from scipy.spatial.transform import Rotation
 
 from .camera import Camera, decompose_projection
 from .errors import InputError
+from .fileio import write_text_atomic
 
 UNITS = {"m": 1.0, "metres": 1.0, "meters": 1.0, "cm": 0.01, "mm": 0.001}  # metres per unit
 _VIDEO_SUFFIXES = (".avi", ".mp4", ".mov", ".mkv", ".mpg", ".mpeg", ".webm")
@@ -252,11 +251,6 @@ def save_toml(rig, path, overwrite=False):
     FileExistsError
         If ``path`` exists and ``overwrite`` is False.
     """
-    path = Path(path)
-    if path.exists() and not overwrite:
-        raise FileExistsError(f"{path} already exists; pass overwrite=True to replace it")
-    if not path.parent.is_dir():
-        raise FileNotFoundError(f"cannot write {path}: folder {path.parent} does not exist")
     lines = [
         "# glpose camera rig, OpenCV conventions: rotation = world->camera Rodrigues vector",
         "# (radians), translation = world->camera (metres), size = [width, height] (pixels).",
@@ -276,15 +270,7 @@ def save_toml(rig, path, overwrite=False):
     lines += ["[metadata]", 'glpose_units = "m"']
     if rig.up is not None:
         lines.append(f"up = {_toml_value(rig.up)}")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write("\n".join(lines) + "\n")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_text_atomic(path, "\n".join(lines) + "\n", overwrite)
 
 
 # --- OpenCV FileStorage ---------------------------------------------------------------------

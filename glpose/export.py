@@ -35,6 +35,7 @@ import os
 import numpy as np
 
 from .body import DEFAULT_LEVEL, export_mesh
+from .fileio import write_text_atomic
 from .shape import SubjectShape
 from .skeleton import (
     JOINT_NAMES,
@@ -51,30 +52,6 @@ DEFAULT_FRAME_TIME = 1.0 / 25.0  # seconds per frame (25 fps video)
 MESH_FORMATS = ("obj", "ply", "glb")
 _GIMBAL_EPS = 1e-9  # |cos| of the middle Euler angle below which the twist is set to 0
 _CHILDREN = [[c for c in range(N_JOINTS) if PARENTS[c] == j] for j in range(N_JOINTS)]
-
-
-# --- atomic writes --------------------------------------------------------------------
-def _check_target(path, overwrite):
-    path = os.fspath(path)
-    if os.path.exists(path) and not overwrite:
-        raise FileExistsError(f"{path}: already exists (pass overwrite=True to replace it)")
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise FileNotFoundError(f"{path}: folder {folder} does not exist")
-    return path
-
-
-def _write_text_atomic(path, text, overwrite=False):
-    """Write ``text`` to ``path`` via a temporary file in the same folder + ``os.replace``."""
-    path = _check_target(path, overwrite)
-    tmp = f"{path}.tmp{os.getpid()}"
-    try:
-        with open(tmp, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 def _check_poses(poses):
@@ -224,7 +201,7 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
     motion = np.concatenate([root_position * scale, angles[:, order].reshape(n, -1)], axis=1)
     lines += [_fmt(row) for row in motion]
     path = os.fspath(path)
-    _write_text_atomic(path, "\n".join(lines) + "\n", overwrite)
+    write_text_atomic(path, "\n".join(lines) + "\n", overwrite)
     return path
 
 
@@ -266,7 +243,7 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False)
     rows = [",".join(header)]
     rows += [f"{int(i)}," + ",".join(f"{v:.6f}" for v in x.ravel()) for i, x in zip(frames, X)]
     path = os.fspath(path)
-    _write_text_atomic(path, "\n".join(rows) + "\n", overwrite)
+    write_text_atomic(path, "\n".join(rows) + "\n", overwrite)
     return path
 
 

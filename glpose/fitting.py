@@ -91,13 +91,15 @@ def get_schedule(name):
 
 @dataclass
 class FitResult:
-    """Outcome of a fit: the pose vector (radians, metres), its cost and per-stage PSO runs."""
+    """Outcome of a fit: the pose vector (radians, metres), its cost, per-stage PSO runs and
+    the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible."""
 
     pose: np.ndarray
     cost: float
     stages: list = field(default_factory=list)
     evaluations: int = 0
     seconds: float = 0.0
+    counts: tuple = None
 
 
 class Fitter:
@@ -135,12 +137,15 @@ class Fitter:
         """Costs (P,) of full poses (P, 20) with the given visible parts."""
         return self.costs_batch([(poses, visible)])[0]
 
-    def costs_batch(self, items):
-        """Costs of several (poses (P_i, 20), visible) groups in one evaluator call."""
+    def costs_batch(self, items, counts=False):
+        """Costs of several (poses (P_i, 20), visible) groups in one evaluator call; with
+        ``counts`` also the pixel counts ``(model (P, C), overlap (P, C))`` of all of them."""
         T = np.concatenate([self.model.joint_transforms(p, v) for p, v in items])
         model_px, overlap_px = self.evaluator.evaluate_transforms(T)
         cost = self.fitness(model_px, overlap_px, self.evaluator.observed_pixels)
         self.evaluations += len(cost)
+        if counts:
+            return cost, (model_px, overlap_px)
         out, start = [], 0
         for poses, _ in items:
             out.append(cost[start : start + len(poses)])
@@ -209,9 +214,9 @@ class Fitter:
                 if not batched:
                     fitted |= {p for st in unit for p in st.parts}
             fitted |= {p for st in group for p in st.parts}
-        final_cost = float(self.costs(pose[None], PART_NAMES)[0])
-        return FitResult(pose, final_cost, results, self.evaluations - evals0,
-                         time.perf_counter() - t0)
+        cost, (m, o) = self.costs_batch([(pose[None], PART_NAMES)], counts=True)
+        return FitResult(pose, float(cost[0]), results, self.evaluations - evals0,
+                         time.perf_counter() - t0, (m[0], o[0]))
 
     def fit(self, method="combined", start_pose=None, batched=True):
         """Fit with a named schedule (:data:`SCHEDULES`). ``start_pose`` (20,) gives the values

@@ -13,6 +13,8 @@
    "ghost" volumes in a visual hull; the upper body's centroid is never far from the waist).
 """
 
+import itertools
+
 import cv2
 import numpy as np
 
@@ -99,14 +101,10 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
     lo_h = np.maximum(flat.min(0) - MARGIN, c_flat - CENTROID_RADIUS)
     hi_h = np.minimum(flat.max(0) + MARGIN, c_flat + CENTROID_RADIUS)
     z_lo, z_hi = top - H - HEIGHT_SLACK, top - H + HEIGHT_SLACK
-    corners = []
-    for a in (lo_h, hi_h):
-        for b in (lo_h, hi_h):
-            for c in (lo_h, hi_h):
-                base = np.array([a[0], b[1], c[2]])
-                base = base - (base @ up) * up
-                corners += [base + z_lo * up, base + z_hi * up]
-    corners = np.array(corners)
+    # the world-axis box around (horizontal box corners) x (height band along up)
+    corners = np.array(list(itertools.product(*zip(lo_h, hi_h))))  # 8 x 3
+    corners -= np.outer(corners @ up, up)
+    corners = np.concatenate([corners + z_lo * up, corners + z_hi * up])
     return corners.min(0), corners.max(0)
 
 

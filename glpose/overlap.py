@@ -11,6 +11,8 @@ import os
 import cv2
 import numpy as np
 
+from .fileio import write_png
+
 MASK_THRESHOLD = 0.5  # area fraction at or above which a resampled pixel is silhouette
 OBSERVED_ONLY = (40, 110, 255)  # RGB
 MODEL_ONLY = (230, 40, 40)
@@ -164,29 +166,6 @@ def contact_sheet(rows, gap=4):
             x += im.shape[1] + gap
         y += h + gap
     return sheet
-
-
-def write_png(path, image, overwrite=False):
-    """Write an RGB (h, w, 3) or grey (h, w) uint8 image as PNG atomically.
-
-    Raises
-    ------
-    FileExistsError
-        When ``path`` exists and ``overwrite`` is False.
-    """
-    path = os.fspath(path)
-    if os.path.exists(path) and not overwrite:
-        raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
-    image = np.asarray(image, np.uint8)
-    bgr = image[..., ::-1] if image.ndim == 3 else image
-    ok, data = cv2.imencode(".png", np.ascontiguousarray(bgr))
-    if not ok:
-        raise ValueError(f"{path}: the image could not be encoded as PNG")
-    tmp = os.path.join(os.path.dirname(path) or ".", f".{os.path.basename(path)}.tmp{os.getpid()}")
-    with open(tmp, "wb") as f:
-        f.write(data.tobytes())
-    os.replace(tmp, path)
-    return path
 
 
 def dump_overlaps(out_dir, names, model_masks, observed_masks, images=None, overwrite=False,

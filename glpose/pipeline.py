@@ -7,7 +7,6 @@ import cv2
 import numpy as np
 
 from . import __version__
-from .body import PART_NAMES
 from .errors import InputError
 from .fitness import per_camera_report
 from .fitting import Fitter
@@ -90,8 +89,7 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     t0 = time.perf_counter()
     fit = fitter.fit(method, start_pose=start_pose, batched=batched)
     fit.seconds = time.perf_counter() - t0
-    m, o = evaluator.evaluate_transforms(model.joint_transforms(fit.pose[None], PART_NAMES))
-    return fit, (m[0], o[0]), bounds
+    return fit, fit.counts, bounds
 
 
 def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale, **extra):

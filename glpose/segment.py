@@ -42,13 +42,13 @@ paint program with anti-aliased brushes still reads back).
 """
 
 import os
-import tempfile
 from pathlib import Path
 
 import cv2
 import numpy as np
 
 from .errors import InputError
+from .fileio import write_png
 from .video import background_plate, select_frames
 
 METHODS = ("chroma", "background", "mog2")
@@ -296,21 +296,6 @@ def mask_path(folder, camera_name, frame_index):
     return Path(folder) / str(camera_name) / f"{int(frame_index):06d}.png"
 
 
-def _write_png(path, mask):
-    ok, data = cv2.imencode(".png", np.asarray(mask, bool).astype(np.uint8) * 255)
-    if not ok:
-        raise OSError(f"{path}: PNG encoding failed")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data.tobytes())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def save_masks(folder, frame_index, masks, overwrite=False):
     """Write one frame's masks as ``<folder>/<camera>/<frame:06d>.png`` (module docstring).
 
@@ -340,7 +325,7 @@ def save_masks(folder, frame_index, masks, overwrite=False):
                               "(--overwrite) to replace")
     for name, path in paths.items():
         path.parent.mkdir(parents=True, exist_ok=True)
-        _write_png(path, masks[name])
+        write_png(path, np.asarray(masks[name], bool).astype(np.uint8) * 255, overwrite=True)
     return list(paths.values())
 
 

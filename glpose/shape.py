@@ -11,7 +11,8 @@ from dataclasses import asdict, dataclass, fields
 import numpy as np
 
 from .errors import InputError
-from .skeleton import JOINT_NAMES, _read_json, write_json
+from .fileio import write_json
+from .skeleton import JOINT_NAMES, _read_json
 
 
 @dataclass(frozen=True)

@@ -32,12 +32,12 @@ Units
 """
 
 import json
-import os
 from dataclasses import dataclass
 
 import numpy as np
 
 from .errors import InputError
+from .fileio import write_json
 
 # --- joints ---------------------------------------------------------------------------
 # (name, parent index). The clavicle has one location and three orientations, one per
@@ -418,7 +418,7 @@ def dof_bounds(root_low, root_high):
     return bounds
 
 
-# --- small JSON helpers shared by pose, shape and joint files -------------------------
+# --- JSON input shared by pose, shape and joint files ------------------------------
 def _read_json(path):
     try:
         with open(path, encoding="utf-8") as f:
@@ -427,15 +427,3 @@ def _read_json(path):
         raise InputError("file not found", path) from None
     except json.JSONDecodeError as e:
         raise InputError(f"not valid JSON ({e})", path) from None
-
-
-def write_json(path, data, overwrite=False):
-    """Write JSON atomically (temporary file + rename); never replaces a file unless asked."""
-    path = os.fspath(path)
-    if os.path.exists(path) and not overwrite:
-        raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(data, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, path)

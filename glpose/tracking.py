@@ -15,7 +15,6 @@ import time
 
 import numpy as np
 
-from .body import PART_NAMES
 from .fitting import COMBINED_STEP, HIERARCHICAL, Fitter
 from .pipeline import fit_silhouettes, search_bounds
 from .skeleton import DOF_NAMES
@@ -85,12 +84,10 @@ class Tracker:
                             seed, self.progress)
             fit = fitter.run_stages(TRACK_STAGES, np.clip(self.previous, bounds[0], bounds[1]))
             fit.seconds = time.perf_counter() - t0
-            m, o = self.evaluator.evaluate_transforms(
-                self.model.joint_transforms(fit.pose[None], PART_NAMES))
-            iou = mean_iou(m[0], o[0], self.evaluator.observed_pixels)
+            iou = mean_iou(*fit.counts, self.evaluator.observed_pixels)
             if iou >= self.reinit_ratio * self.reference_iou:
                 self.previous = fit.pose
-                return fit, (m[0], o[0]), False
+                return fit, fit.counts, False
             spent = fit.evaluations
         else:
             spent = 0

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..fileio import refuse_existing, write_json
 from .. import __version__
 from ..body import DEFAULT_LEVEL, BodyModel
 from ..calibration import load_rig
@@ -203,8 +204,7 @@ def machine():
 
 def run(args):
     seconds = 0.3 if args.quick else args.seconds
-    if args.json is not None and args.json.exists() and not args.overwrite:
-        raise FileExistsError(f"{args.json}: already exists (pass --overwrite to replace it)")
+    refuse_existing([args.json], args.overwrite)
     rig_path = asset_path("rigs", "studio.toml")
     rig = load_rig(rig_path)
     model = BodyModel(up=rig.up)
@@ -247,8 +247,6 @@ def run(args):
               "time_split_ms": {str(k): v for k, v in splits.items()}, "soak": soak}
     print_report(report)
     if args.json is not None:
-        from ..skeleton import write_json
-
         write_json(args.json, report, overwrite=args.overwrite)
         print(f"wrote {args.json}")
     return 0

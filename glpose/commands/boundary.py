@@ -19,10 +19,10 @@ from ..fitness import get_fitness
 from ..progress import StageProgress
 from ..pso import PSO, ExponentialInertia, run_swarms_batched
 from ..resources import asset_path
-from ..skeleton import DOF_BOUNDS_DEG, DOF_INDEX, Pose, write_json
+from ..fileio import refuse_existing, write_json, write_png
+from ..skeleton import DOF_BOUNDS_DEG, DOF_INDEX, Pose
 from ..synthetic import damage_mask
 from ._common import positive_int
-from .fit import check_outputs
 
 FREE = ("beta3", "alpha4")
 
@@ -66,7 +66,7 @@ def surface_image(B, A, F, optima, truth, scale=3):
 
 def run(args):
     json_path, png_path = args.out / "boundary.json", args.out / "surface.png"
-    check_outputs([json_path, png_path], args.overwrite)
+    refuse_existing([json_path, png_path], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
     truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
     model = BodyModel(up=rig.up, max_level=2)
@@ -126,7 +126,8 @@ def run(args):
     }
     os.makedirs(args.out, exist_ok=True)
     write_json(json_path, summary, overwrite=args.overwrite)
-    cv2.imwrite(str(png_path), surface_image(B, A, F, found, truth_deg))
+    write_png(png_path, cv2.cvtColor(surface_image(B, A, F, found, truth_deg), cv2.COLOR_BGR2RGB),
+              args.overwrite)
     print(f"{args.runs} runs over ({', '.join(FREE)}): optimum -E mean {best.mean():.4f}, std "
           f"{best.std():.4f} (paper: -3.3079, 0.0054 with its own model and footage)")
     print(f"angular error to the ground truth: mean {ang.mean():.2f} deg; within 2 deg: "

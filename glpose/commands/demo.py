@@ -9,7 +9,6 @@ the ground truth (MPJPE and per-joint errors, millimetres).
 import os
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from ..body import DEFAULT_LEVEL, BodyModel, export_mesh
@@ -17,9 +16,10 @@ from ..calibration import load_rig
 from ..evaluator import Evaluator
 from ..pipeline import mpjpe, result_dict
 from ..resources import asset_path
-from ..skeleton import JOINT_NAMES, Pose, write_json
+from ..fileio import refuse_existing, write_json, write_png
+from ..skeleton import JOINT_NAMES, Pose
 from ..synthetic import damage_mask
-from .fit import add_fit_args, check_outputs, fit_with_args, write_dumps
+from .fit import add_fit_args, fit_with_args, write_dumps
 
 
 def add_parser(sub):
@@ -37,7 +37,7 @@ def add_parser(sub):
 def run(args):
     out = args.out
     result_path = out / "result.json"
-    check_outputs([result_path, out / "model.glb"], args.overwrite)
+    refuse_existing([result_path, out / "model.glb"], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
     truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
     model = BodyModel(up=rig.up, max_level=args.level)
@@ -47,9 +47,8 @@ def run(args):
     masks = [damage_mask(m[: c.height, : c.width], rng) for m, c in zip(clean, rig)]
     os.makedirs(out / "masks", exist_ok=True)
     for camera, mask in zip(rig, masks):
-        path = out / "masks" / f"{camera.name}.png"
-        check_outputs([path], args.overwrite)
-        cv2.imwrite(str(path), mask.astype(np.uint8) * 255)
+        write_png(out / "masks" / f"{camera.name}.png", mask.astype(np.uint8) * 255,
+                  args.overwrite)
     if not args.quiet:
         print(f"rendered damaged silhouettes of {len(rig)} cameras into {out / 'masks'}; fitting "
               f"({args.method}, {args.fitness} fitness, {args.particles} particles, scale "

@@ -13,7 +13,7 @@ from ..overlap import dump_pose
 from ..pipeline import fit_silhouettes, load_masks, result_dict, undistort_masks
 from ..plot import convergence_plot
 from ..progress import StageProgress
-from ..skeleton import write_json
+from ..fileio import refuse_existing, write_json, write_png
 from ._common import (
     add_rig_args,
     add_shape_arg,
@@ -65,18 +65,10 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
-def check_outputs(paths, overwrite):
-    for path in paths:
-        if path is not None and os.path.exists(path) and not overwrite:
-            raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
-
-
 def write_dumps(evaluator, fit, masks, folder, overwrite):
     files = dump_pose(evaluator, fit.pose, folder, observed=masks, overwrite=overwrite)
-    plot = os.path.join(folder, "convergence.png")
-    check_outputs([plot], overwrite)
-    cv2.imwrite(plot + ".tmp.png", convergence_plot(fit.stages))
-    os.replace(plot + ".tmp.png", plot)
+    plot = write_png(os.path.join(folder, "convergence.png"),
+                     cv2.cvtColor(convergence_plot(fit.stages), cv2.COLOR_BGR2RGB), overwrite)
     return files + [plot]
 
 
@@ -93,7 +85,7 @@ def fit_with_args(ev, model, rig, masks, args):
 
 
 def run(args):
-    check_outputs([args.out], args.overwrite)
+    refuse_existing([args.out], args.overwrite)
     rig = load_rig_arg(args)
     masks = load_masks(args.masks, rig)
     rig, masks = undistort_masks(rig, masks)

@@ -11,7 +11,8 @@ import numpy as np
 
 from ..body import DEFAULT_LEVEL, MAX_LEVEL, PART_NAMES, BodyModel
 from ..evaluator import Evaluator
-from ..overlap import dump_overlaps, overlap_figures, prepare_mask, write_png
+from ..fileio import refuse_existing, write_png
+from ..overlap import dump_overlaps, overlap_figures, prepare_mask
 from ._common import (
     add_rig_args,
     add_shape_arg,
@@ -82,10 +83,7 @@ def run(args):
     if args.images is not None:
         images = [read_image(p) if p else None
                   for p in (find_image(args.images, n, required=False) for n in names)]
-    if not args.overwrite:
-        for path in silhouettes:
-            if path.exists():
-                raise FileExistsError(f"{path}: already exists (pass --overwrite to replace it)")
+    refuse_existing(silhouettes, args.overwrite)
     with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
         masks = ev.render_masks(pose.vector, args.visible)[0]
         cams = ev.cameras

@@ -14,7 +14,8 @@ from ..errors import InputError
 from ..evaluator import Evaluator
 from ..export import write_bvh, write_joints_csv, write_mesh_sequence
 from ..hull import crop_to_upper_body
-from ..overlap import contact_sheet, outline_image, write_png
+from ..fileio import refuse_existing, write_png, write_text_atomic
+from ..overlap import contact_sheet, outline_image
 from ..pipeline import result_dict
 from ..progress import StageProgress
 from ..segment import METHODS, Segmenter, load_mask_sequence, save_masks
@@ -23,7 +24,7 @@ from ..tracking import Tracker, smooth_poses
 from ..undistort import undistorters
 from ..video import MultiCameraFrames, layout_paths, parse_video_args
 from ._common import add_rig_args, add_shape_arg, add_up_arg, load_rig_arg, load_shape_arg, world_up
-from .fit import add_fit_args, check_outputs
+from .fit import add_fit_args
 
 
 def add_parser(sub):
@@ -100,7 +101,7 @@ def _overlay(camera, image, mask, joints):
 def run(args):
     out = args.out
     targets = [out / n for n in ("results.jsonl", "motion.bvh", "joints.csv")]
-    check_outputs(targets + ([out / "smoothed.jsonl"] if args.smooth else []), args.overwrite)
+    refuse_existing(targets + ([out / "smoothed.jsonl"] if args.smooth else []), args.overwrite)
     rig = load_rig_arg(args)
     up = world_up(args, rig)
     undist = undistorters(rig)
@@ -141,7 +142,7 @@ def run(args):
                     row_pics.append(pic)
                     if cam.name not in writers:
                         path = out / f"overlay_{cam.name}.mp4"
-                        check_outputs([path], args.overwrite)
+                        refuse_existing([path], args.overwrite)
                         writers[cam.name] = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"),
                                                             args.fps, cam.size)
                     writers[cam.name].write(cv2.cvtColor(pic, cv2.COLOR_RGB2BGR))
@@ -161,7 +162,7 @@ def run(args):
                              "dof": Pose(p).to_dict(),
                              "joints": model.joint_positions(p).tolist()})
                  for i, p in zip(indices, smooth)]
-        (out / "smoothed.jsonl").write_text("\n".join(lines) + "\n")
+        write_text_atomic(out / "smoothed.jsonl", "\n".join(lines) + "\n", args.overwrite)
     if args.meshes:
         write_mesh_sequence(out / "meshes", model, poses, args.level, args.meshes, args.overwrite)
     if sheets:
