@@ -46,14 +46,18 @@ def test_installed_wheel_loads_its_assets_from_another_directory(wheel, tmp_path
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     code = (
-        "import glpose.resources as r, glpose.body as b;"
+        "import glpose.resources as r, glpose.body as b, glpose.cli as c;"
         "m = b.BodyModel(max_level=1);"
         "print(r.asset_path('rigs', 'studio.toml'));"
-        "print(len(m.faces))"
+        "print(len(m.faces));"
+        "print(len(c.build_parser()._subparsers._group_actions[0].choices))"
     )
     env = {"PYTHONPATH": str(site), "PATH": "/usr/bin:/bin"}
     done = subprocess.run([sys.executable, "-c", code], cwd=elsewhere, env=env,
                           capture_output=True, text=True, check=True)
-    asset, quads = done.stdout.split()
+    asset, quads, commands = done.stdout.split()
     assert Path(asset).is_relative_to(site)  # found inside the installed package
     assert int(quads) > 100
+    from glpose.commands import COMMANDS
+
+    assert int(commands) == len(COMMANDS)  # every subcommand module ships in the wheel
