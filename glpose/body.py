@@ -32,7 +32,7 @@ from .skeleton import (
     Pose,
     forward_kinematics,
 )
-from .subdivision import subdivision_levels, topology_report, triangulate
+from .subdivision import limit_operator, subdivision_levels, topology_report, triangulate
 
 DEFAULT_LEVEL = 2  # subdivision level used for fitting: 7,808 triangles, smooth silhouettes
 MAX_LEVEL = 3
@@ -192,6 +192,10 @@ class BodyModel:
         :func:`glpose.skeleton.base_rotation`).
     max_level : int
         Highest subdivision level to precompute (0..3).
+    limit : bool
+        Put every vertex of every level on the Catmull-Clark limit surface
+        (:func:`glpose.subdivision.limit_operator`): a level is then a polygon inscribed in
+        the one smooth skin, not a control polygon that shrinks towards it level by level.
 
     Attributes
     ----------
@@ -203,8 +207,8 @@ class BodyModel:
         Base vertices in their joint's frame for ``shape``, metres.
     """
 
-    def __init__(self, shape=None, up=(0.0, 0.0, 1.0), max_level=MAX_LEVEL):
-        self.shape = shape or SubjectShape()
+    def __init__(self, shape=None, up=(0.0, 0.0, 1.0), max_level=MAX_LEVEL, limit=True):
+        self.shape, self.limit = shape or SubjectShape(), bool(limit)
         self.up = np.asarray(up, dtype=np.float64)
         bind_vertices, self.faces, self.vertex_joint, bind_pose, reference = load_base_mesh()
         bind_T, _ = forward_kinematics(bind_pose.vector, reference, base=np.eye(3))
@@ -227,7 +231,7 @@ class BodyModel:
         ``p_k = sum_j T_j @ u[k, j]`` (module docstring). ``u[k, j, 3]`` is the share of
         joint ``j`` in vertex ``k``; the shares of a vertex sum to 1."""
         if level not in self._blend:
-            S = self._level(level).S
+            S = self.surface_operator(level)
             homogeneous = np.c_[self.local_vertices, np.ones(self.n_base_vertices)]
             u = np.zeros((S.shape[0], N_JOINTS, 4))
             for j in range(N_JOINTS):
@@ -236,6 +240,13 @@ class BodyModel:
                     u[:, j] = S[:, mask] @ homogeneous[mask]
             self._blend[level] = u
         return self._blend[level]
+
+    def surface_operator(self, level=DEFAULT_LEVEL):
+        """Sparse (K, N) map from base vertices to the skin vertices of a level: the
+        subdivision operator ``S`` (eq. 7), followed by the limit operator when
+        :attr:`limit`."""
+        lv = self._level(level)
+        return (limit_operator(lv.faces, lv.S.shape[0]) @ lv.S).tocsr() if self.limit else lv.S
 
     def faces_at(self, level=DEFAULT_LEVEL):
         """Quads (F, 4) of a subdivision level."""

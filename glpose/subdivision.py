@@ -112,6 +112,40 @@ def catmull_clark_step(faces, n_vertices):
     return S, new_faces
 
 
+def limit_operator(faces, n_vertices):
+    """Catmull-Clark limit positions of a closed quad mesh's vertices as a sparse operator.
+
+    The point a vertex converges to under endless subdivision (Halstead, Kass & DeRose 1993):
+
+        v_inf = (n^2 v + 4 sum_i e_i + sum_i f_i) / (n (n + 5))
+
+    with ``n`` the valence, ``e_i`` the ``n`` edge neighbours and ``f_i`` the vertices
+    diagonally opposite ``v`` in its ``n`` faces. Applied to a subdivision level it puts every
+    vertex on the limit surface, so a coarse level draws a polygon inscribed in the smooth
+    surface instead of the larger control polygon (used for fitting, :mod:`glpose.body`).
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix, (n, n) float64
+        Rows are non-negative and sum to 1.
+    """
+    faces = np.asarray(faces, dtype=np.int64)
+    edges, _ = edge_table(faces)
+    valence = np.bincount(edges.ravel(), minlength=n_vertices).astype(np.float64)
+    if (valence == 0).any():
+        raise ValueError(f"{int((valence == 0).sum())} vertices are not used by any face")
+    rows = [np.arange(n_vertices), edges[:, 0], edges[:, 1]]
+    cols = [np.arange(n_vertices), edges[:, 1], edges[:, 0]]
+    vals = [valence**2, np.full(len(edges), 4.0), np.full(len(edges), 4.0)]
+    for i in range(4):  # each face adds the corner opposite each of its vertices
+        rows.append(faces[:, i])
+        cols.append(faces[:, (i + 2) % 4])
+        vals.append(np.ones(len(faces)))
+    L = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(n_vertices, n_vertices)).tocsr()
+    return (sp.diags(1.0 / (valence * (valence + 5.0))) @ L).tocsr()
+
+
 @dataclass(frozen=True)
 class SubdivisionLevel:
     """Subdivision operator and topology of one level.

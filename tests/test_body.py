@@ -34,7 +34,7 @@ def test_skin_cage_then_subdivide_equals_precomputed_blend(model, level):
     rng = np.random.default_rng(level)
     poses = random_poses(rng, 5)
     cage = model.cage(poses)  # eq. 5 on every base vertex, then eq. 7
-    S = model.levels[level].S
+    S = model.surface_operator(level)
     expected = np.stack([S @ c for c in cage])
     got = model.vertices(poses, level=level)
     np.testing.assert_allclose(got, expected, atol=1e-12)
@@ -47,10 +47,18 @@ def signed_volume(V, tris):
 
 
 def test_skin_is_outward_oriented_with_a_plausible_volume(model):
+    """Positive volume (outward faces) of an adult upper body. Control polygons shrink onto
+    the limit surface level by level while polygons inscribed in it (``limit=True``) grow:
+    the two sandwich the smooth skin's volume."""
     pose = neutral_seated_pose().vector
-    for level in range(4):
-        vol = signed_volume(model.vertices(pose, level=level)[0], model.triangles_at(level))
-        assert 0.035 < vol < 0.08  # m^3: an adult upper body (torso, head, arms)
+    control = BodyModel(limit=False)
+    inscribed = [signed_volume(model.vertices(pose, level=lv)[0], model.triangles_at(lv))
+                 for lv in range(4)]
+    outer = [signed_volume(control.vertices(pose, level=lv)[0], control.triangles_at(lv))
+             for lv in range(4)]
+    assert all(0.03 < v < 0.08 for v in inscribed + outer)  # m^3
+    assert np.all(np.diff(inscribed) > 0) and np.all(np.diff(outer) < 0)
+    assert 0 < outer[3] - inscribed[3] < 0.005 * inscribed[3]
 
 
 def test_subdivided_model_proportions(model):
@@ -107,7 +115,7 @@ def test_hidden_part_collapses_and_ignores_its_dofs(model, hidden_part, dofs):
     assert pure.sum() > 50
     assert np.ptp(V[0][pure], axis=0).max() < 1e-12
     # and that anchor lies inside the bounding box of the visible body
-    rest = V[0][share[:, hidden_joints].sum(1) < 1e-12]
+    rest = V[0][~pure]
     assert (V[0][pure][0] > rest.min(0)).all() and (V[0][pure][0] < rest.max(0)).all()
 
 

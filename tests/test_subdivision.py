@@ -6,7 +6,8 @@ import pytest
 from scipy.spatial import cKDTree
 
 from glpose.body import load_base_mesh
-from glpose.subdivision import catmull_clark_step, edge_table, subdivision_levels, topology_report
+from glpose.subdivision import (catmull_clark_step, edge_table, limit_operator, subdivision_levels,
+                                topology_report)
 
 
 def torus_grid(n, m, rng):
@@ -80,6 +81,41 @@ def test_regular_region_equals_bicubic_bspline(level):
     V = top.S @ P
     np.testing.assert_allclose(limit_positions(V, top.faces), bspline_surface(P, n, m, params),
                                atol=1e-12)
+
+
+def test_limit_operator_matches_regular_mask_and_bspline():
+    rng = np.random.default_rng(2)
+    n, m = 6, 5
+    P, faces, params = torus_grid(n, m, rng)
+    np.testing.assert_allclose(limit_operator(faces, len(P)) @ P, limit_positions(P, faces),
+                               atol=1e-12)
+    np.testing.assert_allclose(limit_operator(faces, len(P)) @ P,
+                               bspline_surface(P, n, m, params), atol=1e-12)
+
+
+def test_limit_operator_is_where_vertex_points_converge_on_body_mesh():
+    """At extraordinary vertices too (valence 3, 5, ...): the base vertices' descendants
+    (the first n rows of every level) converge to the limit points, about 4x closer per
+    level, and limit points are invariant under subdivision."""
+    V, faces, *_ = load_base_mesh()
+    n = len(V)
+    limit = limit_operator(faces, n) @ V
+    assert set(np.bincount(edge_table(faces)[0].ravel())) - {4}  # extraordinary vertices exist
+    errors = []
+    for lv in subdivision_levels(faces, n, 4):
+        errors.append(np.abs(lv.S[:n] @ V - limit).max())
+        own = limit_operator(lv.faces, lv.S.shape[0])[:n] @ (lv.S @ V)
+        np.testing.assert_allclose(own, limit, atol=1e-12)
+    ratios = np.array(errors[1:]) / np.array(errors[:-1])
+    assert np.all((ratios > 0.2) & (ratios < 0.3)), ratios
+    assert errors[-1] < 1e-3 * np.ptp(V, axis=0).max()
+
+
+def test_limit_operator_rows_are_affine_and_nonnegative():
+    V, faces, *_ = load_base_mesh()
+    L = limit_operator(faces, len(V))
+    np.testing.assert_allclose(np.asarray(L.sum(axis=1)).ravel(), 1.0, atol=1e-12)
+    assert L.min() >= 0
 
 
 def loop_catmull_clark(V, faces):
