@@ -7,9 +7,11 @@ Poses: ``--poses`` seeded draws from :func:`sample_seated_poses` (documented the
 is rendered in the default studio rig at 640x480 by glpose, damaged as in ``glpose demo``
 (:func:`glpose.synthetic.damage_mask`), and fitted. Reports per (method, fitness): mean and
 median MPJPE (mm), the share of poses with every joint within 50 mm, evaluations and seconds
-per pose. ``--cma`` adds the same schedule driven by CMA-ES (package ``cma``) at the same
-evaluation budget per stage; ``--noise`` and ``--focal`` report how ``combined`` degrades
-with segmentation noise and with a 1% error in the focal lengths.
+per pose. ``--cma`` adds ``combined`` driven by CMA-ES (package ``cma``) at the same
+evaluation budget per stage, restarts included (the same stages and torso pivot; CMA-ES starts
+each stage from the current pose with sigma = 0.3 of the range, 0.05 for the combined step,
+not from the hull screen); ``--noise`` and ``--focal`` report how ``combined`` degrades with
+segmentation noise and with a 1% error in the focal lengths.
 """
 
 import argparse
@@ -22,12 +24,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from glpose.body import BodyModel  # noqa: E402
+from glpose.body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel  # noqa: E402
 from glpose.calibration import Rig, load_rig  # noqa: E402
 from glpose.camera import Camera  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.fitting import Fitter, get_schedule, default_start  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
+from glpose.hull import SilhouetteTest  # noqa: E402
 from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
 from glpose.skeleton import DOF_INDEX, N_DOF  # noqa: E402
@@ -87,10 +90,10 @@ class CMAStageRunner:
                                                            "verbose": -9, "maxfevals": budget})
             while not es.stop():
                 X = np.array(es.ask())
-                poses = np.repeat(pose[None], len(X), axis=0)
-                poses[:, idx] = lo + X * (hi - lo)
+                poses = self.fitter._place(stage, pose, lo + X * (hi - lo))  # pivot included
                 es.tell(list(X), list(self.fitter.costs(poses, visible)))
-            pose[idx] = lo + np.asarray(es.result.xbest) * (hi - lo)
+            best = lo + np.asarray(es.result.xbest)[None] * (hi - lo)
+            pose = self.fitter._place(stage, pose, best)[0]
             fitted |= set(stage.parts)
         return pose
 
@@ -107,10 +110,10 @@ def main():
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=2)
+    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
     truths = sample_seated_poses(args.poses)
     ctx = create_context()
-    with Evaluator(model, rig, scale=1.0, ctx=ctx) as ev:
+    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, scale=1.0, ctx=ctx) as ev:
         clean = ev.render_masks(truths)
     rows = []
 
@@ -127,11 +130,13 @@ def main():
                 masks = masks_for(i, noise)
                 ev.set_observed(masks)
                 bounds = search_bounds(fit_rig, masks, model)
-                fitter = Fitter(ev, model, bounds, fitness=fitness, seed=i)
+                fitter = Fitter(ev, model, bounds, fitness=fitness, seed=i,
+                                hull=SilhouetteTest(fit_rig, masks))
                 t0 = time.perf_counter()
                 fit = fitter.fit(method)
                 if driver == "cma":
-                    budgets = [r.evaluations for r in fit.stages]
+                    budgets = [r.evaluations * st.restarts
+                               for r, st in zip(fit.stages, get_schedule(method))]
                     t0 = time.perf_counter()
                     fitter.evaluations = 0
                     pose = CMAStageRunner(fitter).run(get_schedule(method), default_start(bounds),
@@ -159,7 +164,7 @@ def main():
     for fitness in args.fitness.split(","):
         for method in args.methods.split(","):
             run_config(f"{method}/{fitness}", method, fitness, rig)
-            if args.cma:
+            if args.cma and method == "combined":
                 run_config(f"{method}/{fitness} (CMA-ES)", method, fitness, rig, driver="cma")
     best_fitness = args.fitness.split(",")[-1]
     if args.noise:

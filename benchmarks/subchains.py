@@ -21,11 +21,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from accuracy import sample_seated_poses  # noqa: E402
 
-from glpose.body import BodyModel  # noqa: E402
+from glpose.body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel  # noqa: E402
 from glpose.calibration import load_rig  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.fitting import Fitter  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
+from glpose.hull import SilhouetteTest  # noqa: E402
 from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
 from glpose.synthetic import damage_mask  # noqa: E402
@@ -37,10 +38,10 @@ def main():
     p.add_argument("--scale", type=float, default=0.5)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=2)
+    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
     truths = sample_seated_poses(args.poses)
     ctx = create_context()
-    with Evaluator(model, rig, ctx=ctx) as ev:
+    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, ctx=ctx) as ev:
         clean = ev.render_masks(truths)
     rows = {True: [], False: []}
     with Evaluator(model, rig, scale=args.scale, ctx=ctx) as ev:
@@ -51,7 +52,8 @@ def main():
             bounds = search_bounds(rig, masks, model)
             for batched in (True, False):
                 t0 = time.perf_counter()
-                fit = Fitter(ev, model, bounds, seed=i).fit("hierarchical", batched=batched)
+                fit = Fitter(ev, model, bounds, seed=i, hull=SilhouetteTest(rig, masks)).fit(
+                    "hierarchical", batched=batched)
                 dt = time.perf_counter() - t0
                 err = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth))[0]
                 rows[batched].append((dt, fit.evaluations, err))

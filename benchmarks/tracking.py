@@ -18,7 +18,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from glpose.body import BodyModel  # noqa: E402
+from glpose.body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel  # noqa: E402
 from glpose.calibration import load_rig  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
@@ -49,10 +49,10 @@ def main():
     p.add_argument("--scale", type=float, default=0.5)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=2)
+    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
     truth = smooth_motion(args.frames)
     ctx = create_context()
-    with Evaluator(model, rig, ctx=ctx) as ev:
+    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, ctx=ctx) as ev:
         clean = ev.render_masks(truth)
     rng = np.random.default_rng(0)
     seq = [[damage_mask(m[: c.height, : c.width], rng) for m, c in zip(f, rig)] for f in clean]

@@ -148,6 +148,8 @@ class Evaluator:
         Triangles per view (per particle and camera).
     observed_pixels : (C,) int64
         Observed silhouette pixels T_c at the evaluated resolution (:meth:`set_observed`).
+    observed_masks : (C, h, w) bool or None
+        The observed silhouettes as uploaded (OpenCV rows, ``(w, h)`` = :attr:`tile_size`).
     profile : bool
         When True, :meth:`evaluate` waits for the GPU after each stage and stores seconds per
         stage in :attr:`last_timings`: ``kinematics`` (CPU), ``upload_skin``, ``draw``,
@@ -179,6 +181,7 @@ class Evaluator:
         self.n_vertices, self.n_triangles = len(joints), len(triangles)
         self.profile, self.last_timings = False, {}
         self.observed_pixels = np.zeros(len(self.cameras), dtype=np.int64)
+        self.observed_masks = None
         self._owns_ctx = ctx is None
         self.ctx = create_context() if ctx is None else ctx
         info = self.ctx.info
@@ -332,7 +335,8 @@ class Evaluator:
         activate(self.ctx)
         self._observed.write(layers.tobytes())
         self._has_observed = True
-        self.observed_pixels = (layers > 0).sum(axis=(1, 2)).astype(np.int64)
+        self.observed_masks = layers > 0
+        self.observed_pixels = self.observed_masks.sum(axis=(1, 2)).astype(np.int64)
         return self.observed_pixels
 
     # --- evaluation -----------------------------------------------------------------------

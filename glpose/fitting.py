@@ -12,14 +12,19 @@ are hidden (§VI-D). In sequential mode a stage also sees the siblings fitted be
 """
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .body import PART_NAMES
+from .body import PART_NAMES, PARTS
 from .fitness import get_fitness
-from .pso import PSO, ExponentialInertia, run_swarms_batched
-from .skeleton import DOF_INDEX, DOF_NAMES, N_DOF
+from .hull import SilhouetteTest
+from .pso import PSO, VELOCITY_LIMIT, ExponentialInertia, run_swarms_batched
+from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINTS, N_DOF
+
+# Child joints of every joint (the bones hanging from it), for screening.
+CHILDREN = {i: [c for c, (_, parent) in enumerate(JOINTS) if parent == i]
+            for i in range(len(JOINTS))}
 
 
 @dataclass(frozen=True)
@@ -44,6 +49,22 @@ class Stage:
         as a fraction of each DOF's range (clipped), the current pose itself is particle 0.
     restarts : int
         Independent swarms run together in the same batch; the best one is kept.
+    screen : int
+        With a :class:`glpose.hull.SilhouetteTest` (``Fitter(hull=...)``), this many uniform
+        random candidates are screened before the swarm starts and it starts from the
+        ``n_particles`` whose bones lie most inside the silhouettes: the limb's small basin
+        is found by geometry instead of by chance, for no fitness evaluations. 0 = start
+        uniformly at random (the paper).
+    pivot : tuple of str
+        Joints whose mean position stays where it was while the stage's (root orientation)
+        DOF change: the root location moves with them (clipped to its bounds). Rotating the
+        torso about its centre found by the location stage, not about the waist, removes
+        the lean/shift ambiguity of an upright torso placed on a leaning one (beyond the
+        paper, whose stage 2 turns the torso about the fixed root). Empty = no pivot.
+    velocity_limit : float or None
+        Largest velocity per iteration as a fraction of each DOF's range; None =
+        :data:`glpose.pso.VELOCITY_LIMIT`. A local step keeps it near ``init_sigma`` so the
+        swarm searches around the pose it starts from instead of leaving it.
     """
 
     name: str
@@ -54,23 +75,40 @@ class Stage:
     w_start: float = None
     init_sigma: float = None
     restarts: int = 1
+    screen: int = 0
+    pivot: tuple = ()
+    velocity_limit: float = None
 
 
 # N per stage: the paper samples the 4-DOF upper-arm stages more densely (§VI-D); we use
-# N = 20 for 2-3 DOF stages and N = 35 for the 4-DOF ones, and run two independent swarms for
-# each 4-DOF stage in the same batch, keeping the better (beyond the paper: on the accuracy
-# benchmark this removed most upper-arm local minima for ~1,100 more evaluations per pose).
+# N = 20 for 2-3 DOF stages and N = 35 for the 4-DOF ones.
+#
+# Beyond the paper (each measured on the accuracy benchmark, benchmarks/accuracy.py):
+# * the torso turns about its centre (``pivot``): stage 1 places an upright torso on the
+#   observed one, which for a leaning person puts the waist where the torso's middle is;
+#   turning about the fixed waist (the paper) cannot undo that shift, turning about the
+#   torso centre can;
+# * each 4-DOF upper-arm stage runs two independent swarms in the same batch and keeps the
+#   better (``restarts``), and each swarm starts from the best of 2,000 random arms screened
+#   by the silhouettes' visual hull (``screen``; no fitness evaluations): with the forearm
+#   hidden, an upper arm laid along the observed forearm can score better than the true one,
+#   and a swarm started anywhere finds that basin as often as the right one.
+# ``paper-hierarchical`` and ``paper-combined`` are Table II as printed: one swarm per stage,
+# uniform starts, the waist fixed in stage 2.
+TORSO_CENTRE = ("root", "clavicle_neck")  # joints whose mean is the torso's centre
 HIERARCHICAL = (
     Stage("root location", ("root_x", "root_y", "root_z"), ("torso",), 20, "torso-location"),
-    Stage("root orientation", ("alpha0", "beta0", "gamma0"), ("torso",), 20, "torso-orientation"),
+    Stage("root orientation", ("alpha0", "beta0", "gamma0"), ("torso",), 20, "torso-orientation",
+          pivot=TORSO_CENTRE),
     Stage("neck and head", ("alpha1", "gamma1"), ("head",), 20, "upper"),
     Stage("left upper arm", ("alpha2", "gamma2", "alpha3", "gamma3"), ("left_upper_arm",), 35,
-          "upper", restarts=2),
+          "upper", restarts=2, screen=2000),
     Stage("right upper arm", ("alpha5", "gamma5", "alpha6", "gamma6"), ("right_upper_arm",), 35,
-          "upper", restarts=2),
+          "upper", restarts=2, screen=2000),
     Stage("left lower arm", ("beta3", "alpha4"), ("left_lower_arm",), 20, "lower"),
     Stage("right lower arm", ("beta6", "alpha7"), ("right_lower_arm",), 20, "lower"),
 )
+PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, pivot=()) for s in HIERARCHICAL)
 FULL = (Stage("full", DOF_NAMES, PART_NAMES, 60, "full"),)
 COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start=0.5,
                       init_sigma=0.03)
@@ -78,6 +116,8 @@ SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
     "combined": HIERARCHICAL + (COMBINED_STEP,),
+    "paper-hierarchical": PAPER_HIERARCHICAL,
+    "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
 
 
@@ -119,10 +159,12 @@ class Fitter:
     seed : int
     progress : callable, optional
         ``progress(stage_name, iteration, gbest, w, evaluations)`` after every iteration.
+    hull : glpose.hull.SilhouetteTest, optional
+        Enables the stages' ``screen``.
     """
 
     def __init__(self, evaluator, model, bounds, fitness="xor", n_particles=10, seed=0,
-                 progress=None):
+                 progress=None, hull=None):
         self.evaluator, self.model = evaluator, model
         self.bounds = np.asarray(bounds, dtype=np.float64)
         self.fitness_name = fitness
@@ -130,6 +172,7 @@ class Fitter:
         self.n_particles = n_particles
         self.rng = np.random.default_rng(seed)
         self.progress = progress
+        self.hull = hull
         self.evaluations = 0
 
     # --- objective -------------------------------------------------------------------
@@ -153,25 +196,83 @@ class Fitter:
         return out
 
     # --- schedules -------------------------------------------------------------------
-    def _swarm(self, stage, pose):
+    def _swarm(self, stage, pose, init=None):
         idx = np.array([DOF_INDEX[n] for n in stage.dofs])
         bounds = self.bounds[:, idx]
-        init = None
-        if stage.init_sigma is not None:
+        if init is None and stage.init_sigma is not None:
             sigma = stage.init_sigma * (bounds[1] - bounds[0])
             centre = pose[idx]
             init = centre + sigma * self.rng.standard_normal((self.n_particles, len(idx)))
             init[0] = centre
         schedule = ExponentialInertia(stage.n_changes, w_start=stage.w_start)
-        return idx, PSO(bounds, self.n_particles, schedule, self.rng.integers(2**63), init)
+        vmax = VELOCITY_LIMIT if stage.velocity_limit is None else stage.velocity_limit
+        return idx, PSO(bounds, self.n_particles, schedule, self.rng.integers(2**63), init,
+                        velocity_limit=vmax)
 
-    def _evaluate_swarms(self, items, pose, swarms, visible, names):
+    def _screened_swarms(self, stages, pose, fitted):
+        """One swarm per stage; a stage with ``screen`` (and a :attr:`hull`) starts from the
+        candidates whose bones lie most inside the silhouettes (:meth:`_hull_screen`)."""
+        residual = None
+        if self.hull is not None and any(st.screen for st in stages):
+            residual = self._residual(pose, fitted)
+        swarms = []
+        for st in stages:
+            init = self._hull_screen(st, pose, residual) if residual is not None and st.screen \
+                else None
+            swarms.append(self._swarm(st, pose, init=init))
+        return swarms
+
+    def _residual(self, pose, fitted):
+        """Observed pixels the parts fitted so far leave unexplained, as a
+        :class:`~glpose.hull.SilhouetteTest` in the evaluator's cameras (one render)."""
+        ev = self.evaluator
+        observed = getattr(ev, "observed_masks", None)
+        if observed is None or not hasattr(ev, "render_masks"):
+            return None
+        if fitted:
+            drawn = ev.render_masks(pose[None], tuple(sorted(fitted)))[0]
+            self.evaluations += 1
+        else:
+            drawn = np.zeros_like(observed)
+        return SilhouetteTest(ev.cameras, [(o & ~m)[: c.height, : c.width] for o, m, c in
+                                           zip(observed, drawn, ev.cameras)], dilate_px=1)
+
+    def _hull_screen(self, stage, pose, residual=None):
+        """The ``n_particles`` best of ``stage.screen`` uniform candidates by the share of
+        points on the stage's bones (quarter points of every bone of its parts) that are
+        consistent with every silhouette. Only kinematics and projections on the CPU: no
+        fitness evaluations are spent."""
+        idx = np.array([DOF_INDEX[n] for n in stage.dofs])
+        lo, hi = self.bounds[:, idx]
+        X = self.rng.uniform(lo, hi, (max(stage.screen, self.n_particles), len(idx)))
+        joints = self.model.joint_positions(self._place(stage, pose, X))  # (M, 12, 3)
+        bones = [(JOINT_INDEX[j], c) for part in stage.parts for j in PARTS[part][0]
+                 for c in CHILDREN[JOINT_INDEX[j]]]
+        t = np.array([0.25, 0.5, 0.75, 1.0])[None, :, None, None]
+        a = joints[:, [j for j, _ in bones]][:, None]
+        b = joints[:, [c for _, c in bones]][:, None]
+        points = a + t * (b - a)
+        share = self.hull.consistent(points).mean(axis=(1, 2))
+        if residual is not None:  # ties broken by the unexplained pixels the bones reach
+            share = share + 0.5 * residual.hits(points).mean(axis=(1, 2, 3))
+        order = np.argsort(-share, kind="stable")
+        return X[order[: self.n_particles]]
+
+    def _place(self, stage, pose, X):
+        """Full poses (M, 20) with the stage's DOF at ``X`` (M, d) and the others from
+        ``pose``; with a ``pivot``, the root location shifted to keep the pivot in place."""
+        poses = np.repeat(pose[None], len(X), axis=0)
+        poses[:, [DOF_INDEX[n] for n in stage.dofs]] = X
+        if stage.pivot:
+            pivot = [JOINT_INDEX[j] for j in stage.pivot]
+            before = self.model.joint_positions(pose)[pivot].mean(axis=0)
+            after = self.model.joint_positions(poses)[:, pivot].mean(axis=1)
+            poses[:, :3] = np.clip(poses[:, :3] + before - after, *self.bounds[:, :3])
+        return poses
+
+    def _evaluate_swarms(self, items, pose, swarms, visible, names, stages):
         """Costs of the active swarms' positions ``items`` [(i, X_i)], in one batch."""
-        evaluated = []
-        for i, X in items:
-            poses = np.repeat(pose[None], len(X), axis=0)
-            poses[:, swarms[i][0]] = X
-            evaluated.append((poses, visible[i]))
+        evaluated = [(self._place(stages[i], pose, X), visible[i]) for i, X in items]
         costs = self.costs_batch(evaluated)
         if self.progress:  # one line per batch: the best of its active swarms
             live = [swarms[i][1] for i, _ in items]
@@ -199,18 +300,24 @@ class Fitter:
             # batched: the whole group in one lockstep batch; sequential: stage by stage
             for unit in ([group] if batched else [[s] for s in group]):
                 members = [k for k, st in enumerate(unit) for _ in range(st.restarts)]
-                swarms = [self._swarm(unit[k], pose) for k in members]
                 visible = [tuple(sorted((before if batched else fitted) | set(unit[k].parts)))
                            for k in members]
+                stages = [unit[k] for k in members]
+                swarms = self._screened_swarms(stages, pose, before if batched else fitted)
                 out = run_swarms_batched(
-                    lambda items, sw=swarms, vis=visible, names=[unit[k].name for k in members]:
-                    self._evaluate_swarms(items, pose, sw, vis, names), [sw for _, sw in swarms])
+                    lambda items, sw=swarms, vis=visible, names=[s.name for s in stages]:
+                    self._evaluate_swarms(items, pose, sw, vis, names, stages),
+                    [sw for _, sw in swarms])
+                placed = pose.copy()
                 for k, st in enumerate(unit):  # keep the best restart of every stage
                     best = min((j for j, m in enumerate(members) if m == k),
                                key=lambda j: out[j].best_cost)
-                    pose[swarms[best][0]] = out[best].best_position
+                    moved = self._place(st, pose, out[best].best_position[None])[0]
+                    changed = moved != pose
+                    placed[changed] = moved[changed]
                     out[best].stage = st.name
                     results.append(out[best])
+                pose = placed
                 if not batched:
                     fitted |= {p for st in unit for p in st.parts}
             fitted |= {p for st in group for p in st.parts}

@@ -69,6 +69,51 @@ def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
     return grid[keep & (seen >= max(2, len(masks) - 1))]
 
 
+class SilhouetteTest:
+    """Is a 3-D point consistent with the silhouettes? The visual hull as a function.
+
+    A point passes in a camera when it projects inside the silhouette (dilated by
+    ``dilate_px`` for segmentation noise) or outside the image; it is consistent when it
+    passes in every camera. Used to screen candidate limb poses before the swarm starts
+    (:class:`glpose.fitting.Stage` ``screen``): a limb whose bones leave the hull cannot be
+    right, whatever the other limbs do. Masks are used as given (undistorted, rig order).
+    """
+
+    def __init__(self, rig, masks, dilate_px=DILATE_PX):
+        kernel = np.ones((2 * dilate_px + 1,) * 2, np.uint8)
+        self.cameras = list(rig)
+        self.masks = [cv2.dilate(np.asarray(m, np.uint8), kernel) > 0 for m in masks]
+        if len(self.masks) != len(self.cameras):
+            raise ValueError(f"{len(self.masks)} masks for {len(self.cameras)} cameras")
+
+    def _lookup(self, points):
+        """(N, C) bools ``hit`` (inside camera c's dilated silhouette) and ``seen`` (in front
+        of camera c and inside its image) for world points (N, 3)."""
+        hit = np.zeros((len(points), len(self.cameras)), bool)
+        seen = np.zeros_like(hit)
+        for c, (camera, mask) in enumerate(zip(self.cameras, self.masks)):
+            depth = camera.world_to_camera(points)[:, 2]
+            u, v = np.round(camera.project_pinhole(points)).astype(np.int64).T
+            h, w = mask.shape
+            seen[:, c] = (depth > 0) & (u >= 0) & (u < w) & (v >= 0) & (v < h)
+            hit[seen[:, c], c] = mask[v[seen[:, c]], u[seen[:, c]]]
+        return hit, seen
+
+    def hits(self, points):
+        """(..., C) bool: the world point (..., 3) projects inside camera c's silhouette;
+        False behind the camera or outside its image."""
+        points = np.asarray(points, np.float64)
+        hit, _ = self._lookup(points.reshape(-1, 3))
+        return hit.reshape(*points.shape[:-1], len(self.cameras))
+
+    def consistent(self, points):
+        """(...,) bool for world points (..., 3), metres: inside the silhouette of every
+        camera that sees them."""
+        points = np.asarray(points, np.float64)
+        hit, seen = self._lookup(points.reshape(-1, 3))
+        return (hit | ~seen).all(axis=1).reshape(points.shape[:-1])
+
+
 def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
     """Root location search box from the silhouettes (module docstring).
 

@@ -10,7 +10,7 @@ from . import __version__
 from .errors import InputError
 from .fitness import per_camera_report
 from .fitting import Fitter
-from .hull import root_bounds
+from .hull import SilhouetteTest, root_bounds
 from .skeleton import DOF_INDEX, JOINT_NAMES, Pose, base_rotation, dof_bounds
 
 
@@ -85,7 +85,7 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     """
     bounds = search_bounds(rig, masks, model) if bounds is None else bounds
     fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles, seed=seed,
-                    progress=progress)
+                    progress=progress, hull=SilhouetteTest(rig, masks))
     t0 = time.perf_counter()
     fit = fitter.fit(method, start_pose=start_pose, batched=batched)
     fit.seconds = time.perf_counter() - t0

@@ -1,5 +1,6 @@
 """Fitting on synthetic silhouettes: root bounds from the hull, schedules, tracking, CLI."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -9,11 +10,11 @@ from glpose.body import BodyModel
 from glpose.calibration import load_rig
 from glpose.cli import main
 from glpose.evaluator import Evaluator
-from glpose.fitting import HIERARCHICAL, SCHEDULES, get_schedule
-from glpose.hull import root_bounds, triangulate_centroids
-from glpose.pipeline import fit_silhouettes, mpjpe
+from glpose.fitting import HIERARCHICAL, SCHEDULES, Fitter, get_schedule
+from glpose.hull import SilhouetteTest, root_bounds, triangulate_centroids
+from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds
 from glpose.resources import asset_path
-from glpose.skeleton import DOF_NAMES, Pose
+from glpose.skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, Pose, dof_bounds
 from glpose.synthetic import damage_mask
 from glpose.tracking import Tracker, smooth_poses, tracking_bounds
 
@@ -57,7 +58,14 @@ def test_schedules_are_data_with_table_two_stages():
         s.n_changes for s in HIERARCHICAL if len(s.dofs) < 4)  # denser for the 4-DOF stages
     with pytest.raises(ValueError, match="valid: hierarchical, full, combined"):
         get_schedule("greedy")
-    assert set(SCHEDULES) == {"hierarchical", "full", "combined"}
+    assert set(SCHEDULES) == {"hierarchical", "full", "combined", "paper-hierarchical",
+                              "paper-combined"}
+    # the paper's variant: the same stages as printed (one uniform swarm each, waist fixed)
+    paper = get_schedule("paper-hierarchical")
+    assert [s.dofs for s in paper] == dofs and [s.parts for s in paper] == [
+        s.parts for s in HIERARCHICAL]
+    assert all(s.restarts == 1 and not s.screen and not s.pivot for s in paper)
+    assert get_schedule("paper-combined")[:-1] == paper
 
 
 def test_root_bounds_from_silhouettes_contain_the_root(gl_session, model, rig, truth):
@@ -156,3 +164,72 @@ def test_demo_and_boundary_commands(tmp_path, capsys):
     assert summary["runs"] == 3 and len(summary["optima_deg"]) == 3
     assert summary["optimum_mean"] < -3.0  # close to a perfect cover of four cameras (-4)
     assert (out / "surface.png").exists()
+
+
+def test_silhouette_test_passes_the_true_bones_and_rejects_points_off_the_body(
+        gl_session, model, rig, truth):
+    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
+    hull = SilhouetteTest(rig, masks)
+    J = model.joint_positions(truth.vector)
+    t = np.linspace(0.25, 1.0, 4)[:, None, None]
+    bones = [(JOINT_INDEX["l_shoulder"], JOINT_INDEX["l_elbow"]),
+             (JOINT_INDEX["l_elbow"], JOINT_INDEX["l_wrist"]),
+             (JOINT_INDEX["r_shoulder"], JOINT_INDEX["r_elbow"])]
+    points = np.concatenate([J[a] + t * (J[b] - J[a]) for a, b in bones]).reshape(-1, 3)
+    assert hull.consistent(points).all()
+    up = np.asarray(model.up, float)
+    beside = J[JOINT_INDEX["l_shoulder"]] + 0.5 * np.cross(up, [1.0, 0.0, 0.0])
+    above = J[JOINT_INDEX["head_top"]] + 0.3 * up
+    assert not hull.consistent(np.array([beside, above])).any()
+    far = rig[0].center + 100.0 * (rig[0].center - J[0])  # behind camera 0, outside the others
+    assert hull.consistent(far[None]).shape == (1,)
+
+
+def test_hull_screen_starts_the_arm_swarm_inside_the_silhouettes(gl_session, model, rig, truth):
+    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
+    stage = dataclasses.replace(next(s for s in HIERARCHICAL if s.name == "left upper arm"),
+                                screen=1000)
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model),
+                        hull=SilhouetteTest(rig, masks))
+        init = fitter._hull_screen(stage, truth.vector)
+        assert fitter.evaluations == 0  # the screen itself spends no fitness evaluations
+        residual = fitter._residual(truth.vector, {"torso", "head"})  # one render
+        assert fitter.evaluations == 1
+        with_residual = fitter._hull_screen(stage, truth.vector, residual)
+        random = Fitter(ev, model, fitter.bounds)._swarm(stage, truth.vector)[1].X
+    idx = [DOF_INDEX[n] for n in stage.dofs]
+    assert init.shape == with_residual.shape == (fitter.n_particles, len(idx))
+    # the residual (observed minus torso and head) holds the arms, in every camera
+    arm = model.joint_positions(truth.vector)[[JOINT_INDEX["l_elbow"], JOINT_INDEX["l_wrist"]]]
+    assert residual.hits(arm).mean() > 0.5
+
+    def elbow_error(X):
+        poses = np.repeat(truth.vector[None], len(X), axis=0)
+        poses[:, idx] = X
+        elbow = model.joint_positions(poses)[:, JOINT_INDEX["l_elbow"]]
+        return np.linalg.norm(elbow - model.joint_positions(truth.vector)[JOINT_INDEX["l_elbow"]],
+                              axis=1)
+
+    assert np.median(elbow_error(init)) < 0.5 * np.median(elbow_error(random))
+    assert np.median(elbow_error(with_residual)) < 0.5 * np.median(elbow_error(random))
+
+
+def test_orientation_stage_turns_the_torso_about_its_centre(model, truth):
+    stage = next(s for s in HIERARCHICAL if s.name == "root orientation")
+    assert stage.pivot
+    bounds = dof_bounds([-5, -5, -5], [5, 5, 5])
+    fitter = Fitter(None, model, bounds)
+    rng = np.random.default_rng(0)
+    X = rng.uniform(*bounds[:, [DOF_INDEX[n] for n in stage.dofs]], (8, 3))
+    poses = fitter._place(stage, truth.vector, X)
+    pivot = [JOINT_INDEX[j] for j in stage.pivot]
+    centre = model.joint_positions(truth.vector)[pivot].mean(axis=0)
+    np.testing.assert_allclose(model.joint_positions(poses)[:, pivot].mean(axis=1),
+                               np.broadcast_to(centre, (8, 3)), atol=1e-12)
+    np.testing.assert_allclose(poses[:, 3:6], X)  # the stage's own DOF as given
+    assert np.abs(poses[:, :3] - truth.vector[:3]).max() > 0.05  # the waist moved
+    paper = dataclasses.replace(stage, pivot=())
+    np.testing.assert_allclose(fitter._place(paper, truth.vector, X)[:, :3],
+                               np.broadcast_to(truth.vector[:3], (8, 3)))

@@ -12,7 +12,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..body import BodyModel
+from ..body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel
 from ..calibration import load_rig
 from ..evaluator import Evaluator
 from ..fitness import get_fitness
@@ -69,12 +69,12 @@ def run(args):
     refuse_existing([json_path, png_path], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
     truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
-    model = BodyModel(up=rig.up, max_level=2)
+    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
     rng = np.random.default_rng(args.seed)
     idx = np.array([DOF_INDEX[n] for n in FREE])
     bounds = np.radians(np.array([DOF_BOUNDS_DEG[n] for n in FREE]).T)
     fitness = get_fitness("paper")
-    with Evaluator(model, rig, scale=1.0) as ev:
+    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, scale=1.0) as ev:
         clean = ev.render_masks(truth.vector)[0]
     masks = [damage_mask(m[: c.height, : c.width], rng) for m, c in zip(clean, rig)]
     progress = StageProgress(args.quiet)

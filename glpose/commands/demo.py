@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..body import DEFAULT_LEVEL, BodyModel, export_mesh
+from ..body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel, export_mesh
 from ..calibration import load_rig
 from ..evaluator import Evaluator
 from ..pipeline import mpjpe, result_dict
@@ -40,9 +40,9 @@ def run(args):
     refuse_existing([result_path, out / "model.glb"], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
     truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
-    model = BodyModel(up=rig.up, max_level=args.level)
+    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
     rng = np.random.default_rng(args.seed)
-    with Evaluator(model, rig, level=DEFAULT_LEVEL, scale=1.0) as ev:  # the "camera images"
+    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, scale=1.0) as ev:  # the "camera images"
         clean = ev.render_masks(truth.vector)[0]
     masks = [damage_mask(m[: c.height, : c.width], rng) for m, c in zip(clean, rig)]
     os.makedirs(out / "masks", exist_ok=True)
