@@ -231,27 +231,32 @@ class BodyModel:
     def n_base_vertices(self):
         return len(self.local_vertices)
 
-    def blend_weights(self, level=DEFAULT_LEVEL):
+    def blend_weights(self, level=DEFAULT_LEVEL, limit=None):
         """Precomputed skinning of a level: ``u`` (K, 12, 4) float64 with
         ``p_k = sum_j T_j @ u[k, j]`` (module docstring). ``u[k, j, 3]`` is the share of
-        joint ``j`` in vertex ``k``; the shares of a vertex sum to 1."""
-        if level not in self._blend:
-            S = self.surface_operator(level)
+        joint ``j`` in vertex ``k``; the shares of a vertex sum to 1. ``limit`` overrides
+        :attr:`limit` (``blend_weights(0, limit=False)`` is the control cage itself, one
+        joint per vertex, whose convex hull holds every level's skin)."""
+        limit = self.limit if limit is None else bool(limit)
+        if (level, limit) not in self._blend:
+            S = self.surface_operator(level, limit)
             homogeneous = np.c_[self.local_vertices, np.ones(self.n_base_vertices)]
             u = np.zeros((S.shape[0], N_JOINTS, 4))
             for j in range(N_JOINTS):
                 mask = self.vertex_joint == j
                 if mask.any():
                     u[:, j] = S[:, mask] @ homogeneous[mask]
-            self._blend[level] = u
-        return self._blend[level]
+            self._blend[level, limit] = u
+        return self._blend[level, limit]
 
-    def surface_operator(self, level=DEFAULT_LEVEL):
+    def surface_operator(self, level=DEFAULT_LEVEL, limit=None):
         """Sparse (K, N) map from base vertices to the skin vertices of a level: the
-        subdivision operator ``S`` (eq. 7), followed by the limit operator when
-        :attr:`limit`."""
+        subdivision operator ``S`` (eq. 7), followed by the limit operator when ``limit``
+        (default :attr:`limit`)."""
         lv = self._level(level)
-        return (limit_operator(lv.faces, lv.S.shape[0]) @ lv.S).tocsr() if self.limit else lv.S
+        if self.limit if limit is None else limit:
+            return (limit_operator(lv.faces, lv.S.shape[0]) @ lv.S).tocsr()
+        return lv.S
 
     def faces_at(self, level=DEFAULT_LEVEL):
         """Quads (F, 4) of a subdivision level."""

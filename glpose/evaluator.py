@@ -176,7 +176,10 @@ class Evaluator:
         self.max_tiles, self.memory_limit = max_tiles, int(memory_limit)
         self.tile_size = (max(c.width for c in self.cameras), max(c.height for c in self.cameras))
         joints, weights = blend_table(model.blend_weights(self.level))
-        cage_joint, cage = blend_table(model.blend_weights(0))  # one joint per cage vertex
+        # the control cage, one joint per vertex: its hull holds the skin (bounds.comp)
+        cage_joint, cage = blend_table(model.blend_weights(0, limit=False))
+        if cage_joint.shape[1] != 1:
+            raise ValueError("every base-mesh vertex must follow exactly one joint")
         triangles = model.triangles_at(self.level).astype(np.uint32)
         self.n_vertices, self.n_triangles = len(joints), len(triangles)
         self.profile, self.last_timings = False, {}

@@ -62,6 +62,23 @@ def test_counts_equal_numpy_count_of_read_back_masks(gl_ctx, rig, model):
             assert fit_model.dtype == np.int64
 
 
+def test_count_boxes_are_tight_around_the_silhouettes(gl_ctx, rig, model):
+    """bounds.comp boxes each silhouette from the control cage (its convex hull holds the
+    limit-surface skin): every covered pixel inside, and no more than a few pixels of slack
+    beyond the silhouette's own bounding box (a loose box costs count.comp time)."""
+    poses = random_poses(5, seed=7)
+    with Evaluator(model, rig, ctx=gl_ctx) as ev:
+        masks = ev.render_masks(poses)
+        boxes = np.frombuffer(ev._boxes.read(size=5 * 4 * 16), np.int32).reshape(5, 4, 4)
+    for p in range(5):
+        for c, cam in enumerate(ev.cameras):
+            rows, cols = np.nonzero(masks[p, c][::-1])  # GL rows: 0 = bottom
+            x0, y0, x1, y1 = boxes[p, c]
+            assert x0 <= cols.min() and cols.max() <= x1 and y0 <= rows.min() and rows.max() <= y1
+            slack = max(cols.min() - x0, x1 - cols.max(), rows.min() - y0, y1 - rows.max())
+            assert slack < 0.1 * max(cam.width, cam.height), (p, c, boxes[p, c])
+
+
 def test_many_draws_reuse_depth_epochs_and_restart(gl_ctx, evaluator):
     poses = random_poses(3, seed=5)
     expected = evaluator.evaluate(poses)

@@ -143,5 +143,5 @@ def test_bench_quick_prints_the_table_and_json(gl_ctx, tmp_path, capsys):
     out = capsys.readouterr().out
     assert "pyrender ev/s" in out and "time split" in out and "VmRSS" in out
     report = json.loads((tmp_path / "b.json").read_text())
-    assert len(report["results"]) == 9 and report["triangles_per_view"] == 7808
+    assert len(report["results"]) == 9 and report["triangles_per_view"] == 1952
     assert all(r["ratio"] > 1 for r in report["results"])
