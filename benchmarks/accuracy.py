@@ -161,12 +161,12 @@ def main():
               f"  <=50mm {100 * row['all_joints_within_50mm']:5.1f}%  evals "
               f"{row['evaluations_per_pose']:7.0f}  s/pose {row['seconds_per_pose']:5.1f}", flush=True)
 
+    best_fitness = args.fitness.split(",")[-1]
     for fitness in args.fitness.split(","):
         for method in args.methods.split(","):
             run_config(f"{method}/{fitness}", method, fitness, rig)
-            if args.cma and method == "combined":
+            if args.cma and method == "combined" and fitness == best_fitness:
                 run_config(f"{method}/{fitness} (CMA-ES)", method, fitness, rig, driver="cma")
-    best_fitness = args.fitness.split(",")[-1]
     if args.noise:
         for noise in (0.0, 3.0, 5.0):
             run_config(f"combined/{best_fitness} noise {noise}px", "combined", best_fitness, rig, noise)

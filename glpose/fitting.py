@@ -92,7 +92,10 @@ class Stage:
 #   better (``restarts``), and each swarm starts from the best of 2,000 random arms screened
 #   by the silhouettes' visual hull (``screen``; no fitness evaluations): with the forearm
 #   hidden, an upper arm laid along the observed forearm can score better than the true one,
-#   and a swarm started anywhere finds that basin as often as the right one.
+#   and a swarm started anywhere finds that basin as often as the right one; the lower-arm
+#   stages screen 500 forearms the same way;
+# * ``combined`` runs a refinement pass (:func:`refinement`) between the hierarchy and the
+#   20-D step.
 # ``paper-hierarchical`` and ``paper-combined`` are Table II as printed: one swarm per stage,
 # uniform starts, the waist fixed in stage 2.
 TORSO_CENTRE = ("root", "clavicle_neck")  # joints whose mean is the torso's centre
@@ -105,17 +108,34 @@ HIERARCHICAL = (
           "upper", restarts=2, screen=2000),
     Stage("right upper arm", ("alpha5", "gamma5", "alpha6", "gamma6"), ("right_upper_arm",), 35,
           "upper", restarts=2, screen=2000),
-    Stage("left lower arm", ("beta3", "alpha4"), ("left_lower_arm",), 20, "lower"),
-    Stage("right lower arm", ("beta6", "alpha7"), ("right_lower_arm",), 20, "lower"),
+    Stage("left lower arm", ("beta3", "alpha4"), ("left_lower_arm",), 20, "lower", screen=500),
+    Stage("right lower arm", ("beta6", "alpha7"), ("right_lower_arm",), 20, "lower",
+          screen=500),
 )
 PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, pivot=()) for s in HIERARCHICAL)
 FULL = (Stage("full", DOF_NAMES, PART_NAMES, 60, "full"),)
 COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start=0.5,
                       init_sigma=0.03)
+
+
+def refinement(stages, n_changes=10, sigma=0.02):
+    """A block-coordinate pass over ``stages`` (beyond the paper): each stage's DOF again, as a
+    local swarm around the current pose with **every part visible** (w = 0.5, Gaussian start
+    of ``sigma`` of each range, N = ``n_changes``), sub-chains still batched. The hierarchy
+    fits each part with its descendants hidden, which biases it (an upper arm without its
+    forearm); seeing the whole body, each block corrects what that bias left, in a space
+    small enough for 10 particles."""
+    return tuple(replace(s, name=f"refine {s.name}", parts=PART_NAMES, n_changes=n_changes,
+                         group=f"refine {s.group}", w_start=0.5, init_sigma=sigma, restarts=1,
+                         screen=0) for s in stages)
+
+
+REFINEMENT = refinement(HIERARCHICAL)
 SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
-    "combined": HIERARCHICAL + (COMBINED_STEP,),
+    # N = 30 after the refinement pass keeps the whole fit under 5,000 evaluations
+    "combined": HIERARCHICAL + REFINEMENT + (replace(COMBINED_STEP, n_changes=30),),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }

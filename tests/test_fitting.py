@@ -6,7 +6,7 @@ import json
 import numpy as np
 import pytest
 
-from glpose.body import BodyModel
+from glpose.body import PART_NAMES, BodyModel
 from glpose.calibration import load_rig
 from glpose.cli import main
 from glpose.evaluator import Evaluator
@@ -52,8 +52,11 @@ def test_schedules_are_data_with_table_two_stages():
                     ("beta6", "alpha7")]
     assert sorted(sum(dofs, ())) == sorted(DOF_NAMES)  # every DOF exactly once
     combined = get_schedule("combined")
-    assert combined[:-1] == HIERARCHICAL and combined[-1].w_start == 0.5
+    assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-1].w_start == 0.5
     assert set(combined[-1].dofs) == set(DOF_NAMES)
+    refine = combined[len(HIERARCHICAL) : -1]  # the block pass: same DOF, whole body visible
+    assert [s.dofs for s in refine] == dofs
+    assert all(s.init_sigma and s.parts == tuple(PART_NAMES) for s in refine)
     assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
         s.n_changes for s in HIERARCHICAL if len(s.dofs) < 4)  # denser for the 4-DOF stages
     with pytest.raises(ValueError, match="valid: hierarchical, full, combined"):
