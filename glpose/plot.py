@@ -4,13 +4,15 @@ import cv2
 import numpy as np
 
 COLOURS = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
-           (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207)]
+           (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),
+           (0, 0, 128), (128, 128, 0), (0, 128, 128), (128, 0, 0), (90, 90, 200), (0, 0, 0)]
+LEGEND_WIDTH = 190  # pixels right of the plot area for the stage names
 
 
 def _panel(series, title, size, log=False):
     w, h = size
     img = np.full((h, w, 3), 255, np.uint8)
-    left, right, top, bottom = 70, 15, 30, 35
+    left, right, top, bottom = 70, 15 + LEGEND_WIDTH, 30, 35
     xs = np.concatenate([s[1] for s in series])
     ys = np.concatenate([s[2] for s in series])
     ys = ys[np.isfinite(ys)]
@@ -31,7 +33,7 @@ def _panel(series, title, size, log=False):
         cv2.putText(img, f"{xv:.0f}", (px(xv) - 10, h - bottom + 16), cv2.FONT_HERSHEY_SIMPLEX,
                     0.4, (0, 0, 0), 1)
     cv2.putText(img, title, (left, 20), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 1)
-    cv2.putText(img, "iteration", (w // 2 - 30, h - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1)
+    cv2.putText(img, "iteration", ((left + w - right) // 2 - 30, h - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1)
     for i, (label, x, y) in enumerate(series):
         colour = COLOURS[i % len(COLOURS)][::-1]
         y = np.log10(np.maximum(y, 1e-12)) if log else np.asarray(y, float)
@@ -39,12 +41,12 @@ def _panel(series, title, size, log=False):
         pts = np.array([[px(a), py(b)] for a, b in zip(np.asarray(x)[ok], y[ok])], np.int32)
         if len(pts) > 1:
             cv2.polylines(img, [pts], False, colour, 2, cv2.LINE_AA)
-        cv2.putText(img, label, (w - right - 170, top + 16 + 15 * i), cv2.FONT_HERSHEY_SIMPLEX,
-                    0.42, colour, 1, cv2.LINE_AA)
+        cv2.putText(img, label, (w - LEGEND_WIDTH, top + 12 + 15 * i),
+                    cv2.FONT_HERSHEY_SIMPLEX, 0.42, colour, 1, cv2.LINE_AA)
     return img
 
 
-def convergence_plot(stage_results, size=(900, 320)):
+def convergence_plot(stage_results, size=(1090, 320)):
     """Image (h, w, 3) BGR uint8: gbest (top) and inertia w (bottom) per iteration, one
     curve per stage, stages laid end to end along the iteration axis.
 
