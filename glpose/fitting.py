@@ -19,7 +19,7 @@ import numpy as np
 from .body import PART_NAMES, PARTS
 from .fitness import get_fitness
 from .hull import SilhouetteTest
-from .pso import PSO, VELOCITY_LIMIT, ExponentialInertia, run_swarms_batched
+from .pso import PSO, ExponentialInertia, run_swarms_batched
 from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINTS, N_DOF
 
 # Child joints of every joint (the bones hanging from it), for screening.
@@ -61,10 +61,6 @@ class Stage:
         torso about its centre found by the location stage, not about the waist, removes
         the lean/shift ambiguity of an upright torso placed on a leaning one (beyond the
         paper, whose stage 2 turns the torso about the fixed root). Empty = no pivot.
-    velocity_limit : float or None
-        Largest velocity per iteration as a fraction of each DOF's range; None =
-        :data:`glpose.pso.VELOCITY_LIMIT`. A local step keeps it near ``init_sigma`` so the
-        swarm searches around the pose it starts from instead of leaving it.
     """
 
     name: str
@@ -77,7 +73,6 @@ class Stage:
     restarts: int = 1
     screen: int = 0
     pivot: tuple = ()
-    velocity_limit: float = None
 
 
 # N per stage: the paper samples the 4-DOF upper-arm stages more densely (§VI-D); we use
@@ -225,9 +220,7 @@ class Fitter:
             init = centre + sigma * self.rng.standard_normal((self.n_particles, len(idx)))
             init[0] = centre
         schedule = ExponentialInertia(stage.n_changes, w_start=stage.w_start)
-        vmax = VELOCITY_LIMIT if stage.velocity_limit is None else stage.velocity_limit
-        return idx, PSO(bounds, self.n_particles, schedule, self.rng.integers(2**63), init,
-                        velocity_limit=vmax)
+        return idx, PSO(bounds, self.n_particles, schedule, self.rng.integers(2**63), init)
 
     def _screened_swarms(self, stages, pose, fitted):
         """One swarm per stage; a stage with ``screen`` (and a :attr:`hull`) starts from the
@@ -260,8 +253,9 @@ class Fitter:
     def _hull_screen(self, stage, pose, residual=None):
         """The ``n_particles`` best of ``stage.screen`` uniform candidates by the share of
         points on the stage's bones (quarter points of every bone of its parts) that are
-        consistent with every silhouette. Only kinematics and projections on the CPU: no
-        fitness evaluations are spent."""
+        consistent with every silhouette, ties broken by the share of (point, camera) hits on
+        ``residual``, the pixels the fitted parts leave unexplained (:meth:`_residual`). Only
+        kinematics and projections on the CPU: no fitness evaluations are spent."""
         idx = np.array([DOF_INDEX[n] for n in stage.dofs])
         lo, hi = self.bounds[:, idx]
         X = self.rng.uniform(lo, hi, (max(stage.screen, self.n_particles), len(idx)))
