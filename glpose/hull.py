@@ -48,27 +48,6 @@ def triangulate_centroids(rig, masks):
     return np.linalg.solve(A, b)
 
 
-def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
-    """Voxel centres (N, 3) of the silhouettes' visual hull around ``centre`` (metres)."""
-    centre = triangulate_centroids(rig, masks) if centre is None else np.asarray(centre)
-    axis = np.arange(-half_extent, half_extent + 1e-9, voxel)
-    grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3) + centre
-    kernel = np.ones((2 * DILATE_PX + 1,) * 2, np.uint8)
-    keep = np.ones(len(grid), bool)
-    seen = np.zeros(len(grid), np.int64)
-    for camera, mask in zip(rig, masks):
-        mask = cv2.dilate(np.asarray(mask, np.uint8), kernel)
-        cam = camera.world_to_camera(grid)
-        uv = np.round(camera.project(grid)).astype(np.int64)
-        h, w = mask.shape
-        inside = (cam[:, 2] > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
-        seen += inside
-        hit = np.zeros(len(grid), bool)
-        hit[inside] = mask[uv[inside, 1], uv[inside, 0]] > 0
-        keep &= hit | ~inside
-    return grid[keep & (seen >= max(2, len(masks) - 1))]
-
-
 class SilhouetteTest:
     """Is a 3-D point consistent with the silhouettes? The visual hull as a function.
 
@@ -76,7 +55,8 @@ class SilhouetteTest:
     ``dilate_px`` for segmentation noise) or outside the image; it is consistent when it
     passes in every camera. Used to screen candidate limb poses before the swarm starts
     (:class:`glpose.fitting.Stage` ``screen``): a limb whose bones leave the hull cannot be
-    right, whatever the other limbs do. Masks are used as given (undistorted, rig order).
+    right, whatever the other limbs do. Masks are in rig order, in the cameras' image space
+    (points are projected with :meth:`~glpose.camera.Camera.project`, distortion included).
     """
 
     def __init__(self, rig, masks, dilate_px=DILATE_PX):
@@ -86,14 +66,14 @@ class SilhouetteTest:
         if len(self.masks) != len(self.cameras):
             raise ValueError(f"{len(self.masks)} masks for {len(self.cameras)} cameras")
 
-    def _lookup(self, points):
+    def lookup(self, points):
         """(N, C) bools ``hit`` (inside camera c's dilated silhouette) and ``seen`` (in front
         of camera c and inside its image) for world points (N, 3)."""
         hit = np.zeros((len(points), len(self.cameras)), bool)
         seen = np.zeros_like(hit)
         for c, (camera, mask) in enumerate(zip(self.cameras, self.masks)):
             depth = camera.world_to_camera(points)[:, 2]
-            u, v = np.round(camera.project_pinhole(points)).astype(np.int64).T
+            u, v = np.round(camera.project(points)).astype(np.int64).T
             h, w = mask.shape
             seen[:, c] = (depth > 0) & (u >= 0) & (u < w) & (v >= 0) & (v < h)
             hit[seen[:, c], c] = mask[v[seen[:, c]], u[seen[:, c]]]
@@ -103,15 +83,25 @@ class SilhouetteTest:
         """(..., C) bool: the world point (..., 3) projects inside camera c's silhouette;
         False behind the camera or outside its image."""
         points = np.asarray(points, np.float64)
-        hit, _ = self._lookup(points.reshape(-1, 3))
+        hit, _ = self.lookup(points.reshape(-1, 3))
         return hit.reshape(*points.shape[:-1], len(self.cameras))
 
     def consistent(self, points):
         """(...,) bool for world points (..., 3), metres: inside the silhouette of every
         camera that sees them."""
         points = np.asarray(points, np.float64)
-        hit, seen = self._lookup(points.reshape(-1, 3))
+        hit, seen = self.lookup(points.reshape(-1, 3))
         return (hit | ~seen).all(axis=1).reshape(points.shape[:-1])
+
+
+def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
+    """Voxel centres (N, 3) of the silhouettes' visual hull around ``centre`` (metres)."""
+    centre = triangulate_centroids(rig, masks) if centre is None else np.asarray(centre)
+    axis = np.arange(-half_extent, half_extent + 1e-9, voxel)
+    grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3) + centre
+    hit, seen = SilhouetteTest(rig, masks).lookup(grid)
+    keep = (hit | ~seen).all(axis=1) & (seen.sum(axis=1) >= max(2, len(masks) - 1))
+    return grid[keep]
 
 
 def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
