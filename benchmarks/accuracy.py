@@ -24,7 +24,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from glpose.body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel  # noqa: E402
+from glpose.body import BodyModel  # noqa: E402
 from glpose.calibration import Rig, load_rig  # noqa: E402
 from glpose.camera import Camera  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
@@ -34,7 +34,7 @@ from glpose.hull import SilhouetteTest  # noqa: E402
 from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
 from glpose.skeleton import DOF_INDEX, N_DOF  # noqa: E402
-from glpose.synthetic import damage_mask  # noqa: E402
+from glpose.synthetic import camera_images, damage_mask  # noqa: E402
 
 # Plausible seated poses: uniform ranges in degrees (root in metres around the studio seat).
 POSE_RANGES = {
@@ -110,18 +110,16 @@ def main():
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
+    model = BodyModel(up=rig.up)
     truths = sample_seated_poses(args.poses)
     ctx = create_context()
-    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, scale=1.0, ctx=ctx) as ev:
-        clean = ev.render_masks(truths)
+    clean = camera_images(model, rig, truths, ctx)
     rows = []
 
     def masks_for(i, noise=1.5):
         rng = np.random.default_rng(1000 + i)
-        return [damage_mask(m[: c.height, : c.width], rng, boundary_noise=noise,
-                            holes=3 if noise else 0, specks=6 if noise else 0)
-                for m, c in zip(clean[i], rig)]
+        return [damage_mask(m, rng, boundary_noise=noise, holes=3 if noise else 0,
+                            specks=6 if noise else 0) for m in clean[i]]
 
     def run_config(label, method, fitness, fit_rig, noise=1.5, driver="pso"):
         errs, evals, secs, within = [], [], [], []

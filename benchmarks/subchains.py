@@ -21,7 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from accuracy import sample_seated_poses  # noqa: E402
 
-from glpose.body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel  # noqa: E402
+from glpose.body import BodyModel  # noqa: E402
 from glpose.calibration import load_rig  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.fitting import Fitter  # noqa: E402
@@ -29,7 +29,7 @@ from glpose.glcontext import create_context  # noqa: E402
 from glpose.hull import SilhouetteTest  # noqa: E402
 from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
-from glpose.synthetic import damage_mask  # noqa: E402
+from glpose.synthetic import camera_images, damage_mask  # noqa: E402
 
 
 def main():
@@ -38,16 +38,15 @@ def main():
     p.add_argument("--scale", type=float, default=0.5)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
+    model = BodyModel(up=rig.up)
     truths = sample_seated_poses(args.poses)
     ctx = create_context()
-    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, ctx=ctx) as ev:
-        clean = ev.render_masks(truths)
+    clean = camera_images(model, rig, truths, ctx)
     rows = {True: [], False: []}
     with Evaluator(model, rig, scale=args.scale, ctx=ctx) as ev:
         for i, truth in enumerate(truths):
             rng = np.random.default_rng(1000 + i)
-            masks = [damage_mask(m[: c.height, : c.width], rng) for m, c in zip(clean[i], rig)]
+            masks = [damage_mask(m, rng) for m in clean[i]]
             ev.set_observed(masks)
             bounds = search_bounds(rig, masks, model)
             for batched in (True, False):

@@ -18,14 +18,14 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from glpose.body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel  # noqa: E402
+from glpose.body import BodyModel  # noqa: E402
 from glpose.calibration import load_rig  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.pipeline import fit_silhouettes, mpjpe  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
 from glpose.skeleton import Pose  # noqa: E402
-from glpose.synthetic import damage_mask  # noqa: E402
+from glpose.synthetic import camera_images, damage_mask  # noqa: E402
 from glpose.tracking import Tracker  # noqa: E402
 
 
@@ -49,13 +49,12 @@ def main():
     p.add_argument("--scale", type=float, default=0.5)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
+    model = BodyModel(up=rig.up)
     truth = smooth_motion(args.frames)
     ctx = create_context()
-    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, ctx=ctx) as ev:
-        clean = ev.render_masks(truth)
+    clean = camera_images(model, rig, truth, ctx)
     rng = np.random.default_rng(0)
-    seq = [[damage_mask(m[: c.height, : c.width], rng) for m, c in zip(f, rig)] for f in clean]
+    seq = [[damage_mask(m, rng) for m in frame] for frame in clean]
     J = model.joint_positions
     with Evaluator(model, rig, scale=args.scale, ctx=ctx) as ev:
         tracker = Tracker(ev, model, rig, seed=1)

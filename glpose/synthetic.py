@@ -1,11 +1,37 @@
-"""Realistic damage for synthetic silhouettes: boundary noise, holes and specks.
+"""Synthetic camera images: silhouettes rendered by glpose, and realistic damage for them
+(boundary noise, holes and specks).
 
-Used by ``glpose demo`` and the accuracy benchmark so that a fit is never judged on the
-exact silhouettes it renders itself.
+Used by ``glpose demo``, ``glpose boundary`` and the benchmarks so that a fit is never judged
+on the exact silhouettes it renders itself: the images come from the finest skin
+(:data:`glpose.body.SYNTHETIC_LEVEL`), the fit draws :data:`glpose.body.DEFAULT_LEVEL`.
 """
 
 import cv2
 import numpy as np
+
+from .body import SYNTHETIC_LEVEL
+from .evaluator import Evaluator
+
+
+def camera_images(model, rig, poses, ctx=None):
+    """Clean silhouettes of poses seen by every camera, at full resolution.
+
+    Parameters
+    ----------
+    model : glpose.body.BodyModel
+        With ``max_level >= SYNTHETIC_LEVEL``.
+    rig : glpose.calibration.Rig or sequence of Camera
+    poses : (P, 20) or (20,) array_like
+    ctx : moderngl.Context, optional
+
+    Returns
+    -------
+    list (P) of list (C) of (h, w) bool
+        One mask per pose and camera, the camera's own image size.
+    """
+    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, scale=1.0, ctx=ctx) as ev:
+        rendered = ev.render_masks(np.atleast_2d(poses))
+    return [[m[: c.height, : c.width] for m, c in zip(frame, rig)] for frame in rendered]
 
 
 def damage_mask(mask, rng, boundary_noise=1.5, holes=3, specks=6, hole_radius=(2, 5),

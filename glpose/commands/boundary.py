@@ -12,7 +12,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel
+from ..body import BodyModel
 from ..calibration import load_rig
 from ..evaluator import Evaluator
 from ..fitness import get_fitness
@@ -21,7 +21,7 @@ from ..pso import PSO, ExponentialInertia, run_swarms_batched
 from ..resources import asset_path
 from ..fileio import refuse_existing, write_json, write_png
 from ..skeleton import DOF_BOUNDS_DEG, DOF_INDEX, Pose
-from ..synthetic import damage_mask
+from ..synthetic import camera_images, damage_mask
 from ._common import positive_int
 
 FREE = ("beta3", "alpha4")
@@ -69,14 +69,12 @@ def run(args):
     refuse_existing([json_path, png_path], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
     truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
-    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
+    model = BodyModel(up=rig.up)
     rng = np.random.default_rng(args.seed)
     idx = np.array([DOF_INDEX[n] for n in FREE])
     bounds = np.radians(np.array([DOF_BOUNDS_DEG[n] for n in FREE]).T)
     fitness = get_fitness("paper")
-    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, scale=1.0) as ev:
-        clean = ev.render_masks(truth.vector)[0]
-    masks = [damage_mask(m[: c.height, : c.width], rng) for m, c in zip(clean, rig)]
+    masks = [damage_mask(m, rng) for m in camera_images(model, rig, truth.vector)[0]]
     progress = StageProgress(args.quiet)
     with Evaluator(model, rig, scale=args.scale) as ev:
         T = ev.set_observed(masks)

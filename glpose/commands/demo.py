@@ -11,14 +11,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..body import MAX_LEVEL, SYNTHETIC_LEVEL, BodyModel, export_mesh
+from ..body import BodyModel, export_mesh
 from ..calibration import load_rig
 from ..evaluator import Evaluator
 from ..pipeline import mpjpe, result_dict
 from ..resources import asset_path
 from ..fileio import refuse_existing, write_json, write_png
 from ..skeleton import JOINT_NAMES, Pose
-from ..synthetic import damage_mask
+from ..synthetic import camera_images, damage_mask
 from .fit import add_fit_args, fit_with_args, write_dumps
 
 
@@ -40,11 +40,9 @@ def run(args):
     refuse_existing([result_path, out / "model.glb"], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
     truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
-    model = BodyModel(up=rig.up, max_level=MAX_LEVEL)
+    model = BodyModel(up=rig.up)
     rng = np.random.default_rng(args.seed)
-    with Evaluator(model, rig, level=SYNTHETIC_LEVEL, scale=1.0) as ev:  # the "camera images"
-        clean = ev.render_masks(truth.vector)[0]
-    masks = [damage_mask(m[: c.height, : c.width], rng) for m, c in zip(clean, rig)]
+    masks = [damage_mask(m, rng) for m in camera_images(model, rig, truth.vector)[0]]
     os.makedirs(out / "masks", exist_ok=True)
     for camera, mask in zip(rig, masks):
         write_png(out / "masks" / f"{camera.name}.png", mask.astype(np.uint8) * 255,
