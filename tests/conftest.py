@@ -1,5 +1,5 @@
-"""Shared fixtures: one headless GL context for the session (moderngl's CI pattern), and
-``--runslow`` for tests marked ``slow``."""
+"""Shared fixtures: one headless GL context for the session (moderngl's CI pattern), the
+default studio rig, and ``--runslow`` for tests marked ``slow``."""
 
 import pytest
 
@@ -42,3 +42,12 @@ def gl_ctx(gl_session):
     yield gl_session
     activate(gl_session)
     assert gl_session.error == "GL_NO_ERROR"
+
+
+@pytest.fixture(scope="module")
+def rig():
+    """The default studio rig (``assets/rigs/studio.toml``: four 640x480 cameras, z up)."""
+    from glpose.calibration import load_rig
+    from glpose.resources import asset_path
+
+    return load_rig(asset_path("rigs", "studio.toml"))

@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 from glpose.body import PART_NAMES, BodyModel
-from glpose.calibration import load_rig
 from glpose.cli import main
 from glpose.evaluator import Evaluator
 from glpose.fitting import HIERARCHICAL, SCHEDULES, Fitter, get_schedule
@@ -19,11 +18,6 @@ from glpose.synthetic import damage_mask
 from glpose.tracking import Tracker, smooth_poses, tracking_bounds
 
 pytestmark = pytest.mark.gl
-
-
-@pytest.fixture(scope="module")
-def rig():
-    return load_rig(asset_path("rigs", "studio.toml"))
 
 
 @pytest.fixture(scope="module")

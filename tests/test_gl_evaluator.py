@@ -6,19 +6,12 @@ import numpy as np
 import pytest
 
 from glpose.body import DEFAULT_LEVEL, BodyModel
-from glpose.calibration import load_rig
 from glpose.evaluator import DEPTH_STEP, Evaluator, atlas_layout, blend_table
-from glpose.resources import asset_path
 from glpose.skeleton import DOF_INDEX, neutral_seated_pose
 
 from _cpu_raster import boundary, edge_distance, silhouette
 
 pytestmark = pytest.mark.gl
-
-
-@pytest.fixture(scope="module")
-def rig():
-    return load_rig(asset_path("rigs", "studio.toml"))
 
 
 @pytest.fixture(scope="module")
