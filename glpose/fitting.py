@@ -239,8 +239,8 @@ class Fitter:
         """Observed pixels the parts fitted so far leave unexplained, as a
         :class:`~glpose.hull.SilhouetteTest` in the evaluator's cameras (one render)."""
         ev = self.evaluator
-        observed = getattr(ev, "observed_masks", None)
-        if observed is None or not hasattr(ev, "render_masks"):
+        observed = ev.observed_masks
+        if observed is None:  # set_observed not called: nothing to screen against
             return None
         if fitted:
             drawn = ev.render_masks(pose[None], tuple(sorted(fitted)))[0]
