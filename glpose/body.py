@@ -122,7 +122,7 @@ def apply_visibility(transforms, visible=None, shape=None):
             continue  # collapsed with its ancestor below
         anchor_joint, point = collapse_anchor(part, shape)
         anchor = transforms[:, JOINT_INDEX[anchor_joint]] @ np.append(point, 1.0)
-        subtree = [part] + [p for p in hidden if _descends(p, part)]
+        subtree = [part] + [p for p in hidden if descends(p, part)]
         for p in subtree:
             for j in PARTS[p][0]:
                 out[:, JOINT_INDEX[j], :3, :3] = 0.0
@@ -130,7 +130,8 @@ def apply_visibility(transforms, visible=None, shape=None):
     return out
 
 
-def _descends(part, ancestor):
+def descends(part, ancestor):
+    """True if ``part`` hangs (directly or further down) from ``ancestor``."""
     parent = PARTS[part][1]
     while parent is not None:
         if parent == ancestor:

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .body import PART_NAMES, PARTS
+from .body import PART_NAMES, PARTS, descends
 from .fitness import get_fitness
 from .hull import SilhouetteTest
 from .pso import PSO, ExponentialInertia, run_swarms_batched
@@ -61,6 +61,14 @@ class Stage:
         torso about its centre found by the location stage, not about the waist, removes
         the lean/shift ambiguity of an upright torso placed on a leaning one (beyond the
         paper, whose stage 2 turns the torso about the fixed root). Empty = no pivot.
+    hold : tuple of str
+        Joints whose world positions stay where they were while the stage's DOF change:
+        the DOF in ``hold_by`` are re-solved to keep them (:func:`hold_joints`). Moving the
+        torso with the arms held lets a local swarm take the coupled step "torso down,
+        shoulders and arms where they are" that it could not find one block at a time
+        (beyond the paper; :func:`refinement` sets it). Empty = no hold.
+    hold_by : tuple of str
+        DOF names re-solved to hold ``hold`` (the stage's own DOF are never among them).
     """
 
     name: str
@@ -73,6 +81,8 @@ class Stage:
     restarts: int = 1
     screen: int = 0
     pivot: tuple = ()
+    hold: tuple = ()
+    hold_by: tuple = ()
 
 
 # N per stage: the paper samples the 4-DOF upper-arm stages more densely (§VI-D); we use
@@ -118,11 +128,24 @@ def refinement(stages, n_changes=10, sigma=0.02):
     local swarm around the current pose with **every part visible** (w = 0.5, Gaussian start
     of ``sigma`` of each range, N = ``n_changes``), sub-chains still batched. The hierarchy
     fits each part with its descendants hidden, which biases it (an upper arm without its
-    forearm); seeing the whole body, each block corrects what that bias left, in a space
-    small enough for 10 particles."""
-    return tuple(replace(s, name=f"refine {s.name}", parts=PART_NAMES, n_changes=n_changes,
-                         group=f"refine {s.group}", w_start=0.5, init_sigma=sigma, restarts=1,
-                         screen=0) for s in stages)
+    forearm, a torso pulled towards the hidden head and arms); seeing the whole body, each
+    block corrects what that bias left, in a space small enough for 10 particles.
+
+    Each block **holds** the joints of the parts hanging from its own (``Stage.hold``),
+    re-solving the DOF of the later stages that fit those parts: a torso block moves the
+    torso with the head and arms kept in place, an upper-arm block moves the upper arm with
+    the wrist kept in place. Without it a block can only move its descendants rigidly with
+    it, which the already fitted limbs veto."""
+    out = []
+    for s in stages:
+        below = [t for t in stages if any(descends(p, q) for p in t.parts for q in s.parts)]
+        hold = tuple(j for t in below for p in t.parts for j in PARTS[p][0])
+        hold_by = tuple(n for t in below for n in t.dofs if n not in s.dofs)
+        out.append(replace(s, name=f"refine {s.name}", parts=PART_NAMES, n_changes=n_changes,
+                           group=f"refine {s.group}", w_start=0.5, init_sigma=sigma,
+                           restarts=1, screen=0, hold=tuple(dict.fromkeys(hold)),
+                           hold_by=tuple(dict.fromkeys(hold_by))))
+    return tuple(out)
 
 
 REFINEMENT = refinement(HIERARCHICAL)
@@ -282,6 +305,11 @@ class Fitter:
             before = self.model.joint_positions(pose)[pivot].mean(axis=0)
             after = self.model.joint_positions(poses)[:, pivot].mean(axis=1)
             poses[:, :3] = np.clip(poses[:, :3] + before - after, *self.bounds[:, :3])
+        if stage.hold:
+            joints = [JOINT_INDEX[j] for j in stage.hold]
+            target = self.model.joint_positions(pose)[joints]
+            poses = hold_joints(self.model, poses, joints, target,
+                                [DOF_INDEX[n] for n in stage.hold_by], self.bounds)
         return poses
 
     def _evaluate_swarms(self, items, pose, swarms, visible, names, stages):
@@ -347,6 +375,37 @@ class Fitter:
         if start_pose is None:
             start_pose = default_start(self.bounds)
         return self.run_stages(stages, start_pose, batched=batched)
+
+
+def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1e-4,
+                damping=1e-4):
+    """Re-solve the DOF ``dofs`` of ``poses`` (M, 20) so that the world positions of
+    ``joints`` come as close as they can to ``target`` (len(joints), 3), in metres.
+
+    Damped Gauss-Newton (Levenberg-Marquardt with a fixed damping) on the joint-position
+    residual, batched over the M poses: forward-difference Jacobians of ``step`` rad (m),
+    ``iterations`` steps, the DOF clipped to ``bounds`` (2, 20) after each. Joints the DOF
+    cannot reach (a fixed bone length, a joint above them) keep their residual; the least
+    squares solution spreads it. Only forward kinematics, no fitness evaluations. Returns
+    the updated copy of ``poses``.
+    """
+    poses = np.array(poses, dtype=np.float64, copy=True)
+    dofs = np.asarray(dofs, dtype=np.int64)
+    if len(dofs) == 0:
+        return poses
+    lo, hi = np.asarray(bounds)[:, dofs]
+    m, k = len(poses), len(dofs)
+    for _ in range(iterations):
+        probe = np.repeat(poses[:, None], k + 1, axis=1)  # the pose, then one DOF moved each
+        probe[:, 1 + np.arange(k), dofs] += step
+        at = model.joint_positions(probe.reshape(-1, poses.shape[1]))[:, joints]
+        at = at.reshape(m, k + 1, -1)
+        residual = at[:, 0] - np.ravel(target)  # (M, 3J)
+        jac = (at[:, 1:] - at[:, :1]) / step  # (M, k, 3J)
+        normal = jac @ jac.transpose(0, 2, 1) + damping * np.eye(k)
+        delta = np.linalg.solve(normal, -(jac @ residual[..., None]))[..., 0]
+        poses[:, dofs] = np.clip(poses[:, dofs] + delta, lo, hi)
+    return poses
 
 
 def default_start(bounds):

@@ -9,7 +9,8 @@ import pytest
 from glpose.body import PART_NAMES, BodyModel
 from glpose.cli import main
 from glpose.evaluator import Evaluator
-from glpose.fitting import HIERARCHICAL, SCHEDULES, Fitter, get_schedule
+from glpose.fitting import (HIERARCHICAL, REFINEMENT, SCHEDULES, Fitter, get_schedule,
+                             hold_joints)
 from glpose.hull import SilhouetteTest, root_bounds, triangulate_centroids
 from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds
 from glpose.resources import asset_path
@@ -230,3 +231,58 @@ def test_orientation_stage_turns_the_torso_about_its_centre(model, truth):
     paper = dataclasses.replace(stage, pivot=())
     np.testing.assert_allclose(fitter._place(paper, truth.vector, X)[:, :3],
                                np.broadcast_to(truth.vector[:3], (8, 3)))
+
+
+def test_refinement_blocks_hold_the_parts_below_them():
+    blocks = {s.name: s for s in REFINEMENT}
+    limbs = ("head_base", "head_top", "l_shoulder", "l_elbow", "l_wrist", "r_shoulder",
+             "r_elbow", "r_wrist")
+    torso_dofs = {"root_x", "root_y", "root_z", "alpha0", "beta0", "gamma0"}
+    for name in ("refine root location", "refine root orientation"):
+        assert set(limbs) <= set(blocks[name].hold)
+        assert set(blocks[name].hold_by) == set(DOF_NAMES) - torso_dofs  # every limb DOF
+    assert blocks["refine left upper arm"].hold == ("l_elbow", "l_wrist")
+    assert blocks["refine left upper arm"].hold_by == ("beta3", "alpha4")
+    assert blocks["refine right upper arm"].hold_by == ("beta6", "alpha7")
+    for name in ("refine neck and head", "refine left lower arm", "refine right lower arm"):
+        assert blocks[name].hold == () and blocks[name].hold_by == ()  # nothing hangs below
+    assert all(not set(s.hold_by) & set(s.dofs) for s in REFINEMENT)
+    assert all(not s.hold for s in HIERARCHICAL)  # the hierarchy itself is Table II's
+
+
+def test_hold_joints_recovers_reachable_joint_positions(model, truth):
+    """Oracle: joint positions of a known pose are reachable, so the solve must find them."""
+    arm = [DOF_INDEX[n] for n in ("alpha2", "gamma2", "alpha3", "beta3", "gamma3", "alpha4")]
+    joints = [JOINT_INDEX[j] for j in ("l_shoulder", "l_elbow", "l_wrist")]
+    target = model.joint_positions(truth.vector)[joints]
+    rng = np.random.default_rng(3)
+    start = np.repeat(truth.vector[None], 6, axis=0)
+    start[:, arm] += rng.normal(0.0, np.radians(4.0), (6, len(arm)))
+    bounds = dof_bounds([-5, -5, -5], [5, 5, 5])
+    solved = hold_joints(model, start, joints, target, arm, bounds, iterations=8)
+    assert np.abs(model.joint_positions(start)[:, joints] - target).max() > 0.01
+    np.testing.assert_allclose(model.joint_positions(solved)[:, joints],
+                               np.broadcast_to(target, (6, 3, 3)), atol=1e-5)
+    other = np.setdiff1d(np.arange(len(DOF_NAMES)), arm)
+    np.testing.assert_array_equal(solved[:, other], start[:, other])  # nothing else moves
+
+
+def test_torso_refinement_moves_the_torso_and_holds_the_arms(model, truth):
+    stage = next(s for s in REFINEMENT if s.name == "refine root location")
+    bounds = dof_bounds([-5, -5, -5], [5, 5, 5])
+    fitter = Fitter(None, model, bounds)
+    X = truth.vector[:3] + np.random.default_rng(1).uniform(-0.03, 0.03, (8, 3))
+    held = [JOINT_INDEX[j] for j in ("l_elbow", "l_wrist", "r_elbow", "r_wrist", "head_top")]
+    before = model.joint_positions(truth.vector)[held]
+    rigid = fitter._place(dataclasses.replace(stage, hold=(), hold_by=()), truth.vector, X)
+    poses = fitter._place(stage, truth.vector, X)
+    np.testing.assert_allclose(poses[:, :3], X)  # the stage's own DOF as given
+    moved = np.linalg.norm(model.joint_positions(rigid)[:, held] - before, axis=-1)
+    kept = np.linalg.norm(model.joint_positions(poses)[:, held] - before, axis=-1)
+    assert moved.min() > 0.02
+    assert np.all(kept < moved)  # every held joint of every pose closer than a rigid move
+    # the arms (fully held up to the clavicle's fixed length) much closer; the head has
+    # only nod and tilt, so a shifted neck can move it only part of the way back
+    assert kept[:, :4].mean() < 0.25 * moved[:, :4].mean()
+    lo, hi = bounds
+    assert np.all(poses >= lo) and np.all(poses <= hi)
