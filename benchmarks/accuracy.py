@@ -133,7 +133,7 @@ def main():
                 t0 = time.perf_counter()
                 fit = fitter.fit(method)
                 if driver == "cma":
-                    budgets = [r.evaluations * st.restarts
+                    budgets = [r.evaluations * st.restarts + st.preselect
                                for r, st in zip(fit.stages, get_schedule(method))]
                     t0 = time.perf_counter()
                     fitter.evaluations = 0

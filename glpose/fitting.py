@@ -55,6 +55,12 @@ class Stage:
         ``n_particles`` whose bones lie most inside the silhouettes: the limb's small basin
         is found by geometry instead of by chance, for no fitness evaluations. 0 = start
         uniformly at random (the paper).
+    preselect : int
+        With ``screen``: the swarm starts from the ``n_particles`` best **by the fitness** of
+        the ``preselect`` best-screened candidates, evaluated in one batch (``preselect``
+        fitness evaluations). The hull cannot tell a forearm hanging beside the torso from
+        one folded in front of it (both lie inside every silhouette); the fitness can.
+        0 = start from the screen's best directly.
     pivot : tuple of str
         Joints whose mean position stays where it was while the stage's (root orientation)
         DOF change: the root location moves with them (clipped to its bounds). Rotating the
@@ -80,6 +86,7 @@ class Stage:
     init_sigma: float = None
     restarts: int = 1
     screen: int = 0
+    preselect: int = 0
     pivot: tuple = ()
     hold: tuple = ()
     hold_by: tuple = ()
@@ -93,14 +100,15 @@ class Stage:
 #   observed one, which for a leaning person puts the waist where the torso's middle is;
 #   turning about the fixed waist (the paper) cannot undo that shift, turning about the
 #   torso centre can;
-# * each 4-DOF upper-arm stage runs two independent swarms in the same batch and keeps the
-#   better (``restarts``), and each swarm starts from the best of 2,000 random arms screened
-#   by the silhouettes' visual hull (``screen``; no fitness evaluations): with the forearm
-#   hidden, an upper arm laid along the observed forearm can score better than the true one,
-#   and a swarm started anywhere finds that basin as often as the right one; the lower-arm
-#   stages screen 500 forearms the same way;
-# * ``combined`` runs a refinement pass (:func:`refinement`) between the hierarchy and the
-#   20-D step.
+# * each 4-DOF upper-arm swarm starts from the best of 2,000 random arms screened by the
+#   silhouettes' visual hull (``screen``; no fitness evaluations): with the forearm hidden,
+#   an upper arm laid along the observed forearm can score better than the true one, and a
+#   swarm started anywhere finds that basin as often as the right one; the lower-arm stages
+#   screen 500 forearms the same way and start from the 10 fittest of the 40 best
+#   (``preselect``), because a forearm folded in front of the torso is as "inside the hull"
+#   as the true one;
+# * ``combined`` runs two refinement passes (:func:`refinement`, blocks that hold the parts
+#   below them) between the hierarchy and the 20-D step.
 # ``paper-hierarchical`` and ``paper-combined`` are Table II as printed: one swarm per stage,
 # uniform starts, the waist fixed in stage 2.
 TORSO_CENTRE = ("root", "clavicle_neck")  # joints whose mean is the torso's centre
@@ -110,14 +118,16 @@ HIERARCHICAL = (
           pivot=TORSO_CENTRE),
     Stage("neck and head", ("alpha1", "gamma1"), ("head",), 20, "upper"),
     Stage("left upper arm", ("alpha2", "gamma2", "alpha3", "gamma3"), ("left_upper_arm",), 35,
-          "upper", restarts=2, screen=2000),
+          "upper", screen=2000),
     Stage("right upper arm", ("alpha5", "gamma5", "alpha6", "gamma6"), ("right_upper_arm",), 35,
-          "upper", restarts=2, screen=2000),
-    Stage("left lower arm", ("beta3", "alpha4"), ("left_lower_arm",), 20, "lower", screen=500),
+          "upper", screen=2000),
+    Stage("left lower arm", ("beta3", "alpha4"), ("left_lower_arm",), 20, "lower", screen=500,
+          preselect=40),
     Stage("right lower arm", ("beta6", "alpha7"), ("right_lower_arm",), 20, "lower",
-          screen=500),
+          screen=500, preselect=40),
 )
-PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, pivot=()) for s in HIERARCHICAL)
+PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, preselect=0, pivot=())
+                           for s in HIERARCHICAL)
 FULL = (Stage("full", DOF_NAMES, PART_NAMES, 60, "full"),)
 COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start=0.5,
                       init_sigma=0.03)
@@ -152,8 +162,8 @@ REFINEMENT = refinement(HIERARCHICAL)
 SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
-    # N = 30 after the refinement pass keeps the whole fit under 5,000 evaluations
-    "combined": HIERARCHICAL + REFINEMENT + (replace(COMBINED_STEP, n_changes=30),),
+    # two refinement passes, then N = 30: the whole fit stays under 5,000 evaluations
+    "combined": HIERARCHICAL + REFINEMENT + REFINEMENT + (replace(COMBINED_STEP, n_changes=30),),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
@@ -245,18 +255,22 @@ class Fitter:
         schedule = ExponentialInertia(stage.n_changes, w_start=stage.w_start)
         return idx, PSO(bounds, self.n_particles, schedule, self.rng.integers(2**63), init)
 
-    def _screened_swarms(self, stages, pose, fitted):
+    def _screened_swarms(self, stages, pose, fitted, visible):
         """One swarm per stage; a stage with ``screen`` (and a :attr:`hull`) starts from the
-        candidates whose bones lie most inside the silhouettes (:meth:`_hull_screen`)."""
+        candidates whose bones lie most inside the silhouettes (:meth:`_hull_screen`), or
+        with ``preselect`` from the best of those by the fitness (with ``visible[k]`` the
+        parts stage ``k`` sees; every stage's candidates in one batch)."""
         residual = None
         if self.hull is not None and any(st.screen for st in stages):
             residual = self._residual(pose, fitted)
-        swarms = []
-        for st in stages:
-            init = self._hull_screen(st, pose, residual) if residual is not None and st.screen \
-                else None
-            swarms.append(self._swarm(st, pose, init=init))
-        return swarms
+        inits = [self._hull_screen(st, pose, residual, max(st.preselect, self.n_particles))
+                 if residual is not None and st.screen else None for st in stages]
+        chosen = [k for k, st in enumerate(stages) if st.preselect and inits[k] is not None]
+        costs = self.costs_batch([(self._place(stages[k], pose, inits[k]), visible[k])
+                                  for k in chosen]) if chosen else []
+        for k, c in zip(chosen, costs):
+            inits[k] = inits[k][np.argsort(c, kind="stable")[: self.n_particles]]
+        return [self._swarm(st, pose, init=init) for st, init in zip(stages, inits)]
 
     def _residual(self, pose, fitted):
         """Observed pixels the parts fitted so far leave unexplained, as a
@@ -273,15 +287,16 @@ class Fitter:
         return SilhouetteTest(ev.cameras, [(o & ~m)[: c.height, : c.width] for o, m, c in
                                            zip(observed, drawn, ev.cameras)], dilate_px=1)
 
-    def _hull_screen(self, stage, pose, residual=None):
-        """The ``n_particles`` best of ``stage.screen`` uniform candidates by the share of
+    def _hull_screen(self, stage, pose, residual=None, keep=None):
+        """The ``keep`` (default ``n_particles``) best of ``stage.screen`` uniform candidates by the share of
         points on the stage's bones (quarter points of every bone of its parts) that are
         consistent with every silhouette, ties broken by the share of (point, camera) hits on
         ``residual``, the pixels the fitted parts leave unexplained (:meth:`_residual`). Only
         kinematics and projections on the CPU: no fitness evaluations are spent."""
         idx = np.array([DOF_INDEX[n] for n in stage.dofs])
         lo, hi = self.bounds[:, idx]
-        X = self.rng.uniform(lo, hi, (max(stage.screen, self.n_particles), len(idx)))
+        keep = keep or self.n_particles
+        X = self.rng.uniform(lo, hi, (max(stage.screen, keep), len(idx)))
         joints = self.model.joint_positions(self._place(stage, pose, X))  # (M, 12, 3)
         bones = [(JOINT_INDEX[j], c) for part in stage.parts for j in PARTS[part][0]
                  for c in CHILDREN[JOINT_INDEX[j]]]
@@ -293,7 +308,7 @@ class Fitter:
         if residual is not None:  # ties broken by the unexplained pixels the bones reach
             share = share + 0.5 * residual.hits(points).mean(axis=(1, 2, 3))
         order = np.argsort(-share, kind="stable")
-        return X[order[: self.n_particles]]
+        return X[order[:keep]]
 
     def _place(self, stage, pose, X):
         """Full poses (M, 20) with the stage's DOF at ``X`` (M, d) and the others from
@@ -345,7 +360,8 @@ class Fitter:
                 visible = [tuple(sorted((before if batched else fitted) | set(unit[k].parts)))
                            for k in members]
                 stages = [unit[k] for k in members]
-                swarms = self._screened_swarms(stages, pose, before if batched else fitted)
+                swarms = self._screened_swarms(stages, pose, before if batched else fitted,
+                                               visible)
                 out = run_swarms_batched(
                     lambda items, sw=swarms, vis=visible, names=[s.name for s in stages]:
                     self._evaluate_swarms(items, pose, sw, vis, names, stages),

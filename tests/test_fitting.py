@@ -49,8 +49,8 @@ def test_schedules_are_data_with_table_two_stages():
     combined = get_schedule("combined")
     assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-1].w_start == 0.5
     assert set(combined[-1].dofs) == set(DOF_NAMES)
-    refine = combined[len(HIERARCHICAL) : -1]  # the block pass: same DOF, whole body visible
-    assert [s.dofs for s in refine] == dofs
+    refine = combined[len(HIERARCHICAL) : -1]  # two block passes: same DOF, whole body visible
+    assert [s.dofs for s in refine] == dofs + dofs
     assert all(s.init_sigma and s.parts == tuple(PART_NAMES) for s in refine)
     assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
         s.n_changes for s in HIERARCHICAL if len(s.dofs) < 4)  # denser for the 4-DOF stages
@@ -62,7 +62,8 @@ def test_schedules_are_data_with_table_two_stages():
     paper = get_schedule("paper-hierarchical")
     assert [s.dofs for s in paper] == dofs and [s.parts for s in paper] == [
         s.parts for s in HIERARCHICAL]
-    assert all(s.restarts == 1 and not s.screen and not s.pivot for s in paper)
+    assert all(s.restarts == 1 and not s.screen and not s.preselect and not s.pivot
+               for s in paper)
     assert get_schedule("paper-combined")[:-1] == paper
 
 
@@ -212,6 +213,38 @@ def test_hull_screen_starts_the_arm_swarm_inside_the_silhouettes(gl_session, mod
 
     assert np.median(elbow_error(init)) < 0.5 * np.median(elbow_error(random))
     assert np.median(elbow_error(with_residual)) < 0.5 * np.median(elbow_error(random))
+
+
+def test_preselect_starts_the_forearm_swarm_from_the_fittest_screened_candidates(
+        gl_session, model, rig, truth):
+    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
+    stage = next(s for s in HIERARCHICAL if s.name == "left lower arm")
+    fitted = {"torso", "head", "left_upper_arm", "right_upper_arm"}
+    visible = tuple(sorted(fitted | set(stage.parts)))
+    idx = [DOF_INDEX[n] for n in stage.dofs]
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+
+        def fitter():  # the same seed draws the same screen candidates
+            return Fitter(ev, model, search_bounds(rig, masks, model), seed=4,
+                          hull=SilhouetteTest(rig, masks))
+
+        starts, spent = {}, {}
+        for n in (0, 60):
+            f = fitter()
+            st = dataclasses.replace(stage, preselect=n)
+            starts[n] = f._screened_swarms([st], truth.vector, fitted, [visible])[0][1].X
+            spent[n] = f.evaluations
+        f = fitter()
+        screened = f._hull_screen(stage, truth.vector, f._residual(truth.vector, fitted), 60)
+        poses = np.repeat(truth.vector[None], len(screened), axis=0)
+        poses[:, idx] = screened
+        costs = f.costs(poses, visible)
+    assert spent == {0: 1, 60: 61}  # the residual render, plus the preselected candidates
+    np.testing.assert_allclose(starts[0], screened[:10])  # the screen's ten best
+    best = np.argsort(costs, kind="stable")[:10]  # the ten fittest of its sixty best
+    np.testing.assert_allclose(starts[60], screened[best])
+    assert costs[best].mean() < costs[:10].mean()  # here it swaps some of them out
 
 
 def test_orientation_stage_turns_the_torso_about_its_centre(model, truth):
