@@ -288,11 +288,12 @@ class Fitter:
                                            zip(observed, drawn, ev.cameras)], dilate_px=1)
 
     def _hull_screen(self, stage, pose, residual=None, keep=None):
-        """The ``keep`` (default ``n_particles``) best of ``stage.screen`` uniform candidates by the share of
-        points on the stage's bones (quarter points of every bone of its parts) that are
-        consistent with every silhouette, ties broken by the share of (point, camera) hits on
-        ``residual``, the pixels the fitted parts leave unexplained (:meth:`_residual`). Only
-        kinematics and projections on the CPU: no fitness evaluations are spent."""
+        """The ``keep`` (default ``n_particles``) best of ``stage.screen`` uniform candidates
+        by the share of points on the stage's bones (quarter points of every bone of its
+        parts) that are consistent with every silhouette, ties broken by the share of
+        (point, camera) hits on ``residual``, the pixels the fitted parts leave unexplained
+        (:meth:`_residual`). Only kinematics and projections on the CPU: no fitness
+        evaluations are spent."""
         idx = np.array([DOF_INDEX[n] for n in stage.dofs])
         lo, hi = self.bounds[:, idx]
         keep = keep or self.n_particles

@@ -9,8 +9,7 @@ import pytest
 from glpose.body import PART_NAMES, BodyModel
 from glpose.cli import main
 from glpose.evaluator import Evaluator
-from glpose.fitting import (HIERARCHICAL, REFINEMENT, SCHEDULES, Fitter, get_schedule,
-                             hold_joints)
+from glpose.fitting import HIERARCHICAL, REFINEMENT, SCHEDULES, Fitter, get_schedule, hold_joints
 from glpose.hull import SilhouetteTest, root_bounds, triangulate_centroids
 from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds
 from glpose.resources import asset_path
