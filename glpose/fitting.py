@@ -133,7 +133,7 @@ COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start
                       init_sigma=0.03)
 
 
-def refinement(stages, n_changes=10, sigma=0.02):
+def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
     """A block-coordinate pass over ``stages`` (beyond the paper): each stage's DOF again, as a
     local swarm around the current pose with **every part visible** (w = 0.5, Gaussian start
     of ``sigma`` of each range, N = ``n_changes``), sub-chains still batched. The hierarchy
@@ -145,14 +145,15 @@ def refinement(stages, n_changes=10, sigma=0.02):
     re-solving the DOF of the later stages that fit those parts: a torso block moves the
     torso with the head and arms kept in place, an upper-arm block moves the upper arm with
     the wrist kept in place. Without it a block can only move its descendants rigidly with
-    it, which the already fitted limbs veto."""
+    it, which the already fitted limbs veto. Stage names and groups are prefixed with
+    ``label`` (a second pass gets another, so the two read apart in plots and results)."""
     out = []
     for s in stages:
         below = [t for t in stages if any(descends(p, q) for p in t.parts for q in s.parts)]
         hold = tuple(j for t in below for p in t.parts for j in PARTS[p][0])
         hold_by = tuple(n for t in below for n in t.dofs if n not in s.dofs)
-        out.append(replace(s, name=f"refine {s.name}", parts=PART_NAMES, n_changes=n_changes,
-                           group=f"refine {s.group}", w_start=0.5, init_sigma=sigma,
+        out.append(replace(s, name=f"{label} {s.name}", parts=PART_NAMES, n_changes=n_changes,
+                           group=f"{label} {s.group}", w_start=0.5, init_sigma=sigma,
                            restarts=1, screen=0, hold=tuple(dict.fromkeys(hold)),
                            hold_by=tuple(dict.fromkeys(hold_by))))
     return tuple(out)
@@ -163,7 +164,8 @@ SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
     # two refinement passes, then N = 30: the whole fit stays under 5,000 evaluations
-    "combined": HIERARCHICAL + REFINEMENT + REFINEMENT + (replace(COMBINED_STEP, n_changes=30),),
+    "combined": HIERARCHICAL + REFINEMENT + refinement(HIERARCHICAL, label="refine 2")
+    + (replace(COMBINED_STEP, n_changes=30),),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }

@@ -6,13 +6,21 @@ import numpy as np
 COLOURS = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189),
            (140, 86, 75), (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),
            (0, 0, 128), (128, 128, 0), (0, 128, 128), (128, 0, 0), (90, 90, 200), (0, 0, 0)]
-LEGEND_WIDTH = 190  # pixels right of the plot area for the stage names
+LEGEND_WIDTH = 190  # pixels right of the plot area per column of stage names
+LEGEND_PITCH = 15  # pixels per stage name
+
+
+def legend_rows(height, top=30):
+    """Stage names that fit in one legend column of a panel ``height`` pixels high."""
+    return max(1, (height - top - 5) // LEGEND_PITCH)
 
 
 def _panel(series, title, size, log=False):
     w, h = size
     img = np.full((h, w, 3), 255, np.uint8)
-    left, right, top, bottom = 70, 15 + LEGEND_WIDTH, 30, 35
+    rows = legend_rows(h)
+    columns = -(-len(series) // rows)
+    left, right, top, bottom = 70, 15 + LEGEND_WIDTH * columns, 30, 35
     xs = np.concatenate([s[1] for s in series])
     ys = np.concatenate([s[2] for s in series])
     ys = ys[np.isfinite(ys)]
@@ -41,19 +49,24 @@ def _panel(series, title, size, log=False):
         pts = np.array([[px(a), py(b)] for a, b in zip(np.asarray(x)[ok], y[ok])], np.int32)
         if len(pts) > 1:
             cv2.polylines(img, [pts], False, colour, 2, cv2.LINE_AA)
-        cv2.putText(img, label, (w - LEGEND_WIDTH, top + 12 + 15 * i),
-                    cv2.FONT_HERSHEY_SIMPLEX, 0.42, colour, 1, cv2.LINE_AA)
+        column, row = divmod(i, rows)
+        at = (w - LEGEND_WIDTH * (columns - column), top + 12 + LEGEND_PITCH * row)
+        cv2.putText(img, label, at, cv2.FONT_HERSHEY_SIMPLEX, 0.42, colour, 1, cv2.LINE_AA)
     return img
 
 
 def convergence_plot(stage_results, size=(1090, 320)):
     """Image (h, w, 3) BGR uint8: gbest (top) and inertia w (bottom) per iteration, one
-    curve per stage, stages laid end to end along the iteration axis.
+    curve per stage, stages laid end to end along the iteration axis. The stage names go in
+    as many legend columns beside the curves as they need; each column beyond the first
+    widens the image by :data:`LEGEND_WIDTH`.
 
     Parameters
     ----------
     stage_results : list of glpose.pso.PSOResult
     """
+    columns = -(-len(stage_results) // legend_rows(size[1]))
+    size = (size[0] + LEGEND_WIDTH * max(columns - 1, 0), size[1])
     series_g, series_w, offset = [], [], 0
     for r in stage_results:
         x = offset + np.arange(len(r.gbest_trace))

@@ -50,6 +50,7 @@ def test_schedules_are_data_with_table_two_stages():
     assert set(combined[-1].dofs) == set(DOF_NAMES)
     refine = combined[len(HIERARCHICAL) : -1]  # two block passes: same DOF, whole body visible
     assert [s.dofs for s in refine] == dofs + dofs
+    assert refine[: len(dofs)] == REFINEMENT and len({s.name for s in refine}) == 2 * len(dofs)
     assert all(s.init_sigma and s.parts == tuple(PART_NAMES) for s in refine)
     assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
         s.n_changes for s in HIERARCHICAL if len(s.dofs) < 4)  # denser for the 4-DOF stages
@@ -318,3 +319,20 @@ def test_torso_refinement_moves_the_torso_and_holds_the_arms(model, truth):
     assert kept[:, :4].mean() < 0.25 * moved[:, :4].mean()
     lo, hi = bounds
     assert np.all(poses >= lo) and np.all(poses <= hi)
+
+
+def test_convergence_plot_legend_names_every_stage():
+    from types import SimpleNamespace
+
+    from glpose.plot import LEGEND_WIDTH, convergence_plot, legend_rows
+
+    runs = [SimpleNamespace(stage=f"stage {i}", gbest_trace=np.linspace(2, 1, 5) - 0.01 * i,
+                            w_trace=np.geomspace(2, 0.1, 5)) for i in range(30)]
+    few = convergence_plot(runs[:3])
+    many = convergence_plot(runs)
+    assert legend_rows(320) < 30  # one column cannot hold them: the image grows instead
+    columns = -(-30 // legend_rows(320))
+    assert many.shape == (640, few.shape[1] + (columns - 1) * LEGEND_WIDTH, 3)
+    for k in range(columns):  # every legend column has text in it
+        x = many.shape[1] - LEGEND_WIDTH * (columns - k)
+        assert (many[30:320, x : x + LEGEND_WIDTH - 10] < 200).any()
