@@ -1,7 +1,8 @@
 """Accuracy benchmark of the fitting schedules (issue: PSO and the paper's fitting schedule).
 
     python benchmarks/accuracy.py [--poses 20] [--methods full,hierarchical,combined]
-        [--fitness paper,xor] [--cma] [--noise] [--focal] [--scale 0.5] [--json FILE]
+        [--fitness paper,xor] [--cma] [--noise] [--focal] [--scale 0.5] [--seed 0]
+        [--json FILE]
 
 Poses: ``--poses`` seeded draws from :func:`sample_seated_poses` (documented there). Each pose
 is rendered in the default studio rig at 640x480 by glpose, damaged as in ``glpose demo``
@@ -107,6 +108,8 @@ def main():
     p.add_argument("--cma", action="store_true")
     p.add_argument("--noise", action="store_true")
     p.add_argument("--focal", action="store_true")
+    p.add_argument("--seed", type=int, default=0,
+                   help="fit pose i with seed SEED + i (the poses and their damage stay the same)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
@@ -128,7 +131,7 @@ def main():
                 masks = masks_for(i, noise)
                 ev.set_observed(masks)
                 bounds = search_bounds(fit_rig, masks, model)
-                fitter = Fitter(ev, model, bounds, fitness=fitness, seed=i,
+                fitter = Fitter(ev, model, bounds, fitness=fitness, seed=args.seed + i,
                                 hull=SilhouetteTest(fit_rig, masks))
                 t0 = time.perf_counter()
                 fit = fitter.fit(method)
@@ -138,7 +141,7 @@ def main():
                     t0 = time.perf_counter()
                     fitter.evaluations = 0
                     pose = CMAStageRunner(fitter).run(get_schedule(method), default_start(bounds),
-                                                      budgets, i)
+                                                      budgets, args.seed + i)
                     n_evals = fitter.evaluations
                 else:
                     pose, n_evals = fit.pose, fit.evaluations
