@@ -192,6 +192,7 @@ class Evaluator:
                              int(info["GL_MAX_RENDERBUFFER_SIZE"]),
                              *map(int, info["GL_MAX_VIEWPORT_DIMS"]))
         self._objects, self._atlas, self._mask_fbo, self._epoch = [], None, None, 0
+        self._layout = None  # (tiles per row, rows) of the current batch
         self._chunk, self._counts_size, self._has_observed = 0, 0, False
         self._joints = self._skinned = self._boxes = self._counts = None
         ctx = activate(self.ctx)
@@ -241,14 +242,24 @@ class Evaluator:
         self.ctx.detect_framebuffer(0).use()
 
     def _prepare(self, n_particles):
-        """Particles per draw for a batch; (re)allocates the atlas and buffers to fit."""
+        """Particles per draw for a batch; (re)allocates the atlas and buffers to fit.
+
+        The batch's tile layout (``self._layout``) and viewport depend only on the batch size,
+        never on the atlas texture left by a larger batch before: a pose's counts are then a
+        function of the batch alone, so a seeded fit gives the same result whatever the
+        evaluator did earlier. (Moving an instance to another tile or rescaling the viewport
+        changes float rounding, which flips pixels whose centres lie within about 1e-4 px of
+        an edge: a few pixels in a million, enough to send a swarm down another path.)"""
         C, ctx = len(self.cameras), self.ctx
         want = max(min(n_particles * C, self.max_tiles or n_particles * C), C)
         per_row, rows = atlas_layout(want, self.tile_size, self._max_size, self.memory_limit)
         if per_row * rows < C:
             raise ValueError(f"an atlas of {per_row * rows} tiles cannot hold the {C} cameras of "
                              "one particle; raise memory_limit or max_tiles")
-        if self._atlas is None or self._atlas[0] * self._atlas[1] < per_row * rows:
+        self._layout = (per_row, rows)
+        if self._atlas is None or self._atlas[0] < per_row or self._atlas[1] < rows:
+            if self._atlas is not None:  # a layout for more tiles is wider and taller
+                per_row, rows = max(per_row, self._atlas[0]), max(rows, self._atlas[1])
             size = (per_row * self.tile_size[0], rows * self.tile_size[1])
             depth = ctx.depth_texture(size)
             depth.compare_func = ""  # plain depth values for texelFetch in count.comp
@@ -259,7 +270,7 @@ class Evaluator:
             self._mask_fbo = None
             self._atlas, self._epoch = (per_row, rows, self._new(depth), self._new(fbo)), 0
             log.debug("atlas %dx%d px: %d tiles of %s", *size, per_row * rows, self.tile_size)
-        chunk = min(self._atlas[0] * self._atlas[1] // C, n_particles)
+        chunk = min(self._layout[0] * self._layout[1] // C, n_particles)
         if chunk > self._chunk:
             self._free(self._joints, self._skinned, self._boxes)
             self._joints = self._new(ctx.buffer(reserve=chunk * 12 * 64))
@@ -460,7 +471,8 @@ class Evaluator:
 
     def _draw_chunk(self, n, write_mask):
         ctx, C = self.ctx, len(self.cameras)
-        per_row, _, _, fbo = self._atlas
+        per_row, rows = self._layout
+        fbo = self._atlas[3]
         if write_mask:
             fbo = self._mask_target()
         self._epoch += 1
@@ -469,9 +481,10 @@ class Evaluator:
             self._epoch = 1
         depth = 1.0 - self._epoch * DEPTH_STEP
         fbo.use()
-        fbo.viewport = (0, 0, *fbo.size)
+        viewport = (per_row * self.tile_size[0], rows * self.tile_size[1])  # the batch's layout
+        fbo.viewport = (0, 0, *viewport)
         vao = self._vaos[int(write_mask)]
-        uniforms = {"n_vertices": self.n_vertices, "n_cameras": C, "atlas_size": fbo.size,
+        uniforms = {"n_vertices": self.n_vertices, "n_cameras": C, "atlas_size": viewport,
                     "z_near": DEFAULT_Z_NEAR, "tile_size": self.tile_size,
                     "tiles_per_row": per_row}
         for name, value in uniforms.items():
@@ -501,7 +514,7 @@ class Evaluator:
     def _count_chunk(self, n, count_offset):
         ctx, C, prog = self.ctx, len(self.cameras), self._count
         ctx.memory_barrier()
-        uniforms = {"tile_size": self.tile_size, "tiles_per_row": self._atlas[0],
+        uniforms = {"tile_size": self.tile_size, "tiles_per_row": self._layout[0],
                     "has_observed": self._has_observed, "covered_below": self._covered_below,
                     "n_cameras": C, "count_offset": count_offset, "depth": 0, "observed": 1}
         for name, value in uniforms.items():
@@ -525,7 +538,7 @@ class Evaluator:
 
     def _read_masks(self, out):
         """Cut the chunk's tiles out of the R8 atlas into ``out`` (n, C, h, w), OpenCV rows."""
-        color, per_row, (tw, th), C = self._mask_fbo[0], self._atlas[0], self.tile_size, len(out[0])
+        color, per_row, (tw, th), C = self._mask_fbo[0], self._layout[0], self.tile_size, len(out[0])
         image = np.frombuffer(color.read(alignment=1), np.uint8).reshape(color.height, -1)
         for i in range(out.shape[0] * C):
             x0, y0, cam = (i % per_row) * tw, (i // per_row) * th, self.cameras[i % C]

@@ -14,7 +14,7 @@ layout(std430, binding = BINDING_CAMERAS) readonly buffer Cameras { CameraGL cam
 
 uniform int n_vertices;  // K
 uniform int n_cameras;   // C
-uniform vec2 atlas_size; // pixels: the viewport covering the whole atlas
+uniform vec2 atlas_size; // pixels: the viewport, the batch's tile layout (not the texture)
 uniform float z_near;    // metres: the near clipping distance along the optical axis
 uniform int first_instance;  // chunk-local instance of this draw's gl_InstanceID 0
 

@@ -82,6 +82,23 @@ def test_many_draws_reuse_depth_epochs_and_restart(gl_ctx, evaluator):
     assert evaluator._epoch < 5  # the atlas was cleared and the epochs restarted
 
 
+def test_counts_do_not_depend_on_earlier_larger_batches(gl_ctx, rig, model):
+    """Reproducibility: a larger batch grows the atlas, but a later small batch is drawn in
+    its own layout, so its counts are the same as before (a seeded fit must not depend on
+    what the evaluator evaluated earlier)."""
+    poses = random_poses(10, seed=11)
+    with Evaluator(model, rig, scale=0.5, ctx=gl_ctx) as ev:
+        ev.set_observed(list(ev.render_masks(poses[:1])[0]))
+        before = ev.evaluate(poses)
+        small_atlas = ev._atlas[:2]
+        ev.evaluate(random_poses(300, seed=12))  # more tiles than one row holds
+        assert ev._atlas[0] * ev._atlas[1] > small_atlas[0] * small_atlas[1]
+        after = ev.evaluate(poses)
+        masks = ev.render_masks(poses)
+    assert np.array_equal(before[0], after[0]) and np.array_equal(before[1], after[1])
+    assert np.array_equal(masks.sum(axis=(2, 3)), after[0])  # read back from the same layout
+
+
 def assert_matches_cpu(ev, model, poses, visible=None, min_pixels=1):
     """Tolerance: GL and the CPU rasteriser may only disagree on silhouette-boundary pixels
     whose centres lie within 0.05 px of a CPU-projected triangle edge (GL's top-left rule,
