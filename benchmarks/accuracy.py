@@ -9,9 +9,10 @@ is rendered in the default studio rig at 640x480 by glpose, damaged as in ``glpo
 (:func:`glpose.synthetic.damage_mask`), and fitted. Reports per (method, fitness): mean and
 median MPJPE (mm), the share of poses with every joint within 50 mm, evaluations and seconds
 per pose. ``--cma`` adds ``combined`` driven by CMA-ES (package ``cma``) at the same
-evaluation budget per stage, restarts included (the same stages and torso pivot; CMA-ES starts
-each stage from the current pose with sigma = 0.3 of the range, 0.05 for the combined step,
-not from the hull screen); ``--noise`` and ``--focal`` report how ``combined`` degrades with
+evaluation budget per stage, restarts and preselected forearms included (the same stages,
+torso pivot and refinement holds; CMA-ES starts each stage from the current pose with
+sigma = 0.3 of the range, 0.05 for the refinement and combined steps, not from the hull
+screen); ``--noise`` and ``--focal`` report how ``combined`` degrades with
 segmentation noise and with a 1% error in the focal lengths.
 """
 

@@ -15,11 +15,15 @@ def legend_rows(height, top=30):
     return max(1, (height - top - 5) // LEGEND_PITCH)
 
 
+def legend_columns(n_names, height):
+    """Legend columns that ``n_names`` stage names need beside a panel ``height`` px high."""
+    return -(-n_names // legend_rows(height))
+
+
 def _panel(series, title, size, log=False):
     w, h = size
     img = np.full((h, w, 3), 255, np.uint8)
-    rows = legend_rows(h)
-    columns = -(-len(series) // rows)
+    rows, columns = legend_rows(h), legend_columns(len(series), h)
     left, right, top, bottom = 70, 15 + LEGEND_WIDTH * columns, 30, 35
     xs = np.concatenate([s[1] for s in series])
     ys = np.concatenate([s[2] for s in series])
@@ -65,8 +69,8 @@ def convergence_plot(stage_results, size=(1090, 320)):
     ----------
     stage_results : list of glpose.pso.PSOResult
     """
-    columns = -(-len(stage_results) // legend_rows(size[1]))
-    size = (size[0] + LEGEND_WIDTH * max(columns - 1, 0), size[1])
+    extra = max(legend_columns(len(stage_results), size[1]) - 1, 0)
+    size = (size[0] + LEGEND_WIDTH * extra, size[1])
     series_g, series_w, offset = [], [], 0
     for r in stage_results:
         x = offset + np.arange(len(r.gbest_trace))
