@@ -45,7 +45,8 @@ def _panel(series, title, size, log=False):
         cv2.putText(img, f"{xv:.0f}", (px(xv) - 10, h - bottom + 16), cv2.FONT_HERSHEY_SIMPLEX,
                     0.4, (0, 0, 0), 1)
     cv2.putText(img, title, (left, 20), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (0, 0, 0), 1)
-    cv2.putText(img, "iteration", ((left + w - right) // 2 - 30, h - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1)
+    cv2.putText(img, "iteration", ((left + w - right) // 2 - 30, h - 6),
+                cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1)
     for i, (label, x, y) in enumerate(series):
         colour = COLOURS[i % len(COLOURS)][::-1]
         y = np.log10(np.maximum(y, 1e-12)) if log else np.asarray(y, float)
