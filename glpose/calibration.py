@@ -20,6 +20,7 @@ Every loader takes ``units``, the length unit of the file's translations (one of
 """
 
 import json
+import logging
 import re
 import tomllib
 from pathlib import Path
@@ -188,6 +189,8 @@ def load_toml(path, units=None):
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise InputError(f"not valid TOML: {exc}", path) from None
+    except RecursionError:
+        raise InputError("not valid TOML: nested too deeply", path) from None
     meta = data.get("metadata", {})
     meta = meta if isinstance(meta, dict) else {}
     scale = metres_per_unit(meta.get("glpose_units", "m") if units is None else units, path)
@@ -276,25 +279,47 @@ def save_toml(rig, path, overwrite=False):
 # --- OpenCV FileStorage ---------------------------------------------------------------------
 
 
-def _fs_open(path):
-    if not path.is_file():
-        raise InputError("calibration file not found", path)
-    try:
-        fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
-    except cv2.error as exc:
-        raise InputError(f"not a readable OpenCV FileStorage file ({exc.err})", path) from None
-    if not fs.isOpened():
-        raise InputError("could not be opened as an OpenCV FileStorage file", path)
-    return fs
+class _Storage:
+    """An OpenCV FileStorage file opened for reading; every OpenCV failure (a garbage or empty
+    file, a matrix whose rows x cols disagree with its data, ``nan`` where a matrix belongs)
+    becomes an InputError naming the file and the node."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise InputError("calibration file not found", self.path)
+        try:
+            self.fs = cv2.FileStorage(str(self.path), cv2.FILE_STORAGE_READ)
+            opened = self.fs.isOpened()
+        except (cv2.error, SystemError) as exc:
+            raise InputError(f"not a readable OpenCV FileStorage file ({_cv_reason(exc)})",
+                             self.path) from None
+        if not opened:
+            raise InputError("could not be opened as an OpenCV FileStorage file", self.path)
+
+    def value(self, *keys):
+        """The value of the first present node among ``keys`` (matrix, number, string, list)
+        or None."""
+        for key in keys:
+            try:
+                node = self.fs.getNode(key)
+                if not node.empty() and not node.isNone():
+                    return _node_value(node)
+            except (cv2.error, SystemError) as exc:
+                raise InputError(f"node {key} is malformed ({_cv_reason(exc)})",
+                                 self.path) from None
+        return None
+
+    def release(self):
+        self.fs.release()
 
 
-def _fs_value(fs, *keys):
-    """The value of the first present node among ``keys`` (matrix, number, string, list) or None."""
-    for key in keys:
-        node = fs.getNode(key)
-        if not node.empty() and not node.isNone():
-            return _node_value(node)
-    return None
+def _cv_reason(exc):
+    """The short reason of an OpenCV exception (its ``err`` text, else the message)."""
+    cause = exc.__cause__ or exc.__context__
+    exc = cause if isinstance(cause, cv2.error) else exc
+    text = getattr(exc, "err", None) or str(exc)
+    return " ".join(str(text).split())[:200]
 
 
 def _node_value(node):
@@ -342,13 +367,13 @@ def _size_for(path, name, found, size, reason):
 
 
 def _load_opencv_file(path, name, scale, size, per_folder):
-    fs = _fs_open(path)
-    K = _fs_value(fs, "CameraMatrix", "camera_matrix", "K")
-    dist = _fs_value(fs, "DistortionCoeffs", "distortion_coefficients", "dist", "D")
-    rot = _fs_value(fs, "Rotation", "rotation", "R", "rvec")
-    t = _fs_value(fs, "Translation", "translation", "T", "tvec")
-    found = _fs_value(fs, "ImageSize", "image_size")
-    w, h = _fs_value(fs, "image_width", "ImageWidth"), _fs_value(fs, "image_height", "ImageHeight")
+    fs = _Storage(path)
+    K = fs.value("CameraMatrix", "camera_matrix", "K")
+    dist = fs.value("DistortionCoeffs", "distortion_coefficients", "dist", "D")
+    rot = fs.value("Rotation", "rotation", "R", "rvec")
+    t = fs.value("Translation", "translation", "T", "tvec")
+    found = fs.value("ImageSize", "image_size")
+    w, h = fs.value("image_width", "ImageWidth"), fs.value("image_height", "ImageHeight")
     fs.release()
     for value, key in ((K, "CameraMatrix"), (dist, "DistortionCoeffs"), (rot, "Rotation"),
                        (t, "Translation")):
@@ -379,8 +404,8 @@ def _opencv_camera_files(folder):
     for f in folder.iterdir():
         is_opencv = f.suffix.lower() in _OPENCV_SUFFIXES and f.stem not in ("intri", "extri")
         if is_opencv and f.is_file():
-            fs = _fs_open(f)
-            if _fs_value(fs, "CameraMatrix", "camera_matrix", "K") is not None:
+            fs = _Storage(f)
+            if fs.value("CameraMatrix", "camera_matrix", "K") is not None:
                 flat.append((f.stem, f, False))  # e.g. a checkerboard.xml is not a camera
             fs.release()
     return sorted(flat, key=lambda e: _natural_key(e[0]))
@@ -436,8 +461,8 @@ def load_easymocap(path, units=None, size=None):
     if intri is None or extri is None:
         raise InputError("EasyMocap calibration needs both intri.yml and extri.yml here", folder)
     scale = metres_per_unit("m" if units is None else units, folder)
-    fi, fe = _fs_open(intri), _fs_open(extri)
-    names = _fs_value(fi, "names")
+    fi, fe = _Storage(intri), _Storage(extri)
+    names = fi.value("names")
     if not isinstance(names, list) or not names:
         raise InputError("the 'names' list of cameras is missing or empty", intri)
     names = [n if isinstance(n, str) else f"{n:g}" for n in names]
@@ -445,18 +470,18 @@ def load_easymocap(path, units=None, size=None):
     for name in names:
         for fs, key, file in ((fi, f"K_{name}", intri), (fi, f"dist_{name}", intri),
                               (fe, f"T_{name}", extri)):
-            if _fs_value(fs, key) is None:
+            if fs.value(key) is None:
                 raise InputError(f"camera {name!r}: node {key} is missing", file)
-        rot = _fs_value(fe, f"R_{name}", f"Rot_{name}")
+        rot = fe.value(f"R_{name}", f"Rot_{name}")
         if rot is None:
             raise InputError(f"camera {name!r}: neither R_{name} nor Rot_{name} is present", extri)
-        w, h = _fs_value(fi, f"W_{name}"), _fs_value(fi, f"H_{name}")
+        w, h = fi.value(f"W_{name}"), fi.value(f"H_{name}")
         found = None if w is None or h is None else (w, h)
         cameras.append(_camera(
-            intri, name, _numbers(_fs_value(fi, f"K_{name}"), (3, 3), f"K_{name}", intri, name),
-            _numbers(_fs_value(fi, f"dist_{name}"), None, f"dist_{name}", intri, name),
+            intri, name, _numbers(fi.value(f"K_{name}"), (3, 3), f"K_{name}", intri, name),
+            _numbers(fi.value(f"dist_{name}"), None, f"dist_{name}", intri, name),
             _rotation(rot, extri, name),
-            _numbers(_fs_value(fe, f"T_{name}"), (3,), f"T_{name}", extri, name),
+            _numbers(fe.value(f"T_{name}"), (3,), f"T_{name}", extri, name),
             _size_for(intri, name, found, size, f"no W_{name}/H_{name} nodes"), scale))
     fi.release()
     fe.release()
@@ -482,7 +507,7 @@ def load_svoboda(path, units=None, size=None):
     sizes = [None] * len(files)
     res = folder / "Res.dat"
     if res.is_file():
-        rows = [line.split() for line in res.read_text().splitlines() if line.strip()]
+        rows = [line.split() for line in _read_text(res).splitlines() if line.strip()]
         if len(rows) != len(files):
             raise InputError(f"has {len(rows)} lines but there are {len(files)} cameras", res)
         sizes = [_numbers(row[:2], (2,), f"line {i + 1}", res, None) for i, row in enumerate(rows)]
@@ -491,7 +516,7 @@ def load_svoboda(path, units=None, size=None):
         if path.is_file() and f != path:
             continue
         name = f"camera{number}"
-        P = _numbers(f.read_text().split(), (12,), "P (3 lines of 4 numbers)", f, name)
+        P = _numbers(_read_text(f).split(), (12,), "P (3 lines of 4 numbers)", f, name)
         try:
             K, R, t = decompose_projection(P.reshape(3, 4))
         except ValueError as exc:
@@ -500,6 +525,14 @@ def load_svoboda(path, units=None, size=None):
         found = _size_for(f, name, found, size, hint)
         cameras.append(_camera(f, name, K, None, R, t, found, scale))
     return _rig(cameras, None, path)
+
+
+def _read_text(path):
+    """A small text file's contents, or InputError naming it when it is not text."""
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise InputError("not a text file (expected numbers in plain text)", path) from None
 
 
 # --- detection and summaries ----------------------------------------------------------------
@@ -554,6 +587,75 @@ def load_rig(path, units=None, size=None):
         return load_toml(path, units)
     loader = {"opencv": load_opencv, "easymocap": load_easymocap, "svoboda": load_svoboda}[fmt]
     return loader(path, units, size)
+
+
+MAX_RIG_SPAN = 100.0  # metres: cameras further apart than this are not a room-sized capture
+
+
+def unit_problem(rig):
+    """A sentence saying the rig's lengths are probably in the wrong unit, or None.
+
+    People are filmed from metres away: when the camera centres lie more than
+    :data:`MAX_RIG_SPAN` apart (or a lone camera that far from the origin), the file's
+    translations were most likely millimetres or centimetres read as metres.
+    """
+    centres = np.array([cam.center for cam in rig])
+    span = (np.linalg.norm(centres[:, None] - centres[None], axis=-1).max() if len(rig) > 1
+            else float(np.linalg.norm(centres[0])))
+    if span <= MAX_RIG_SPAN:
+        return None
+    guess = "mm" if span > 1000 else "cm"
+    return (f"the cameras are {span:,.0f} m apart, too far for a capture volume: the "
+            f"calibration is probably not in metres (pass --units {guess})")
+
+
+DEFAULT_UP = (0.0, 0.0, 1.0)  # world up when neither the user nor the rig file gives one
+UP_DISAGREEMENT = 45.0  # degrees: warn when the cameras' mean up is further than this from up
+
+
+def load_rig_checked(path, units=None, size=None, strict=True):
+    """:func:`load_rig`, then the unit check (:func:`unit_problem`): an error with ``strict``
+    (fitting such a rig fails with a misleading message), else a logged warning."""
+    rig = load_rig(path, units=units, size=size)
+    problem = unit_problem(rig)
+    if problem and strict:
+        raise InputError(problem, path)
+    if problem:
+        logging.getLogger("glpose").warning("%s: %s", path, problem)
+    return rig
+
+
+def world_up(up=None, rig=None):
+    """World up, the one rule of every command: ``up`` if given, else the rig file's
+    ``[metadata] up``, else +z (:data:`DEFAULT_UP`).
+
+    When the rule falls back to +z and the cameras' mean image-up direction
+    (:func:`average_up`) is more than :data:`UP_DISAGREEMENT` degrees from it, a warning names
+    the direction the cameras suggest; the cameras never silently decide.
+
+    Returns
+    -------
+    (3,) tuple of float
+    """
+    if up is not None and len(up):
+        up = np.asarray(up, dtype=np.float64)
+        if up.shape != (3,) or not np.all(np.isfinite(up)) or not np.any(up):
+            raise InputError(f"--up must be a finite non-zero direction X Y Z, found "
+                             f"{' '.join(f'{v:g}' for v in np.ravel(up))}")
+        return tuple(float(v) for v in up)
+    if rig is not None and rig.up is not None:
+        return tuple(float(v) for v in rig.up)
+    if rig is not None:
+        try:
+            mean = average_up(rig)
+        except ValueError:
+            mean = None
+        if mean is not None and np.degrees(np.arccos(np.clip(mean @ DEFAULT_UP, -1, 1))) > \
+                UP_DISAGREEMENT:
+            logging.getLogger("glpose").warning(
+                "the calibration has no world up, so +z is used, but the cameras look mounted "
+                "for up (%.2f, %.2f, %.2f): pass --up X Y Z if that is right", *mean)
+    return DEFAULT_UP
 
 
 def average_up(rig):

@@ -27,6 +27,7 @@ OpenGL
     with :meth:`Camera.undistorted` and undistort the observed images (or accept the error).
 """
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,6 +37,8 @@ from scipy.spatial.transform import Rotation
 DEFAULT_Z_NEAR = 0.05  # metres: near clipping plane, closer than any camera sits to the person
 DEFAULT_Z_FAR = 20.0  # metres: far clipping plane, beyond any room-sized capture volume
 ROTATION_TOLERANCE = 1e-6  # max |R^T R - I| and |det R - 1| accepted as a rotation
+MAX_IMAGE_SIDE = 16384  # pixels: the largest image width or height accepted (GL's usual limit)
+CAMERA_NAME = re.compile(r"\w[\w.+ -]{0,99}")  # a safe file stem: no separators, no controls
 _GL_FROM_CV = np.diag([1.0, -1.0, -1.0, 1.0])  # OpenCV camera frame -> GL eye frame (flip y, z)
 
 
@@ -80,7 +83,25 @@ def _size(value):
         raise ValueError(f"size must be (width, height) in pixels, found {value!r}") from exc
     if not (w.is_integer() and h.is_integer() and w > 0 and h > 0):
         raise ValueError(f"size must be two positive integers (width, height), found {value!r}")
+    if max(w, h) > MAX_IMAGE_SIDE:
+        raise ValueError(f"size {int(w)}x{int(h)} is larger than {MAX_IMAGE_SIDE} pixels a side")
     return int(w), int(h)
+
+
+def check_camera_name(name):
+    """``name`` (str) if it is a safe file stem, else ValueError.
+
+    Camera names become file names (``<camera>.png``, ``overlay_<camera>.mp4``,
+    ``<camera>/<frame>.png``), so a name is 1 to 100 characters: letters, digits, ``_``, then
+    also ``. + -`` and spaces; it starts with a letter, digit or ``_`` and does not end with
+    ``.`` or a space. No path separators, no ``..``, no control characters.
+    """
+    name = str(name)
+    if not CAMERA_NAME.fullmatch(name) or name.endswith((".", " ")):
+        raise ValueError(
+            f"camera name {ascii(name)} is not a safe file name: use 1-100 letters, digits, "
+            "'_', '.', '+', '-' or spaces, starting with a letter, digit or '_'")
+    return name
 
 
 @dataclass(eq=False)
@@ -116,7 +137,7 @@ class Camera:
     size: tuple
 
     def __post_init__(self):
-        self.name = str(self.name)
+        self.name = check_camera_name(self.name)
         try:
             self._validate()
         except ValueError as exc:

@@ -1,22 +1,29 @@
 """The ``glpose`` command line: ``glpose <command> --help`` for each command.
 
 Every command lives in a module of :mod:`glpose.commands` with ``add_parser(subparsers)``
-(which sets ``func``). Errors a user can fix (:class:`glpose.errors.GlposeError`,
-``ValueError``, missing or existing files) end with one message on stderr and exit status 2;
-``--debug`` shows the traceback instead.
+(which sets ``func``). Errors a user can fix end with one message on stderr and exit status 2
+(``--debug`` shows the traceback instead): :class:`glpose.errors.GlposeError`, ``ValueError``,
+``OSError`` (missing, existing or unwritable files, a full disk; the message names the file),
+OpenCV's errors, ``MemoryError`` (sizes too large for this machine) and ``RecursionError``
+(absurdly nested input). Ctrl-C exits with 130 and SIGTERM with 143, after the same clean-up:
+temporary files are removed, finished outputs kept.
 """
 
 import argparse
 import importlib
 import logging
+import re
+import signal
 import sys
 
 from . import __version__
 from .commands import COMMANDS
-from .errors import GlposeError
+from .errors import GlposeError, Terminated
 
-USER_ERRORS = (GlposeError, ValueError, KeyError, FileNotFoundError, FileExistsError,
-               IsADirectoryError, NotADirectoryError, PermissionError)
+EXIT_USER_ERROR = 2  # bad input, refused or failed output: one message, no traceback
+EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
+EXIT_TERMINATED = 143  # SIGTERM (128 + SIGTERM)
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
 def build_parser():
@@ -33,22 +40,64 @@ def build_parser():
     return parser
 
 
+def user_message(error):
+    """One line for an error a user can act on, or None for a programming error."""
+    import cv2
+
+    if isinstance(error, OSError):
+        if error.filename is not None and error.strerror:
+            return f"{error.filename}: {error.strerror}"
+        return str(error)
+    if isinstance(error, KeyError):
+        return str(error.args[0]) if error.args else "missing key"
+    if isinstance(error, (GlposeError, ValueError)):
+        return str(error)
+    if isinstance(error, cv2.error):
+        return f"OpenCV could not process the input: {error.err or error}"
+    if isinstance(error, MemoryError):
+        return ("not enough memory for the requested sizes (image size, --scale, particles); "
+                f"{error}".rstrip("; "))
+    if isinstance(error, RecursionError):
+        return "the input is nested too deeply to read"
+    return None
+
+
+def printable(text):
+    """``text`` with control characters (ESC, newlines from file or camera names) escaped, so a
+    message is one line that cannot drive the terminal."""
+    return _CONTROL.sub(lambda m: ascii(m.group())[1:-1], text)
+
+
+def _terminate(signum, frame):
+    raise Terminated()
+
+
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.DEBUG if args.debug else logging.WARNING,
                         format="glpose: %(message)s")
     try:
+        previous = signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread: leave SIGTERM alone
+        previous = None
+    try:
         return args.func(args) or 0
-    except USER_ERRORS as e:
-        if args.debug:
-            raise
-        message = e.args[0] if isinstance(e, KeyError) and e.args else e
-        print(f"glpose {args.command}: error: {message}", file=sys.stderr)
-        return 2
+    except Terminated:
+        print(f"glpose {args.command}: terminated", file=sys.stderr)
+        return EXIT_TERMINATED
     except KeyboardInterrupt:
-        print("glpose: interrupted", file=sys.stderr)
-        return 130
+        print(f"glpose {args.command}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception as e:
+        message = user_message(e)
+        if message is None or args.debug:
+            raise
+        print(f"glpose {args.command}: error: {printable(message)}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

@@ -19,3 +19,8 @@ class InputError(GlposeError, ValueError):
     def __init__(self, message, path=None):
         self.path = None if path is None else str(path)
         super().__init__(message if path is None else f"{path}: {message}")
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised like Ctrl-C so that the same clean-up runs (temporary files removed,
+    finished work kept); the command line exits with status 143."""

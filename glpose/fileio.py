@@ -20,7 +20,7 @@ def check_writable(path, overwrite=False):
     FileExistsError, FileNotFoundError
     """
     path = os.fspath(path)
-    if os.path.exists(path) and not overwrite:
+    if os.path.lexists(path) and not overwrite:
         raise FileExistsError(f"{path}: already exists (pass --overwrite, or overwrite=True, "
                               "to replace it)")
     folder = os.path.dirname(os.path.abspath(path))
@@ -35,7 +35,7 @@ def refuse_existing(paths, overwrite=False):
     if overwrite:
         return
     for path in paths:
-        if path is not None and os.path.exists(path):
+        if path is not None and os.path.lexists(path):
             raise FileExistsError(f"{os.fspath(path)}: already exists (pass --overwrite, or "
                                   "overwrite=True, to replace it)")
 
@@ -62,9 +62,58 @@ def write_text_atomic(path, text, overwrite=False):
     return write_bytes_atomic(path, text.encode("utf-8"), overwrite)
 
 
+def json_text(data, path=None, indent=None):
+    """``data`` as strict JSON text: NaN and Infinity, which JSON does not have, raise
+    ValueError naming ``path`` instead of being written."""
+    try:
+        return json.dumps(data, indent=indent, allow_nan=False)
+    except ValueError:
+        where = f"{os.fspath(path)}: " if path is not None else ""
+        raise ValueError(f"{where}refusing to write a non-finite number (NaN or Infinity), "
+                         "which JSON cannot hold") from None
+
+
 def write_json(path, data, overwrite=False):
-    """Write ``data`` as indented JSON atomically."""
-    return write_text_atomic(path, json.dumps(data, indent=2) + "\n", overwrite)
+    """Write ``data`` as indented strict JSON (:func:`json_text`) atomically."""
+    return write_text_atomic(path, json_text(data, path, indent=2) + "\n", overwrite)
+
+
+def temporary_path(path, suffix=None):
+    """A new, empty file beside ``path`` with a unique hidden name (created exclusively, so it
+    never follows a link or reuses a file), for writers that need a file name, such as video
+    writers, before the result is renamed to ``path`` (:func:`commit`).
+
+    ``suffix`` (default: ``path``'s extension) ends the name, so that writers that pick a
+    container by extension still see it.
+    """
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    suffix = os.path.splitext(path)[1] if suffix is None else suffix
+    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=f".tmp{suffix}",
+                               dir=folder)
+    os.close(fd)
+    os.chmod(tmp, 0o644)
+    return tmp
+
+
+def commit(tmp, path, overwrite=False):
+    """Rename the finished temporary file ``tmp`` to ``path`` (refusing an existing ``path``
+    unless ``overwrite``); the temporary file is removed when the rename is refused."""
+    try:
+        check_writable(path, overwrite)
+        os.replace(tmp, path)
+    except BaseException:
+        discard(tmp)
+        raise
+    return os.fspath(path)
+
+
+def discard(tmp):
+    """Remove a temporary file if it is still there (never raises)."""
+    try:
+        os.remove(tmp)
+    except OSError:
+        pass
 
 
 def write_png(path, image, overwrite=False):

@@ -168,6 +168,14 @@ def contact_sheet(rows, gap=4):
     return sheet
 
 
+def dump_paths(out_dir, names, images=False, prefix="overlap_"):
+    """The files :func:`dump_overlaps` writes for cameras ``names`` (with outline pictures
+    where ``images``), so that a command can refuse existing ones before any work."""
+    files = [f"{prefix}{n}.png" for n in names]
+    files += [f"{prefix}{n}_outline.png" for n in names] if images else []
+    return [os.path.join(os.fspath(out_dir), f) for f in files + [f"{prefix}sheet.png"]]
+
+
 def dump_overlaps(out_dir, names, model_masks, observed_masks, images=None, overwrite=False,
                   prefix="overlap_"):
     """Write the overlap picture of every camera and a side-by-side sheet of them.

@@ -11,6 +11,7 @@ from .errors import InputError
 from .fitness import per_camera_report
 from .fitting import Fitter
 from .hull import SilhouetteTest, root_bounds
+from .segment import load_mask
 from .skeleton import DOF_INDEX, JOINT_NAMES, Pose, base_rotation, dof_bounds
 
 
@@ -20,24 +21,18 @@ def load_masks(folder, rig):
     Raises
     ------
     InputError
-        If a camera's PNG is missing or unreadable, or its size differs from the camera's.
+        If a camera's PNG is missing or unreadable, its size differs from the camera's, or it
+        is empty, all white or inverted (:func:`glpose.segment.silhouette_problem`).
     """
+    if not os.path.isdir(folder):
+        raise InputError("mask folder not found", folder)
     masks = []
     for camera in rig:
         path = os.path.join(folder, f"{camera.name}.png")
         if not os.path.exists(path):
             raise InputError(f"no mask for camera {camera.name!r} (expected one PNG per camera: "
                              f"{', '.join(n + '.png' for n in rig.names)})", path)
-        image = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
-        if image is None:
-            raise InputError("not a readable image", path)
-        if (image.shape[1], image.shape[0]) != tuple(camera.size):
-            raise InputError(f"mask is {image.shape[1]}x{image.shape[0]} but camera "
-                             f"{camera.name!r} is {camera.size[0]}x{camera.size[1]}", path)
-        mask = image > 127
-        if not mask.any():
-            raise InputError("the silhouette is empty", path)
-        masks.append(mask)
+        masks.append(load_mask(path, camera, require_person=True))
     return masks
 
 

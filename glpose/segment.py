@@ -228,7 +228,7 @@ class Segmenter:
         for name, plate in (self.options.pop("plates", None) or {}).items():
             self.set_plate(name, plate)
 
-    def set_plate(self, camera_name, plate, max_frames=None):
+    def set_plate(self, camera_name, plate, max_frames=None, expected_size=None):
         """Set the clean plate of a camera (``background`` method).
 
         Parameters
@@ -237,14 +237,22 @@ class Segmenter:
         plate : (h, w, 3) uint8 or str or os.PathLike
             The plate, or a background video / image folder / image whose per-pixel median
             (:func:`glpose.video.background_plate`, ``max_frames`` frames) is the plate.
+        expected_size : (int, int), optional
+            The camera's (width, height): a plate of another size is an InputError naming
+            its file, before any frame is segmented.
         """
-        if isinstance(plate, (str, os.PathLike)):
+        source = plate if isinstance(plate, (str, os.PathLike)) else None
+        if source is not None:
             plate = background_plate(plate, **({} if max_frames is None else
                                                {"max_frames": max_frames}))
         plate = np.asarray(plate)
         if plate.ndim != 3 or plate.shape[2] != 3:
-            raise ValueError(f"camera {camera_name!r}: a plate is (h, w, 3) BGR, found "
-                             f"shape {plate.shape}")
+            raise InputError(f"camera {camera_name!r}: a plate is (h, w, 3) BGR, found "
+                             f"shape {plate.shape}", source)
+        if expected_size is not None and plate.shape[1::-1] != tuple(expected_size):
+            raise InputError(f"the clean plate of camera {camera_name!r} is {plate.shape[1]}x"
+                             f"{plate.shape[0]} but the camera is {expected_size[0]}x"
+                             f"{expected_size[1]}", source)
         self._plates[camera_name] = blur(plate.astype(np.float32), self.options["blur_sigma"])
 
     def raw_mask(self, image, camera_name):
@@ -329,8 +337,37 @@ def save_masks(folder, frame_index, masks, overwrite=False):
     return list(paths.values())
 
 
-def load_mask(path, camera):
-    """A mask file as (h, w) bool, checked against ``camera.size``."""
+MAX_COVERAGE = 0.95  # share of the image: a silhouette this large is not a person on a background
+INVERTED_COVERAGE = 0.5  # share of the image above which ...
+INVERTED_BORDER = 0.6  # ... a mask that also covers this share of the image border is inverted
+
+
+def silhouette_problem(mask):
+    """Why a binary mask (h, w) cannot be a person's silhouette, or None.
+
+    A person is white on black and seldom fills the frame: a mask covering more than
+    :data:`MAX_COVERAGE` of the image (all white), or more than :data:`INVERTED_COVERAGE` of
+    it together with more than :data:`INVERTED_BORDER` of the image border (black person on
+    white), would give a meaningless fit.
+    """
+    mask = np.asarray(mask, bool)
+    coverage = float(mask.mean())
+    border = np.concatenate([mask[0], mask[-1], mask[1:-1, 0], mask[1:-1, -1]]).mean()
+    if coverage > MAX_COVERAGE:
+        return f"the silhouette covers {100 * coverage:.0f}% of the image: not a mask of a person"
+    if coverage > INVERTED_COVERAGE and border > INVERTED_BORDER:
+        return (f"the silhouette covers {100 * coverage:.0f}% of the image and "
+                f"{100 * border:.0f}% of its border: is the mask inverted (the person must be "
+                "white on black)?")
+    return None
+
+
+def load_mask(path, camera, require_person=False):
+    """A mask file as (h, w) bool (white = person), checked against ``camera.size``.
+
+    An all-white or inverted mask (:func:`silhouette_problem`) is an InputError naming the
+    file; with ``require_person`` so is an empty one.
+    """
     path = Path(path)
     if not path.is_file():
         raise InputError(f"mask of camera {camera.name!r} not found", path)
@@ -340,18 +377,57 @@ def load_mask(path, camera):
     if image.shape[1::-1] != tuple(camera.size):
         raise InputError(f"mask is {image.shape[1]}x{image.shape[0]} but camera {camera.name!r} "
                          f"is {camera.size[0]}x{camera.size[1]}", path)
-    return image > 127
+    mask = image > 127
+    problem = silhouette_problem(mask)
+    if require_person and not mask.any():
+        problem = "the silhouette is empty"
+    if problem:
+        raise InputError(problem, path)
+    return mask
 
 
 def mask_frames(folder, rig):
-    """Sorted frame indices for which every rig camera has a mask file in ``folder``."""
-    common = None
+    """Sorted frame indices for which every rig camera has a mask file in ``folder``.
+
+    Raises
+    ------
+    InputError
+        If some frame has masks for some cameras but not all (naming the first missing file):
+        such a frame is not dropped without a word.
+    """
+    found = {}
     for name in rig.names:
         sub = Path(folder) / name
         files = sub.glob("*.png") if sub.is_dir() else ()
-        found = {int(p.stem) for p in files if p.stem.isdigit()}
-        common = found if common is None else common & found
+        found[name] = {int(p.stem) for p in files if p.stem.isdigit()}
+    every = set.union(*found.values())
+    common = set.intersection(*found.values())
+    if common and every - common:
+        frame = min(every - common)
+        missing = [n for n in rig.names if frame not in found[n]]
+        more = len(every - common) - 1
+        raise InputError(f"frame {frame} has no mask for camera(s) {', '.join(missing)}"
+                         + (f" (and {more} more frames lack some camera's mask)" if more else ""),
+                         mask_path(folder, missing[0], frame))
     return sorted(common)
+
+
+def mask_sequence_indices(folder, rig, frames=None):
+    """The frame indices (list of int) that :func:`load_mask_sequence` reads (its docstring)."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise InputError("mask folder not found", folder)
+    if frames is not None and not isinstance(frames, (str, slice)):
+        return [int(i) for i in frames]
+    available = mask_frames(folder, rig)
+    if not available:
+        raise InputError(f"no frame has a mask for every camera ({', '.join(rig.names)}); "
+                         "expected <camera>/<frame:06d>.png", folder)
+    present = set(available)
+    chosen = [i for i in select_frames(frames, available[-1] + 1) if i in present]
+    if not chosen:
+        raise InputError("the frame selection picks no frame that has masks", folder)
+    return chosen
 
 
 def load_mask_sequence(folder, rig, frames=None):
@@ -367,18 +443,6 @@ def load_mask_sequence(folder, rig, frames=None):
         ``START:STOP:STEP`` string or slice selects among the frame *numbers* ``0..max`` present
         for every camera (:func:`mask_frames`); None reads every such frame.
     """
-    folder = Path(folder)
-    if not folder.is_dir():
-        raise InputError("mask folder not found", folder)
-    if frames is None or isinstance(frames, (str, slice)):
-        available = mask_frames(folder, rig)
-        if not available:
-            raise InputError(f"no frame has a mask for every camera ({', '.join(rig.names)}); "
-                             "expected <camera>/<frame:06d>.png", folder)
-        present = set(available)
-        frames = [i for i in select_frames(frames, available[-1] + 1) if i in present]
-        if not frames:
-            raise InputError("the frame selection picks no frame that has masks", folder)
-    for index in frames:
+    for index in mask_sequence_indices(folder, rig, frames):
         yield int(index), {cam.name: load_mask(mask_path(folder, cam.name, index), cam)
                            for cam in rig}

@@ -3,7 +3,9 @@
 A shape scales the skeleton's bones (:func:`glpose.skeleton.joint_offsets`) and the skin
 (:meth:`SubjectShape.local_scale`). Defaults describe an average adult; a user measures
 their own subject and writes a JSON file ``{"torso_length": 0.5, ...}`` (metres; missing
-entries keep the defaults, unknown ones are errors).
+entries keep the defaults, unknown ones are errors). ``"units": "mm"`` or ``"cm"`` in the file
+says the values are in that unit instead; values outside :data:`PLAUSIBLE_METRES` are refused
+as a probable unit error.
 """
 
 from dataclasses import asdict, dataclass, fields
@@ -11,6 +13,9 @@ from dataclasses import asdict, dataclass, fields
 import numpy as np
 
 from .errors import InputError
+
+UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}  # metres per unit of a shape file's values
+PLAUSIBLE_METRES = (0.01, 3.0)  # metres: any human segment length or girth lies in this range
 from .fileio import write_json
 from .skeleton import JOINT_NAMES, _read_json
 
@@ -61,7 +66,10 @@ class SubjectShape:
         if not isinstance(data, dict):
             raise InputError("a shape file is a JSON object of name: metres", path)
         data = dict(data)
-        data.pop("units", None)
+        units = data.pop("units", "m")
+        if not isinstance(units, str) or units.strip().lower() not in UNITS:
+            raise InputError(f"unknown units {units!r}; valid: {', '.join(UNITS)}", path)
+        scale = UNITS[units.strip().lower()]
         valid = [f.name for f in fields(cls)]
         unknown = sorted(set(data) - set(valid))
         if unknown:
@@ -69,9 +77,19 @@ class SubjectShape:
                 f"unknown shape entries {', '.join(unknown)}; valid: {', '.join(valid)}", path
             )
         try:
-            return cls(**data)
+            shape = cls(**data)
         except ValueError as e:
             raise InputError(str(e), path) from None
+        shape = cls(**{k: float(v) * scale for k, v in shape.to_dict().items()
+                       if k in data}) if scale != 1.0 else shape
+        lo, hi = PLAUSIBLE_METRES
+        wrong = {k: getattr(shape, k) for k in data if not lo <= getattr(shape, k) <= hi}
+        if wrong:
+            name, value = next(iter(wrong.items()))
+            raise InputError(
+                f"shape entry {name!r} is {value:g} m, outside the human range {lo:g}-{hi:g} m; "
+                f'if the file is in millimetres or centimetres, say so: "units": "mm"', path)
+        return shape
 
     @classmethod
     def load(cls, path):

@@ -420,10 +420,22 @@ def dof_bounds(root_low, root_high):
 
 # --- JSON input shared by pose, shape and joint files ------------------------------
 def _read_json(path):
+    """A JSON file's value; InputError naming the file when it is missing, not UTF-8 text,
+    not JSON, nested absurdly deep, or holds NaN/Infinity (which JSON does not have)."""
+
+    def refuse_constant(name):
+        raise InputError(f"not valid JSON ({name} is not a JSON number)", path)
+
     try:
         with open(path, encoding="utf-8") as f:
-            return json.load(f)
+            return json.load(f, parse_constant=refuse_constant)
     except FileNotFoundError:
         raise InputError("file not found", path) from None
+    except IsADirectoryError:
+        raise InputError("is a folder, expected a JSON file", path) from None
+    except UnicodeDecodeError:
+        raise InputError("not a UTF-8 text file (expected JSON)", path) from None
     except json.JSONDecodeError as e:
         raise InputError(f"not valid JSON ({e})", path) from None
+    except RecursionError:
+        raise InputError("not valid JSON (nested too deeply)", path) from None

@@ -64,6 +64,24 @@ class Tracker:
         self.reference_iou = None
         self.frames_done = 0
 
+    def restore(self, rows):
+        """Continue after the frames of ``rows`` (result rows of earlier :meth:`fit_frame`
+        calls, in order, as ``results.jsonl`` holds them): the next frame is fitted exactly
+        as it would have been had this tracker fitted those frames itself.
+
+        Uses each row's ``pose_vector`` (eq. 8, radians and metres, exact), ``reinitialised``
+        and per-camera pixel counts (the reference IoU of the last frame fitted from scratch).
+        """
+        if not rows:
+            return
+        scratch = [r for k, r in enumerate(rows) if k == 0 or r["reinitialised"]][-1]
+        cams = [scratch["cameras"][c.name] for c in self.rig]
+        self.reference_iou = mean_iou([c["model_pixels"] for c in cams],
+                                      [c["overlap_pixels"] for c in cams],
+                                      [c["silhouette_pixels"] for c in cams])
+        self.previous = np.array(rows[-1]["pose_vector"], dtype=np.float64)
+        self.frames_done = len(rows)
+
     def fit_frame(self, masks):
         """Fit one frame's masks (already undistorted, rig order).
 

@@ -205,16 +205,17 @@ def open_source(path):
     return VideoSource(path)
 
 
-def parse_video_args(items):
+def parse_video_args(items, option="--videos"):
     """``["cam1=PATH", ...]`` (``--videos`` arguments) as ``{"cam1": "PATH", ...}``; InputError
-    on an item without ``=``, an empty name or path, or a camera named twice."""
+    naming ``option`` on an item without ``=``, an empty name or path, or a camera named
+    twice."""
     spec = {}
     for item in items:
         name, sep, path = str(item).partition("=")
         if not sep or not name.strip() or not path.strip():
-            raise InputError(f"--videos expects CAMERA=PATH items, found {item!r}")
+            raise InputError(f"{option} expects CAMERA=PATH items, found {item!r}")
         if name.strip() in spec:
-            raise InputError(f"--videos names camera {name.strip()!r} twice")
+            raise InputError(f"{option} names camera {name.strip()!r} twice")
         spec[name.strip()] = path.strip()
     return spec
 

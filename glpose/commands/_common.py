@@ -1,15 +1,19 @@
-"""Argument helpers shared by the subcommands."""
+"""Argument helpers shared by the subcommands: the rig, shape, pose and world-up options, and
+argparse types that refuse bad values before any work, naming the option."""
 
 import argparse
-import logging
+import math
 from pathlib import Path
 
-from ..calibration import average_up, load_rig
+from ..calibration import load_rig_checked
+from ..calibration import world_up as resolve_up
 from ..resources import asset_path
 from ..shape import SubjectShape
 from ..skeleton import Pose
 
 UNIT_CHOICES = ("m", "metres", "meters", "mm", "cm")
+UP_HELP = ("world up direction (default: the rig file's [metadata] up, else +z; a warning "
+           "says when the cameras look mounted for another up)")
 
 
 def add_rig_args(parser, required=True):
@@ -20,18 +24,22 @@ def add_rig_args(parser, required=True):
     parser.add_argument("--units", choices=UNIT_CHOICES, default=None,
                         help="length unit of the calibration file (default: the file's own "
                         "metadata, else metres)")
-    parser.add_argument("--size", type=int, nargs=2, metavar=("W", "H"),
+    parser.add_argument("--size", type=positive_int, nargs=2, metavar=("W", "H"),
                         help="image size for calibration formats that do not store it")
 
 
-def load_rig_arg(args):
+def load_rig_arg(args, strict=True):
+    """The rig of ``--calib`` (default: the studio rig), unit-checked
+    (:func:`glpose.calibration.load_rig_checked`)."""
     rig_path = args.calib if args.calib is not None else asset_path("rigs", "studio.toml")
-    return load_rig(rig_path, units=args.units, size=tuple(args.size) if args.size else None)
+    return load_rig_checked(rig_path, args.units, tuple(args.size) if args.size else None,
+                            strict)
 
 
 def add_shape_arg(parser):
     parser.add_argument("--shape", type=Path, metavar="SHAPE.json",
-                        help="subject measurements in metres (default: an average adult)")
+                        help="subject measurements, metres unless the file says "
+                        '"units": "mm" or "cm" (default: an average adult)')
 
 
 def load_shape_arg(args):
@@ -43,28 +51,92 @@ def load_pose_arg(path):
 
 
 def add_up_arg(parser):
-    parser.add_argument("--up", type=float, nargs=3, metavar=("X", "Y", "Z"),
-                        help="world up direction (default: the rig file's, else +z)")
+    parser.add_argument("--up", type=finite_float, nargs=3, metavar=("X", "Y", "Z"), help=UP_HELP)
 
 
 def world_up(args, rig=None):
-    """World up: ``--up``, else the rig file's ``[metadata] up``, else the cameras' mean up
-    direction (a heuristic: cameras are usually mounted upright), else +z."""
-    if getattr(args, "up", None):
-        return tuple(args.up)
-    if rig is not None and rig.up is not None:
-        return tuple(rig.up)
-    if rig is not None and len(rig):
-        up = average_up(rig)
-        logging.getLogger("glpose").warning(
-            "the calibration has no world up; using the cameras' mean up direction "
-            "(%.2f, %.2f, %.2f) — pass --up X Y Z to set it", *up)
-        return tuple(up)
-    return (0.0, 0.0, 1.0)
+    """World up of ``--up`` and the rig (:func:`glpose.calibration.world_up`)."""
+    return resolve_up(getattr(args, "up", None), rig)
 
 
 def positive_int(text):
-    value = int(text)
+    """argparse type: an integer > 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}") from None
     if value <= 0:
         raise argparse.ArgumentTypeError(f"must be a positive integer, got {text}")
+    return value
+
+
+def seed_int(text):
+    """argparse type: a random seed, an integer >= 0 (what numpy's generators accept)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text}")
+    return value
+
+
+def finite_float(text):
+    """argparse type: a finite number (no nan, no inf)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be a finite number, got {text}")
+    return value
+
+
+def non_negative_int(text):
+    """argparse type: an integer >= 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text}")
+    return value
+
+
+MAX_SCALE = 4.0  # the largest resolution scale a command renders at
+
+
+def scale_float(text):
+    """argparse type: a resolution scale, 0 < s <= :data:`MAX_SCALE`."""
+    value = finite_float(text)
+    if not 0 < value <= MAX_SCALE:
+        raise argparse.ArgumentTypeError(f"must be a scale in (0, {MAX_SCALE:g}], got {text}")
+    return value
+
+
+def positive_float(text):
+    """argparse type: a finite number > 0."""
+    value = finite_float(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {text}")
+    return value
+
+
+def non_negative_float(text):
+    """argparse type: a finite number >= 0."""
+    value = finite_float(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be a number >= 0, got {text}")
+    return value
+
+
+def odd_window(text):
+    """argparse type: a smoothing window, 0 (off) or a positive odd number of frames."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be 0 or a positive odd integer, got {text!r}") \
+            from None
+    if value < 0 or (value and value % 2 == 0):
+        raise argparse.ArgumentTypeError(f"must be 0 or a positive odd integer, got {text}")
     return value

@@ -20,15 +20,16 @@ from pathlib import Path
 
 import numpy as np
 
-from ..fileio import refuse_existing, write_json
 from .. import __version__
 from ..body import DEFAULT_LEVEL, BodyModel
 from ..calibration import load_rig
 from ..evaluator import Evaluator
+from ..fileio import refuse_existing, write_json
 from ..glcontext import context_info, create_context
 from ..overlap import prepare_mask
 from ..resources import asset_path
 from ..skeleton import neutral_seated_pose
+from ._common import non_negative_int, positive_float, scale_float
 
 PARTICLES = (10, 40, 160)
 SCALES = (1.0, 0.5, 0.25)
@@ -45,13 +46,13 @@ def add_parser(sub):
         "(one render per particle per camera, depth read back, counted in numpy) in a "
         "subprocess; print a table with the ratios and where the time goes.")
     p.add_argument("--json", type=Path, metavar="FILE", help="also write the figures as JSON")
-    p.add_argument("--soak", type=int, default=0, metavar="N",
+    p.add_argument("--soak", type=non_negative_int, default=0, metavar="N",
                    help="run N batches of P = 10 and report resident memory (e.g. 10000)")
-    p.add_argument("--soak-scale", type=float, default=0.25, metavar="S",
+    p.add_argument("--soak-scale", type=scale_float, default=0.25, metavar="S",
                    help="resolution scale of the soak batches (default 0.25)")
     p.add_argument("--quick", action="store_true",
                    help="short measurements (about 0.3 s each) for a smoke test")
-    p.add_argument("--seconds", type=float, default=2.0,
+    p.add_argument("--seconds", type=positive_float, default=2.0,
                    help="minimum time per measurement (default 2)")
     p.add_argument("--no-pyrender", action="store_true", help="skip the pyrender baseline")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")

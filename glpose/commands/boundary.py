@@ -15,14 +15,14 @@ import numpy as np
 from ..body import BodyModel
 from ..calibration import load_rig
 from ..evaluator import Evaluator
+from ..fileio import refuse_existing, write_json, write_png
 from ..fitness import get_fitness
 from ..progress import StageProgress
 from ..pso import PSO, ExponentialInertia, run_swarms_batched
 from ..resources import asset_path
-from ..fileio import refuse_existing, write_json, write_png
 from ..skeleton import DOF_BOUNDS_DEG, DOF_INDEX, Pose
 from ..synthetic import camera_images, damage_mask
-from ._common import positive_int
+from ._common import positive_float, positive_int, seed_int
 
 FREE = ("beta3", "alpha4")
 
@@ -33,9 +33,9 @@ def add_parser(sub):
     p.add_argument("--runs", type=positive_int, default=100, help="independent PSO runs")
     p.add_argument("--n-changes", type=positive_int, default=20,
                    help="N of the exponential inertia schedule (eq. 10)")
-    p.add_argument("--grid", type=float, default=2.0, help="surface grid step, degrees")
+    p.add_argument("--grid", type=positive_float, default=2.0, help="surface grid step, degrees")
     p.add_argument("--scale", type=float, choices=(1.0, 0.5, 0.25), default=0.5)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=seed_int, default=0)
     p.add_argument("--out", type=Path, default=Path("glpose-boundary"), help="output folder")
     p.add_argument("--overwrite", action="store_true")
     p.add_argument("--quiet", action="store_true")

@@ -3,7 +3,9 @@
 from pathlib import Path
 
 from ..calibration import Rig, describe_rig, save_toml
-from ._common import UNIT_CHOICES, load_rig_arg
+from ..errors import InputError
+from ..fileio import refuse_existing
+from ._common import UNIT_CHOICES, finite_float, load_rig_arg, positive_int
 
 
 def add_parser(sub):
@@ -19,18 +21,21 @@ def add_parser(sub):
         a.add_argument("calib", type=Path, metavar="IN", help="calibration file or folder")
         if name == "convert":
             a.add_argument("out", type=Path, metavar="OUT.toml", help="output TOML file")
-            a.add_argument("--up", type=float, nargs=3, metavar=("X", "Y", "Z"),
+            a.add_argument("--up", type=finite_float, nargs=3, metavar=("X", "Y", "Z"),
                            help="world up direction to record in the file")
             a.add_argument("--overwrite", action="store_true", help="replace OUT if it exists")
         a.add_argument("--units", choices=UNIT_CHOICES, default=None,
                        help="length unit of IN (default: its metadata, else metres)")
-        a.add_argument("--size", type=int, nargs=2, metavar=("W", "H"),
+        a.add_argument("--size", type=positive_int, nargs=2, metavar=("W", "H"),
                        help="image size, for formats that do not store it")
         a.set_defaults(func=run_convert if name == "convert" else run_show)
 
 
 def run_convert(args):
-    rig = load_rig_arg(args)
+    refuse_existing([args.out], args.overwrite)
+    if args.up and not any(args.up):
+        raise InputError("--up must be a non-zero direction, found 0 0 0")
+    rig = load_rig_arg(args, strict=False)
     if args.up:
         rig = Rig(rig.cameras, up=args.up, source=rig.source)
     save_toml(rig, args.out, overwrite=args.overwrite)
@@ -39,5 +44,5 @@ def run_convert(args):
 
 
 def run_show(args):
-    print(describe_rig(load_rig_arg(args)))
+    print(describe_rig(load_rig_arg(args, strict=False)))
     return 0

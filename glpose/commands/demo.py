@@ -14,9 +14,9 @@ import numpy as np
 from ..body import BodyModel, export_mesh
 from ..calibration import load_rig
 from ..evaluator import Evaluator
+from ..fileio import refuse_existing, write_json, write_png
 from ..pipeline import mpjpe, result_dict
 from ..resources import asset_path
-from ..fileio import refuse_existing, write_json, write_png
 from ..skeleton import JOINT_NAMES, Pose
 from ..synthetic import camera_images, damage_mask
 from .fit import add_fit_args, fit_with_args, write_dumps

@@ -7,13 +7,13 @@ import cv2
 
 from ..body import DEFAULT_LEVEL, MAX_LEVEL, BodyModel
 from ..evaluator import Evaluator
+from ..fileio import refuse_existing, write_json, write_png
 from ..fitness import FITNESSES
 from ..fitting import SCHEDULES
 from ..overlap import dump_pose
 from ..pipeline import fit_silhouettes, load_masks, result_dict, undistort_masks
 from ..plot import convergence_plot
 from ..progress import StageProgress
-from ..fileio import refuse_existing, write_json, write_png
 from ._common import (
     add_rig_args,
     add_shape_arg,
@@ -21,6 +21,7 @@ from ._common import (
     load_rig_arg,
     load_shape_arg,
     positive_int,
+    seed_int,
     world_up,
 )
 
@@ -37,7 +38,7 @@ def add_fit_args(p):
                    help="paper = eq. 9 overlap only; xor = also penalises model pixels outside "
                    "the silhouette (default); iou")
     p.add_argument("--particles", type=positive_int, default=10, help="swarm size (default 10)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--seed", type=seed_int, default=0, help="random seed (default 0)")
     p.add_argument("--scale", type=float, choices=SCALES, default=0.5,
                    help="evaluate at this fraction of the camera resolution (default 0.5)")
     p.add_argument("--level", type=int, choices=range(MAX_LEVEL + 1), default=DEFAULT_LEVEL,

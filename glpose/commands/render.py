@@ -20,6 +20,7 @@ from ._common import (
     load_pose_arg,
     load_rig_arg,
     load_shape_arg,
+    scale_float,
     world_up,
 )
 
@@ -39,7 +40,7 @@ def add_parser(sub):
     add_up_arg(p)
     p.add_argument("--level", type=int, default=DEFAULT_LEVEL, choices=range(MAX_LEVEL + 1),
                    help=f"subdivision level drawn (default {DEFAULT_LEVEL})")
-    p.add_argument("--scale", type=float, default=1.0,
+    p.add_argument("--scale", type=scale_float, default=1.0,
                    help="resolution scale of the output, e.g. 0.5 (default 1)")
     p.add_argument("--visible", nargs="+", choices=PART_NAMES, metavar="PART",
                    help=f"body parts drawn (default all: {', '.join(PART_NAMES)})")

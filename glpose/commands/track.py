@@ -1,29 +1,14 @@
 """``glpose track``: fit a sequence from videos (or mask folders) and write mocap outputs."""
 
-import json
 import os
 import sys
 from pathlib import Path
 
-import cv2
-import numpy as np
-
-from ..body import DEFAULT_LEVEL, BodyModel
-from ..calibration import Rig
-from ..errors import InputError
-from ..evaluator import Evaluator
-from ..export import write_bvh, write_joints_csv, write_mesh_sequence
-from ..hull import crop_to_upper_body
-from ..fileio import refuse_existing, write_png, write_text_atomic
-from ..overlap import contact_sheet, outline_image
-from ..pipeline import result_dict
 from ..progress import StageProgress
-from ..segment import METHODS, Segmenter, load_mask_sequence, save_masks
-from ..skeleton import PARENTS, Pose
-from ..tracking import Tracker, smooth_poses
-from ..undistort import undistorters
-from ..video import MultiCameraFrames, layout_paths, parse_video_args
-from ._common import add_rig_args, add_shape_arg, add_up_arg, load_rig_arg, load_shape_arg, world_up
+from ..segment import METHODS
+from ..sequence import PART, TrackSettings, track_sequence
+from ..video import parse_video_args
+from ._common import add_rig_args, add_shape_arg, add_up_arg, odd_window, positive_float
 from .fit import add_fit_args
 
 
@@ -54,120 +39,46 @@ def add_parser(sub):
     add_shape_arg(p)
     add_up_arg(p)
     add_fit_args(p)
-    p.add_argument("--smooth", type=int, default=0, metavar="W",
+    p.add_argument("--smooth", type=odd_window, default=0, metavar="W",
                    help="also write smoothed.jsonl: centred moving average over W frames (odd)")
-    p.add_argument("--fps", type=float, default=25.0, help="frame rate for BVH and videos")
+    p.add_argument("--fps", type=positive_float, default=25.0, help="frame rate for BVH and videos")
     p.add_argument("--meshes", choices=("obj", "ply", "glb"), help="also write a mesh per frame")
     p.add_argument("--no-overlay", action="store_true", help="skip the overlay videos and sheets")
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
-    p.add_argument("--overwrite", action="store_true")
+    p.add_argument("--overwrite", action="store_true", help="replace existing outputs")
+    p.add_argument("--resume", action="store_true",
+                   help="continue an interrupted run from DIR/results.jsonl.part (same options)")
     p.set_defaults(func=run)
 
 
-def _frames(args, rig):
-    """Iterator of (index, {name: mask or None}, {name: image or None}) and its length."""
-    if args.masks:
-        seq = list(load_mask_sequence(args.masks, rig, args.frames))
-        return ((i, m, None) for i, m in seq), len(seq)
-    spec = parse_video_args(args.videos) if args.videos else args.video_dir
-    frames = MultiCameraFrames(spec, rig, args.frames)
-    options = {"backdrop": args.backdrop} if args.segment == "chroma" else {}
-    segmenter = Segmenter(args.segment, **options)
-    if args.segment == "background":
-        plates = (parse_video_args(args.background) if args.background else
-                  layout_paths(args.video_dir, rig, stem="background") if args.video_dir else None)
-        if not plates:
-            raise InputError("--segment background needs clean plates: --background CAM=PATH ... "
-                             "or a --video-dir with <camera>/background.*")
-        for name, plate in plates.items():
-            segmenter.set_plate(name, plate)
-
-    def gen():
-        with frames:
-            for index, images in frames:
-                yield index, segmenter.masks(images), images
-    return gen(), len(frames)
-
-
-def _overlay(camera, image, mask, joints):
-    out = outline_image(mask, cv2.cvtColor(image, cv2.COLOR_BGR2RGB), camera.name)
-    uv = np.round(camera.project(joints)).astype(int)
-    for j, parent in enumerate(PARENTS):
-        if parent >= 0:
-            cv2.line(out, tuple(uv[parent]), tuple(uv[j]), (255, 60, 60), 2, cv2.LINE_AA)
-    return out
+def settings_from_args(args):
+    """The :class:`glpose.sequence.TrackSettings` of the command line's options."""
+    return TrackSettings(
+        calib=args.calib, masks=args.masks,
+        videos=parse_video_args(args.videos) if args.videos else None,
+        video_dir=args.video_dir, units=args.units,
+        size=tuple(args.size) if args.size else None, up=tuple(args.up) if args.up else None,
+        segment=args.segment, backdrop=args.backdrop,
+        background=parse_video_args(args.background, "--background") if args.background
+        else None,
+        frames=args.frames, no_crop=args.no_crop, shape=args.shape, method=args.method,
+        fitness=args.fitness, particles=args.particles, seed=args.seed, scale=args.scale,
+        level=args.level, save_masks=args.save_masks, smooth=args.smooth, fps=args.fps,
+        meshes=args.meshes, no_overlay=args.no_overlay)
 
 
 def run(args):
-    out = args.out
-    targets = [out / n for n in ("results.jsonl", "motion.bvh", "joints.csv")]
-    refuse_existing(targets + ([out / "smoothed.jsonl"] if args.smooth else []), args.overwrite)
-    rig = load_rig_arg(args)
-    up = world_up(args, rig)
-    undist = undistorters(rig)
-    pinhole = Rig([undist[c.name].camera for c in rig], up=up, source=rig.source)
-    model = BodyModel(load_shape_arg(args), up=up, max_level=args.level)
-    frames, n_frames = _frames(args, rig)
-    os.makedirs(out, exist_ok=True)
     progress = StageProgress(args.quiet)
-    poses, indices, writers, sheets = [], [], {}, []
-    tmp = out / "results.jsonl.part"
-    with Evaluator(model, pinhole, level=args.level, scale=args.scale) as ev, \
-            Evaluator(model, pinhole, level=DEFAULT_LEVEL, scale=1.0, ctx=ev.ctx) as full, \
-            open(tmp, "w", encoding="utf-8") as results:
-        tracker = Tracker(ev, model, pinhole, args.fitness, args.seed, progress,
-                          particles=args.particles)
-        for k, (index, masks, images) in enumerate(frames):
-            progress.prefix = f"frame {index} ({k + 1}/{n_frames}) "
-            if args.save_masks:
-                save_masks(args.save_masks, index, masks, overwrite=args.overwrite)
-            m = [undist[c.name].mask(masks[c.name]) for c in rig]
-            if not args.no_crop:
-                m, _ = crop_to_upper_body(pinhole, m, model.shape, up)
-            fit, counts, reinit = tracker.fit_frame(m)
-            row = result_dict(fit, model, pinhole, counts, ev.observed_pixels, "track",
-                              args.fitness, args.seed, args.scale, frame=int(index),
-                              reinitialised=bool(reinit))
-            results.write(json.dumps(row) + "\n")
-            results.flush()
-            poses.append(fit.pose)
-            indices.append(int(index))
-            if images is not None and not args.no_overlay:
-                model_masks = full.render_masks(fit.pose)[0]
-                joints = model.joint_positions(fit.pose)
-                row_pics = []
-                for i, cam in enumerate(pinhole):
-                    pic = _overlay(cam, undist[cam.name].image(images[cam.name]),
-                                   model_masks[i, : cam.height, : cam.width], joints)
-                    row_pics.append(pic)
-                    if cam.name not in writers:
-                        path = out / f"overlay_{cam.name}.mp4"
-                        refuse_existing([path], args.overwrite)
-                        writers[cam.name] = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"),
-                                                            args.fps, cam.size)
-                    writers[cam.name].write(cv2.cvtColor(pic, cv2.COLOR_RGB2BGR))
-                if k == 0 or k == n_frames - 1 or k % max(1, n_frames // 4) == 0:
-                    sheets.append((index, row_pics))
-    progress.close()
-    for w in writers.values():
-        w.release()
-    os.replace(tmp, out / "results.jsonl")
-    poses = np.array(poses)
-    write_bvh(out / "motion.bvh", poses, model.shape, up=up, frame_time=1.0 / args.fps,
-              overwrite=args.overwrite)
-    write_joints_csv(out / "joints.csv", model.joint_positions(poses), indices, overwrite=args.overwrite)
-    if args.smooth:
-        smooth = smooth_poses(poses, args.smooth)
-        lines = [json.dumps({"frame": i, "filter": f"centred moving average, {args.smooth} frames",
-                             "dof": Pose(p).to_dict(),
-                             "joints": model.joint_positions(p).tolist()})
-                 for i, p in zip(indices, smooth)]
-        write_text_atomic(out / "smoothed.jsonl", "\n".join(lines) + "\n", args.overwrite)
-    if args.meshes:
-        write_mesh_sequence(out / "meshes", model, poses, args.level, args.meshes, args.overwrite)
-    if sheets:
-        write_png(out / "overlay_sheet.png", contact_sheet([r for _, r in sheets]), overwrite=args.overwrite)
-    print(f"tracked {len(poses)} frames -> {out}/results.jsonl, motion.bvh, joints.csv"
-          + (", overlay_*.mp4, overlay_sheet.png" if sheets else ""), file=sys.stdout)
+    try:
+        rows, written = track_sequence(settings_from_args(args), args.out, args.overwrite,
+                                       args.resume, progress)
+    except KeyboardInterrupt:
+        progress.close()
+        part = args.out / PART
+        if part.is_file() and not part.is_symlink():
+            print(f"glpose track: the finished frames are kept in {part}; run the same command "
+                  "with --resume to continue", file=sys.stderr)
+        raise
+    print(f"tracked {len(rows)} frames -> {args.out}: "
+          + ", ".join(os.path.basename(p) for p in written if "meshes" not in p))
     return 0
-

@@ -1,0 +1,523 @@
+"""Tracking a sequence into an output folder: the pipeline behind ``glpose track``.
+
+:func:`track_sequence` fits every selected frame (:class:`glpose.tracking.Tracker`) and writes
+the outputs into one folder. How it keeps a user's files safe:
+
+* **Every check before any work.** Options, inputs (calibration, shape, frame sources, clean
+  plates) and every output path (results, BVH, CSV, smoothed poses, overlay videos and sheet,
+  meshes, saved masks) are checked before the first frame is fitted; an existing output is
+  refused unless ``overwrite``.
+* **Finished frames survive an interruption.** Each fitted frame is appended to
+  ``results.jsonl.part`` (flushed and synced) as soon as it is done. The file is created
+  exclusively and opened without following links. Its first line records the settings that
+  decide the results (:func:`result_settings`); the next lines are the result rows that
+  ``results.jsonl`` will hold.
+* **Resume.** With ``resume``, the run continues after the last complete line of the
+  ``.part`` file, once its recorded settings match this run's. The tracker is restored from the
+  rows (:meth:`glpose.tracking.Tracker.restore`) and the frames already done are decoded again
+  only to rebuild the overlay videos (and, for ``mog2``, the background model). The results are
+  the same as those of a run that was never interrupted. A leftover ``.part`` without
+  ``resume`` is refused, or with ``overwrite`` deleted and started again; it is never
+  truncated behind the user's back.
+* **Atomic outputs.** Videos are written under hidden temporary names and renamed when the run
+  ends; the other files are written atomically (:mod:`glpose.fileio`). An interrupted or failed
+  run removes its temporary files and leaves no half-written output under a final name.
+"""
+
+import dataclasses
+import json
+import logging
+import os
+import stat
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from . import __version__
+from .body import DEFAULT_LEVEL, BodyModel
+from .calibration import Rig, load_rig_checked, world_up
+from .errors import InputError
+from .evaluator import Evaluator
+from .export import write_bvh, write_joints_csv, write_mesh_sequence
+from .fileio import (
+    commit,
+    discard,
+    json_text,
+    refuse_existing,
+    temporary_path,
+    write_png,
+    write_text_atomic,
+)
+from .hull import crop_to_upper_body
+from .overlap import contact_sheet, outline_image
+from .pipeline import result_dict
+from .segment import (
+    Segmenter,
+    load_mask_sequence,
+    mask_path,
+    mask_sequence_indices,
+    save_masks,
+    silhouette_problem,
+)
+from .shape import SubjectShape
+from .skeleton import PARENTS, Pose
+from .tracking import Tracker, smooth_poses
+from .undistort import undistorters
+from .video import MultiCameraFrames, layout_paths
+
+log = logging.getLogger("glpose")
+
+RESULTS = "results.jsonl"
+PART = RESULTS + ".part"
+PART_HEADER = "glpose_track"  # key of the .part file's first line
+SHEET_ROWS = 4  # about this many frames (plus the first and last) go on the overlay sheet
+
+
+@dataclasses.dataclass
+class TrackSettings:
+    """What ``glpose track`` does, as plain values (the command line's options).
+
+    Frames come from exactly one of ``masks`` (a folder laid out as
+    :func:`glpose.segment.save_masks` writes it), ``videos`` (``{camera: video or image
+    folder}``) or ``video_dir`` (a rig folder, :mod:`glpose.video`). Lengths are metres,
+    ``up`` a world direction, ``fps`` frames per second of the BVH and the videos.
+    """
+
+    calib: str
+    masks: str = None
+    videos: dict = None
+    video_dir: str = None
+    units: str = None
+    size: tuple = None
+    up: tuple = None
+    segment: str = "background"
+    backdrop: str = "blue"
+    background: dict = None
+    frames: str = None
+    no_crop: bool = False
+    shape: str = None
+    method: str = "combined"
+    fitness: str = "xor"
+    particles: int = 10
+    seed: int = 0
+    scale: float = 0.5
+    level: int = DEFAULT_LEVEL
+    save_masks: str = None
+    smooth: int = 0
+    fps: float = 25.0
+    meshes: str = None
+    no_overlay: bool = False
+
+
+# Settings that decide the fitted poses: a resumed run must match the interrupted one in these.
+RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up", "segment",
+                   "backdrop", "background", "frames", "no_crop", "shape", "method", "fitness",
+                   "particles", "seed", "scale", "level")
+
+
+def result_settings(settings):
+    """The settings of :data:`RESULT_SETTINGS` as JSON values (paths absolute)."""
+    out = {}
+    for key in RESULT_SETTINGS:
+        value = getattr(settings, key)
+        if key in ("calib", "masks", "video_dir", "shape") and value is not None:
+            value = os.path.abspath(value)
+        elif isinstance(value, dict):
+            value = {k: os.path.abspath(v) for k, v in sorted(value.items())}
+        elif isinstance(value, tuple):
+            value = list(value)
+        out[key] = value
+    return out
+
+
+# --- the .part file ---------------------------------------------------------------------------
+
+
+class PartFile:
+    """``results.jsonl.part``: the settings line, then one result row per finished frame.
+
+    Created exclusively (``O_EXCL``) and opened with ``O_NOFOLLOW``: a link or anything but a
+    regular file under this name is refused, never followed.
+    """
+
+    def __init__(self, path, fd, rows):
+        self.path, self.rows = Path(path), rows
+        self._file = os.fdopen(fd, "r+b")
+        self._file.seek(0, os.SEEK_END)
+
+    @classmethod
+    def create(cls, path, settings):
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o644)
+        part = cls(path, fd, [])
+        part._append({PART_HEADER: {"glpose_version": __version__, "settings": settings}})
+        return part
+
+    @classmethod
+    def resume(cls, path, settings):
+        """Open an existing ``.part`` after checking its settings against ``settings``; a
+        last line left incomplete by the interruption is cut off."""
+        try:
+            fd = os.open(path, os.O_RDWR | os.O_NOFOLLOW)
+        except OSError as exc:
+            if os.path.islink(path):
+                raise InputError("is a symbolic link; glpose does not follow links to its "
+                                 "partial results (remove it)", path) from None
+            raise exc
+        try:
+            if not stat.S_ISREG(os.fstat(fd).st_mode):
+                raise InputError("is not a regular file", path)
+            data = os.read(fd, os.fstat(fd).st_size)
+            lines, keep = [], 0
+            for raw in data.split(b"\n")[:-1]:  # the piece after the last newline is incomplete
+                try:
+                    lines.append(json.loads(raw))
+                except (ValueError, RecursionError):
+                    break  # a line cut short or damaged: keep what came before
+                keep += len(raw) + 1
+            header = lines[0].get(PART_HEADER) if lines and isinstance(lines[0], dict) else None
+            if not isinstance(header, dict) or not isinstance(header.get("settings"), dict):
+                raise InputError("not a glpose partial results file (no settings line); "
+                                 "remove it or pass --overwrite to start again", path)
+            differ = sorted(k for k in set(settings) | set(header["settings"])
+                            if header["settings"].get(k) != settings.get(k))
+            if differ:
+                was = ", ".join(f"{k}={header['settings'].get(k)!r}" for k in differ)
+                raise InputError(f"was made with other settings ({was}); resume with the same "
+                                 "options, or pass --overwrite to start again", path)
+            os.ftruncate(fd, keep)
+            rows = lines[1:]
+            for k, row in enumerate(rows):
+                if not isinstance(row, dict) or "frame" not in row or "pose_vector" not in row:
+                    raise InputError(f"line {k + 2} is not a result row", path)
+        except BaseException:
+            os.close(fd)
+            raise
+        return cls(path, fd, rows)
+
+    def _append(self, value):
+        self._file.write((json_text(value, self.path) + "\n").encode("utf-8"))
+        self._file.flush()
+        os.fsync(self._file.fileno())
+
+    def append(self, row):
+        """Add one finished frame's row and make it durable."""
+        self._append(row)
+        self.rows.append(row)
+
+    def close(self):
+        self._file.close()
+
+
+# --- overlay videos ---------------------------------------------------------------------------
+
+
+class OverlayVideos:
+    """One MP4 per camera, written under a hidden temporary name and renamed by
+    :meth:`commit`; :meth:`discard` removes them (interrupted or failed runs)."""
+
+    def __init__(self, out, rig, fps):
+        self.paths = {c.name: Path(out) / f"overlay_{c.name}.mp4" for c in rig}
+        self.sizes = {c.name: tuple(c.size) for c in rig}
+        self.fps, self._writers, self._tmp = fps, {}, {}
+
+    def write(self, name, picture):
+        """Append one RGB (h, w, 3) uint8 frame to camera ``name``'s video."""
+        if name not in self._writers:
+            tmp = temporary_path(self.paths[name])
+            self._tmp[name] = tmp
+            writer = cv2.VideoWriter(tmp, cv2.VideoWriter_fourcc(*"mp4v"), self.fps,
+                                     self.sizes[name])
+            if not writer.isOpened():
+                raise OSError(f"{self.paths[name]}: OpenCV cannot write an MP4 video here")
+            self._writers[name] = writer
+        self._writers[name].write(cv2.cvtColor(picture, cv2.COLOR_RGB2BGR))
+
+    def commit(self, overwrite):
+        for writer in self._writers.values():
+            writer.release()
+        done = [commit(tmp, self.paths[name], overwrite) for name, tmp in self._tmp.items()]
+        self._writers, self._tmp = {}, {}
+        return done
+
+    def discard(self):
+        for writer in self._writers.values():
+            writer.release()
+        for tmp in self._tmp.values():
+            discard(tmp)
+        self._writers, self._tmp = {}, {}
+
+
+# --- frames -----------------------------------------------------------------------------------
+
+
+class FrameSource:
+    """The selected frames of a run: ``(index, {camera: mask}, {camera: image} or None)``.
+
+    Opening checks every source (files, sizes, clean plates) and resolves the frame list;
+    :meth:`frames` yields them, segmenting only frames it is asked for (``need_masks``) unless
+    the segmenter keeps state from frame to frame (``mog2``).
+    """
+
+    def __init__(self, settings, rig):
+        self.settings, self.rig = settings, rig
+        self.segmenter, self._video = None, None
+        if settings.masks is not None:
+            self.indices = mask_sequence_indices(settings.masks, rig, settings.frames)
+            return
+        spec = settings.videos if settings.videos is not None else settings.video_dir
+        self._video = MultiCameraFrames(spec, rig, settings.frames)
+        self.indices = list(self._video.frames)
+        try:
+            options = {"backdrop": settings.backdrop} if settings.segment == "chroma" else {}
+            self.segmenter = Segmenter(settings.segment, **options)
+            if settings.segment == "background":
+                self._set_plates(settings, rig)
+        except BaseException:
+            self._video.close()
+            raise
+
+    def _set_plates(self, settings, rig):
+        plates = (settings.background if settings.background else
+                  layout_paths(settings.video_dir, rig, stem="background")
+                  if settings.video_dir else None)
+        if not plates:
+            raise InputError("--segment background needs clean plates: --background CAM=PATH ... "
+                             "or a --video-dir with <camera>/background.*")
+        unknown = sorted(set(plates) - set(rig.names))
+        if unknown:
+            raise InputError(f"--background names unknown camera(s) {', '.join(unknown)}; the "
+                             f"rig's cameras are {', '.join(rig.names)}")
+        for camera in rig:
+            if camera.name not in plates:
+                raise InputError(f"no clean plate for camera {camera.name!r} (--background)")
+            self.segmenter.set_plate(camera.name, plates[camera.name],
+                                     expected_size=camera.size)
+
+    @property
+    def has_images(self):
+        return self._video is not None
+
+    def __len__(self):
+        return len(self.indices)
+
+    def frames(self, need_masks):
+        """Yield ``(k, index, masks or None, images or None)``; ``need_masks(k)`` says whether
+        frame ``k`` (position in the run) needs its silhouettes."""
+        if self._video is None:
+            seq = load_mask_sequence(self.settings.masks, self.rig, self.indices)
+            for k, (index, masks) in enumerate(seq):
+                yield k, index, masks, None
+            return
+        stateful = self.settings.segment == "mog2"
+        with self._video:
+            for k, (index, images) in enumerate(self._video):
+                masks = None
+                if need_masks(k) or stateful:
+                    masks = self.segmenter.masks(images)
+                    for name, mask in masks.items():
+                        problem = silhouette_problem(mask)
+                        if problem and need_masks(k):
+                            log.warning("frame %d, camera %s: %s", index, name, problem)
+                yield k, index, masks, images
+
+    def close(self):
+        if self._video is not None:
+            self._video.close()
+
+
+# --- the run ----------------------------------------------------------------------------------
+
+
+def planned_outputs(out, settings, rig, n_frames, has_images):
+    """Every file a run writes into ``out`` (and ``save_masks``), for the up-front check."""
+    out = Path(out)
+    paths = [out / RESULTS, out / "motion.bvh", out / "joints.csv"]
+    if settings.smooth:
+        paths.append(out / "smoothed.jsonl")
+    if has_images and not settings.no_overlay:
+        paths += [out / f"overlay_{c.name}.mp4" for c in rig] + [out / "overlay_sheet.png"]
+    if settings.meshes:
+        paths += [out / "meshes" / f"frame_{k:06d}.{settings.meshes}" for k in range(n_frames)]
+    return paths
+
+
+def _check_out(out):
+    out = Path(out)
+    if os.path.lexists(out) and not out.is_dir():
+        raise NotADirectoryError(f"{out}: exists and is not a folder")
+    if not out.parent.is_dir() and not out.exists():
+        raise FileNotFoundError(f"{out}: its folder {out.parent} does not exist")
+
+
+def _overlay(camera, image, mask, joints):
+    out = outline_image(mask, cv2.cvtColor(image, cv2.COLOR_BGR2RGB), camera.name)
+    uv = np.round(camera.project(joints)).astype(int)
+    for j, parent in enumerate(PARENTS):
+        if parent >= 0:
+            cv2.line(out, tuple(uv[parent]), tuple(uv[j]), (255, 60, 60), 2, cv2.LINE_AA)
+    return out
+
+
+def _on_sheet(k, n):
+    return k == 0 or k == n - 1 or k % max(1, n // SHEET_ROWS) == 0
+
+
+def _same_masks(folder, index, masks):
+    """True if ``folder`` already holds exactly these masks of frame ``index``."""
+    for name, mask in masks.items():
+        path = mask_path(folder, name, index)
+        if not path.is_file():
+            return False
+        image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+        if image is None or not np.array_equal(image > 127, np.asarray(mask, bool)):
+            return False
+    return True
+
+
+def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
+    """Track a sequence and write its outputs into the folder ``out`` (module docstring).
+
+    Parameters
+    ----------
+    settings : TrackSettings
+    out : str or os.PathLike
+        Output folder (created if missing): ``results.jsonl`` (one JSON row per frame, as
+        :func:`glpose.pipeline.result_dict` plus ``frame``, ``reinitialised`` and
+        ``pose_vector``), ``motion.bvh``, ``joints.csv``, optionally ``smoothed.jsonl``,
+        ``overlay_<camera>.mp4``, ``overlay_sheet.png`` and ``meshes/``.
+    overwrite : bool
+        Replace existing outputs (and delete a leftover ``results.jsonl.part``).
+    resume : bool
+        Continue an interrupted run from its ``results.jsonl.part``.
+    progress : glpose.progress.StageProgress, optional
+
+    Returns
+    -------
+    rows : list of dict
+        The result rows, in frame order.
+    written : list of str
+        The files written.
+    """
+    out = Path(out)
+    _check_out(out)
+    rig = load_rig_checked(settings.calib, settings.units, settings.size)
+    up = world_up(settings.up, rig)
+    shape = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
+    model = BodyModel(shape, up=up, max_level=settings.level)
+    source = FrameSource(settings, rig)
+    try:
+        return _run(settings, out, overwrite, resume, progress, rig, up, model, source)
+    finally:
+        source.close()
+
+
+def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
+    n = len(source)
+    overlays = source.has_images and not settings.no_overlay
+    refuse_existing(planned_outputs(out, settings, rig, n, source.has_images), overwrite)
+    part_path, recorded = out / PART, result_settings(settings)
+    leftover = os.path.lexists(part_path)
+    if leftover and not resume and not overwrite:
+        raise FileExistsError(f"{part_path}: a partial run is here; pass --resume to continue "
+                              "it, or --overwrite to start again")
+    part = PartFile.resume(part_path, recorded) if leftover and resume else None
+    try:
+        done = part.rows if part is not None else []
+        if [r["frame"] for r in done] != source.indices[: len(done)]:
+            raise InputError("its rows are not the first frames of this selection", part_path)
+        if settings.save_masks and not overwrite:
+            # a resumed run's frame in flight may have saved its masks: compared when saved
+            for index in source.indices[len(done) + (part is not None):]:
+                refuse_existing([mask_path(settings.save_masks, c.name, index) for c in rig])
+        undist = undistorters(rig)
+        pinhole = Rig([undist[c.name].camera for c in rig], up=up, source=rig.source)
+        os.makedirs(out, exist_ok=True)
+        if part is None:
+            if leftover:  # overwrite: delete it (a link is removed, not followed)
+                if os.path.isdir(part_path) and not os.path.islink(part_path):
+                    raise InputError("is a folder, not partial results", part_path)
+                os.remove(part_path)
+            part = PartFile.create(part_path, recorded)
+    except BaseException:
+        if part is not None:
+            part.close()
+        raise
+    videos = OverlayVideos(out, pinhole, settings.fps)
+    sheets, written = [], []
+    try:
+        with Evaluator(model, pinhole, level=settings.level, scale=settings.scale) as ev, \
+                Evaluator(model, pinhole, level=DEFAULT_LEVEL, scale=1.0, ctx=ev.ctx) as full:
+            tracker = Tracker(ev, model, pinhole, settings.fitness, settings.seed, progress,
+                              particles=settings.particles)
+            tracker.restore(part.rows)
+            resumed = len(part.rows)
+            for k, index, masks, images in source.frames(lambda k: k >= resumed):
+                if progress is not None:
+                    progress.prefix = f"frame {index} ({k + 1}/{n}) "
+                if k < resumed:
+                    pose = np.array(part.rows[k]["pose_vector"])
+                else:
+                    if settings.save_masks and not (k == resumed and
+                                                    _same_masks(settings.save_masks, index,
+                                                                masks)):
+                        save_masks(settings.save_masks, index, masks, overwrite=overwrite)
+                    m = [undist[c.name].mask(masks[c.name]) for c in rig]
+                    if not settings.no_crop:
+                        m, _ = crop_to_upper_body(pinhole, m, model.shape, up)
+                    fit, counts, reinit = tracker.fit_frame(m)
+                    row = result_dict(fit, model, pinhole, counts, ev.observed_pixels, "track",
+                                      settings.fitness, settings.seed, settings.scale,
+                                      frame=int(index), reinitialised=bool(reinit),
+                                      pose_vector=[float(v) for v in fit.pose])
+                    part.append(row)
+                    pose = fit.pose
+                if overlays:
+                    model_masks = full.render_masks(pose)[0]
+                    joints = model.joint_positions(pose)
+                    pics = []
+                    for i, cam in enumerate(pinhole):
+                        pic = _overlay(cam, undist[cam.name].image(images[cam.name]),
+                                       model_masks[i, : cam.height, : cam.width], joints)
+                        videos.write(cam.name, pic)
+                        pics.append(pic)
+                    if _on_sheet(k, n):
+                        sheets.append(pics)
+        if progress is not None:
+            progress.close()
+        rows = part.rows
+        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite)
+        written += videos.commit(overwrite)
+        text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)
+        written.append(write_text_atomic(out / RESULTS, text, overwrite))
+    except BaseException:
+        videos.discard()
+        part.close()
+        raise
+    part.close()
+    os.remove(part_path)
+    return rows, written
+
+
+def _write_outputs(out, settings, model, up, rows, sheets, overwrite):
+    poses = np.array([r["pose_vector"] for r in rows])
+    indices = [int(r["frame"]) for r in rows]
+    written = [write_bvh(out / "motion.bvh", poses, model.shape, up=up,
+                         frame_time=1.0 / settings.fps, overwrite=overwrite),
+               write_joints_csv(out / "joints.csv", model.joint_positions(poses), indices,
+                                overwrite=overwrite)]
+    if settings.smooth:
+        smooth = smooth_poses(poses, settings.smooth)
+        lines = [json_text({"frame": i, "filter": f"centred moving average, {settings.smooth} "
+                            "frames", "dof": Pose(p).to_dict(),
+                            "joints": model.joint_positions(p).tolist()}, "smoothed.jsonl")
+                 for i, p in zip(indices, smooth)]
+        written.append(write_text_atomic(out / "smoothed.jsonl", "\n".join(lines) + "\n",
+                                         overwrite))
+    if settings.meshes:
+        written += write_mesh_sequence(out / "meshes", model, poses, settings.level,
+                                       settings.meshes, overwrite)
+    if sheets:
+        written.append(write_png(out / "overlay_sheet.png", contact_sheet(sheets),
+                                 overwrite=overwrite))
+    return [str(p) for p in written]
