@@ -30,7 +30,7 @@ from glpose.body import BodyModel  # noqa: E402
 from glpose.calibration import Rig, load_rig  # noqa: E402
 from glpose.camera import Camera  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
-from glpose.fitting import Fitter, get_schedule, default_start  # noqa: E402
+from glpose.fitting import Fitter, default_start, get_schedule  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.hull import SilhouetteTest  # noqa: E402
 from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
@@ -151,17 +151,20 @@ def main():
                 errs.append(e)
                 within.append(max(per.values()) <= 50.0)
                 evals.append(n_evals)
-                print(f"  {label} pose {i:2d}: MPJPE {e:6.1f} mm, worst joint {max(per.values()):6.1f}"
-                      f" mm, {n_evals} evals, {secs[-1]:.1f} s", file=sys.stderr)
+                print(f"  {label} pose {i:2d}: MPJPE {e:6.1f} mm, worst joint "
+                      f"{max(per.values()):6.1f} mm, {n_evals} evals, {secs[-1]:.1f} s",
+                      file=sys.stderr)
         row = {"config": label, "method": method, "fitness": fitness, "driver": driver,
                "mean_mpjpe_mm": float(np.mean(errs)), "median_mpjpe_mm": float(np.median(errs)),
                "all_joints_within_50mm": float(np.mean(within)),
-               "evaluations_per_pose": float(np.mean(evals)), "seconds_per_pose": float(np.mean(secs)),
+               "evaluations_per_pose": float(np.mean(evals)),
+               "seconds_per_pose": float(np.mean(secs)),
                "mpjpe_mm": [float(e) for e in errs]}
         rows.append(row)
         print(f"{label:<34} mean {row['mean_mpjpe_mm']:6.1f}  median {row['median_mpjpe_mm']:6.1f}"
               f"  <=50mm {100 * row['all_joints_within_50mm']:5.1f}%  evals "
-              f"{row['evaluations_per_pose']:7.0f}  s/pose {row['seconds_per_pose']:5.1f}", flush=True)
+              f"{row['evaluations_per_pose']:7.0f}  s/pose {row['seconds_per_pose']:5.1f}",
+              flush=True)
 
     best_fitness = args.fitness.split(",")[-1]
     for fitness in args.fitness.split(","):
@@ -171,7 +174,8 @@ def main():
                 run_config(f"{method}/{fitness} (CMA-ES)", method, fitness, rig, driver="cma")
     if args.noise:
         for noise in (0.0, 3.0, 5.0):
-            run_config(f"combined/{best_fitness} noise {noise}px", "combined", best_fitness, rig, noise)
+            run_config(f"combined/{best_fitness} noise {noise}px", "combined", best_fitness, rig,
+                       noise)
     if args.focal:
         run_config(f"combined/{best_fitness} focal +1%", "combined", best_fitness,
                    perturbed_focal(rig, 1.01))

@@ -70,7 +70,8 @@ def main():
     te = [mpjpe(J(f.pose), J(t))[0] for (f, _, _), t in zip(tracked, truth)]
     se = [mpjpe(J(f.pose), J(t))[0] for f, t in zip(singles, truth)]
     for i, ((f, _, re), a, b, s) in enumerate(zip(tracked, te, se, singles)):
-        print(f"frame {i:2d}: track MPJPE {a:6.1f} mm ({f.evaluations:5d} evals{', re-init' if re else ''})"
+        print(f"frame {i:2d}: track MPJPE {a:6.1f} mm "
+              f"({f.evaluations:5d} evals{', re-init' if re else ''})"
               f"   single combined {b:6.1f} mm ({s.evaluations} evals)")
     tev = np.mean([f.evaluations for f, _, _ in tracked[1:]])
     sev = np.mean([f.evaluations for f in singles])

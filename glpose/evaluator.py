@@ -538,7 +538,8 @@ class Evaluator:
 
     def _read_masks(self, out):
         """Cut the chunk's tiles out of the R8 atlas into ``out`` (n, C, h, w), OpenCV rows."""
-        color, per_row, (tw, th), C = self._mask_fbo[0], self._layout[0], self.tile_size, len(out[0])
+        color, per_row, (tw, th), C = (self._mask_fbo[0], self._layout[0], self.tile_size,
+                                       len(out[0]))
         image = np.frombuffer(color.read(alignment=1), np.uint8).reshape(color.height, -1)
         for i in range(out.shape[0] * C):
             x0, y0, cam = (i % per_row) * tw, (i // per_row) * th, self.cameras[i % C]

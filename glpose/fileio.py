@@ -50,9 +50,13 @@ def write_bytes_atomic(path, data, overwrite=False):
             f.write(data)
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
+    except OSError as exc:
+        discard(tmp)
+        if exc.filename is None:  # a failed write (a full disk) names no file by itself
+            raise OSError(exc.errno, exc.strerror or str(exc), path) from exc
+        raise
     except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+        discard(tmp)
         raise
     return path
 

@@ -169,7 +169,8 @@ def crop_to_upper_body(rig, masks, shape, up=(0.0, 0.0, 1.0), below=0.12, voxel=
         roi = np.zeros((h, w), np.uint8)
         uv = np.round(camera.project(keep)).astype(np.int64)
         depth = camera.world_to_camera(keep)[:, 2]
-        radius = np.clip(np.ceil(camera.K[0, 0] * voxel / np.maximum(depth, 1e-3)), 1, 50).astype(int)
+        fx = camera.K[0, 0]
+        radius = np.clip(np.ceil(fx * voxel / np.maximum(depth, 1e-3)), 1, 50).astype(int)
         ok = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
         for (u, v), r in zip(uv[ok], radius[ok]):
             cv2.circle(roi, (int(u), int(v)), int(r), 1, -1)

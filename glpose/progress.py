@@ -12,7 +12,8 @@ class StageProgress:
     """
 
     def __init__(self, quiet=False, stream=None, interval=0.2, prefix=""):
-        self.quiet, self.stream, self.interval, self.prefix = quiet, stream or sys.stderr, interval, prefix
+        self.quiet, self.stream = quiet, stream or sys.stderr
+        self.interval, self.prefix = interval, prefix
         self.t0 = time.perf_counter()
         self.last, self.stage = 0.0, None
 
@@ -30,7 +31,8 @@ class StageProgress:
         bar_len = 20
         filled = min(bar_len, int(bar_len * min(max((2.0 - w) / 1.9, 0.0), 1.0)))
         self.stream.write(
-            f"\r{self.prefix}{stage:<17} [{'#' * filled}{'.' * (bar_len - filled)}] it {iteration:4d}"
+            f"\r{self.prefix}{stage:<17} [{'#' * filled}{'.' * (bar_len - filled)}]"
+            f" it {iteration:4d}"
             f"  gbest {gbest:+.4f}  w {w:.3f}  evals {evaluations:6d}  {now - self.t0:6.1f}s")
         self.stream.flush()
 

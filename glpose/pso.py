@@ -21,7 +21,8 @@ import numpy as np
 
 C1 = C2 = 2.0  # cognitive and social constants (paper §V-B, after Shi & Eberhart)
 SWARM_SIZE = 10  # particles (paper §VI)
-VELOCITY_LIMIT = 0.2  # max |v| per iteration, as a fraction of each dimension's range (tuned on test functions)
+# max |v| per iteration, as a fraction of each dimension's range (tuned on test functions)
+VELOCITY_LIMIT = 0.2
 MAX_ITERATIONS = 2000  # safety cap; reported when reached
 
 
@@ -107,7 +108,8 @@ class ExponentialInertia:
         return self.x > np.log(10.0 * self.A) + 1e-9  # w < 0.1 (rounding-safe)
 
 
-SCHEDULES = {"exponential": ExponentialInertia, "linear": LinearInertia, "constant": ConstantInertia}
+SCHEDULES = {"exponential": ExponentialInertia, "linear": LinearInertia,
+             "constant": ConstantInertia}
 
 
 def make_schedule(name, **kwargs):

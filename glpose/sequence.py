@@ -196,9 +196,12 @@ class PartFile:
         return cls(path, fd, rows)
 
     def _append(self, value):
-        self._file.write((json_text(value, self.path) + "\n").encode("utf-8"))
-        self._file.flush()
-        os.fsync(self._file.fileno())
+        try:
+            self._file.write((json_text(value, self.path) + "\n").encode("utf-8"))
+            self._file.flush()
+            os.fsync(self._file.fileno())
+        except OSError as exc:  # a full disk: say which file
+            raise OSError(exc.errno, exc.strerror or str(exc), str(self.path)) from exc
 
     def append(self, row):
         """Add one finished frame's row and make it durable."""

@@ -13,11 +13,11 @@ from dataclasses import asdict, dataclass, fields
 import numpy as np
 
 from .errors import InputError
+from .fileio import write_json
+from .skeleton import JOINT_NAMES, _finite, _read_json
 
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}  # metres per unit of a shape file's values
 PLAUSIBLE_METRES = (0.01, 3.0)  # metres: any human segment length or girth lies in this range
-from .fileio import write_json
-from .skeleton import JOINT_NAMES, _read_json
 
 
 @dataclass(frozen=True)
@@ -47,8 +47,9 @@ class SubjectShape:
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"shape entry {f.name!r} must be a number, got {value!r}")
-            if not np.isfinite(value) or value <= 0:
-                raise ValueError(f"shape entry {f.name!r} must be positive and finite, got {value!r}")
+            if not _finite(value) or value <= 0:
+                raise ValueError(f"shape entry {f.name!r} must be positive and finite, "
+                                 f"got {value!r}")
 
     # --- files ---------------------------------------------------------------------
     def to_dict(self):

@@ -349,7 +349,8 @@ class Pose:
             On missing, unknown or non-numeric entries; the message lists the valid names.
         """
         if not isinstance(dof, dict):
-            raise InputError(f'"dof" must be an object of name: value, got {type(dof).__name__}', path)
+            raise InputError(f'"dof" must be an object of name: value, got '
+                             f'{type(dof).__name__}', path)
         pose = cls.zeros()
         seen = set()
         for key, value in dof.items():
@@ -361,7 +362,7 @@ class Pose:
                 ) from None
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise InputError(f"DOF {key!r} must be a number, got {value!r}", path)
-            if not np.isfinite(value):
+            if not _finite(value):
                 raise InputError(f"DOF {key!r} is not finite ({value!r})", path)
             pose[name] = float(value)
             seen.add(name)
@@ -419,6 +420,14 @@ def dof_bounds(root_low, root_high):
 
 
 # --- JSON input shared by pose, shape and joint files ------------------------------
+def _finite(value):
+    """True if the number ``value`` is finite as a float (an int beyond 1e308 is not)."""
+    try:
+        return bool(np.isfinite(float(value)))
+    except OverflowError:
+        return False
+
+
 def _read_json(path):
     """A JSON file's value; InputError naming the file when it is missing, not UTF-8 text,
     not JSON, nested absurdly deep, or holds NaN/Infinity (which JSON does not have)."""

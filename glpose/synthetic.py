@@ -68,9 +68,11 @@ def damage_mask(mask, rng, boundary_noise=1.5, holes=3, specks=6, hole_radius=(2
     canvas = out.astype(np.uint8)
     for _ in range(holes if len(ys) else 0):
         i = rng.integers(len(ys))
-        cv2.circle(canvas, (int(xs[i]), int(ys[i])), int(rng.integers(*hole_radius, endpoint=True)), 0, -1)
+        cv2.circle(canvas, (int(xs[i]), int(ys[i])),
+                   int(rng.integers(*hole_radius, endpoint=True)), 0, -1)
     oys, oxs = np.nonzero(~mask)
     for _ in range(specks if len(oys) else 0):
         i = rng.integers(len(oys))
-        cv2.circle(canvas, (int(oxs[i]), int(oys[i])), int(rng.integers(*speck_radius, endpoint=True)), 1, -1)
+        cv2.circle(canvas, (int(oxs[i]), int(oys[i])),
+                   int(rng.integers(*speck_radius, endpoint=True)), 1, -1)
     return canvas.astype(bool)

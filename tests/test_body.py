@@ -6,7 +6,15 @@ import numpy as np
 import pytest
 import trimesh
 
-from glpose.body import PART_NAMES, PARTS, BodyModel, apply_visibility, export_mesh, hidden_closure, save_joints
+from glpose.body import (
+    PART_NAMES,
+    PARTS,
+    BodyModel,
+    apply_visibility,
+    export_mesh,
+    hidden_closure,
+    save_joints,
+)
 from glpose.shape import SubjectShape
 from glpose.skeleton import DOF_INDEX, JOINT_INDEX, N_DOF, dof_bounds, neutral_seated_pose
 

@@ -12,13 +12,13 @@ import trimesh
 from glpose.cli import build_parser, main
 from glpose.commands import COMMANDS
 
-
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def run_cli(*argv, cwd=None):
     """Run ``python -m glpose`` in a subprocess, importing this checkout's glpose."""
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    path = os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])
+    env = {**os.environ, "PYTHONPATH": path}
     return subprocess.run([sys.executable, "-m", "glpose", *map(str, argv)], cwd=cwd,
                           capture_output=True, text=True, env=env)
 

@@ -105,7 +105,8 @@ def test_tracking_follows_a_smooth_motion(gl_session, model, rig, truth):
               for (f, _, _), t in zip(out, frames)]
     assert errors[0] < 60.0  # mm: the first frame is a combined fit at 160 x 120
     assert max(errors[1:]) < errors[0] + 10.0  # tracked frames keep the pose, no drift
-    assert all(e < out[0][0].evaluations / 2 for e in [f.evaluations for f, _, re in out[1:] if not re])
+    assert all(e < out[0][0].evaluations / 2
+               for e in [f.evaluations for f, _, re in out[1:] if not re])
 
 
 def test_tracking_box_and_smoothing():

@@ -4,12 +4,11 @@ resolution scaling, and resource release."""
 
 import numpy as np
 import pytest
+from _cpu_raster import boundary, edge_distance, silhouette
 
 from glpose.body import DEFAULT_LEVEL, BodyModel
 from glpose.evaluator import DEPTH_STEP, Evaluator, atlas_layout, blend_table
 from glpose.skeleton import DOF_INDEX, neutral_seated_pose
-
-from _cpu_raster import boundary, edge_distance, silhouette
 
 pytestmark = pytest.mark.gl
 

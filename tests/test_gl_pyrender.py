@@ -8,14 +8,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _cpu_raster import boundary
+from test_gl_evaluator import random_poses
 
 from glpose.body import BodyModel
 from glpose.calibration import load_rig
 from glpose.evaluator import Evaluator
 from glpose.resources import asset_path
-
-from _cpu_raster import boundary
-from test_gl_evaluator import random_poses
 
 pytest.importorskip("pyrender")
 pytestmark = pytest.mark.gl

@@ -48,7 +48,8 @@ def test_rosenbrock(seed):
     r = minimize(rosenbrock, box(2, -2, 2), schedule=ExponentialInertia(100), rng=seed)
     assert r.best_cost < 1e-3
     np.testing.assert_allclose(r.best_position, 1.0, atol=0.05)
-    r = minimize(rosenbrock, box(5, -2, 2), n_particles=40, schedule=ExponentialInertia(100), rng=seed)
+    r = minimize(rosenbrock, box(5, -2, 2), n_particles=40, schedule=ExponentialInertia(100),
+                 rng=seed)
     assert r.best_cost < 0.5
 
 
@@ -121,7 +122,8 @@ def test_initialisation_around_a_pose_is_clipped():
 def test_batched_swarms_equal_sequential_runs():
     b = [box(2, -5, 5), box(3, -2, 2), box(4, -5.12, 5.12)]
     fs = [sphere, rosenbrock, rastrigin]
-    alone = [minimize(f, bb, schedule=ExponentialInertia(15), rng=i) for i, (f, bb) in enumerate(zip(fs, b))]
+    alone = [minimize(f, bb, schedule=ExponentialInertia(15), rng=i)
+             for i, (f, bb) in enumerate(zip(fs, b))]
     calls = []
 
     def f_batch(items):

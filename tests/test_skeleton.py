@@ -46,7 +46,8 @@ def test_rotation_helpers_match_right_handed_axes():
     np.testing.assert_allclose(rot_y(np.array(a)) @ [0, 0, 1], [np.sin(a), 0, np.cos(a)])
     np.testing.assert_allclose(rot_z(np.array(a)) @ [1, 0, 0], [np.cos(a), np.sin(a), 0])
     R = euler_xzy(np.array(0.1), np.array(0.2), np.array(0.3))
-    np.testing.assert_allclose(R, rot_x(np.array(0.1)) @ rot_z(np.array(0.3)) @ rot_y(np.array(0.2)))
+    np.testing.assert_allclose(R, rot_x(np.array(0.1)) @ rot_z(np.array(0.3))
+                               @ rot_y(np.array(0.2)))
 
 
 def test_batched_fk_equals_single_pose_fk_and_has_shapes():
@@ -59,7 +60,8 @@ def test_batched_fk_equals_single_pose_fk_and_has_shapes():
         np.testing.assert_allclose(T1, T[p], atol=1e-12)
         np.testing.assert_allclose(X1, X[p], atol=1e-12)
     R = T[..., :3, :3]
-    np.testing.assert_allclose(R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)
+    np.testing.assert_allclose(R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), R.shape),
+                               atol=1e-12)
 
 
 def test_bone_lengths_are_fixed_for_any_pose():
@@ -82,10 +84,14 @@ def test_zero_pose_in_z_up_world():
     # z-up world: the person stands upright, faces -y, left is +x, arms hang down.
     _, X = forward_kinematics(np.zeros(N_DOF), SHAPE)
     s = SHAPE
-    np.testing.assert_allclose(X[J["head_top"]], [0, 0, s.torso_length + s.neck_length + s.head_height])
-    np.testing.assert_allclose(X[J["l_shoulder"]], [s.shoulder_width / 2, 0, s.torso_length - s.shoulder_drop])
-    np.testing.assert_allclose(X[J["r_shoulder"]], [-s.shoulder_width / 2, 0, s.torso_length - s.shoulder_drop])
-    np.testing.assert_allclose(X[J["l_wrist"]], X[J["l_shoulder"]] - [0, 0, s.upper_arm_length + s.forearm_length])
+    np.testing.assert_allclose(X[J["head_top"]],
+                               [0, 0, s.torso_length + s.neck_length + s.head_height])
+    np.testing.assert_allclose(X[J["l_shoulder"]],
+                               [s.shoulder_width / 2, 0, s.torso_length - s.shoulder_drop])
+    np.testing.assert_allclose(X[J["r_shoulder"]],
+                               [-s.shoulder_width / 2, 0, s.torso_length - s.shoulder_drop])
+    np.testing.assert_allclose(X[J["l_wrist"]],
+                               X[J["l_shoulder"]] - [0, 0, s.upper_arm_length + s.forearm_length])
 
 
 def test_dof_semantics():
@@ -103,11 +109,13 @@ def test_dof_semantics():
     # beta0 turns the chest to the left: the right shoulder comes forward
     assert (joints(beta0=30)[J["r_shoulder"]] - zero[J["r_shoulder"]]) @ forward > 0.05
     # shoulder flexion raises the arm forward, abduction sideways, elbow flexion forward
-    assert (joints(alpha3=90)[J["l_wrist"]] - zero[J["l_shoulder"]]) @ forward == pytest.approx(0.55)
+    raised = joints(alpha3=90)[J["l_wrist"]] - zero[J["l_shoulder"]]
+    assert raised @ forward == pytest.approx(0.55)
     assert joints(gamma3=90)[J["l_wrist"]][0] == pytest.approx(SHAPE.shoulder_width / 2 + 0.55)
     assert joints(gamma6=90)[J["r_wrist"]][0] == pytest.approx(-SHAPE.shoulder_width / 2 - 0.55)
     bent = joints(alpha4=90)
-    assert (bent[J["l_wrist"]] - bent[J["l_elbow"]]) @ forward == pytest.approx(SHAPE.forearm_length)
+    forearm = bent[J["l_wrist"]] - bent[J["l_elbow"]]
+    assert forearm @ forward == pytest.approx(SHAPE.forearm_length)
     # beta3 turns the upper arm about its own axis: elbow fixed, a bent forearm swings inward
     twisted = joints(alpha4=90, beta3=45)
     np.testing.assert_allclose(twisted[J["l_elbow"]], bent[J["l_elbow"]], atol=1e-12)
@@ -128,7 +136,8 @@ def test_left_and_right_are_mirror_images():
             pose[side_l] = pose[side_r] = rng.uniform(lo, hi)
         pose["alpha0"], pose["alpha1"] = rng.uniform(-20, 40, 2)  # sagittal-plane DOF only
         _, X = forward_kinematics(pose.vector, SHAPE)
-        for left, right in (("l_shoulder", "r_shoulder"), ("l_elbow", "r_elbow"), ("l_wrist", "r_wrist")):
+        for left, right in (("l_shoulder", "r_shoulder"), ("l_elbow", "r_elbow"),
+                            ("l_wrist", "r_wrist")):
             np.testing.assert_allclose(X[J[right]], X[J[left]] * [-1, 1, 1], atol=1e-12)
 
 
@@ -172,8 +181,10 @@ def test_pose_file_round_trip_and_errors(tmp_path):
     with pytest.raises(InputError, match="unknown DOF name 'elbow'; valid names: root_x"):
         Pose.load(tmp_path / "unknown.json")
     (tmp_path / "nan.json").write_text('{"dof": {"root_x": NaN}}')
-    with pytest.raises(InputError, match="not finite"):
+    with pytest.raises(InputError, match=r"nan.json: not valid JSON \(NaN is not a JSON number"):
         Pose.load(tmp_path / "nan.json")
+    with pytest.raises(InputError, match="not finite"):
+        Pose.from_dict({**{n: 0.0 for n in DOF_NAMES}, "root_x": float("inf")})
     with pytest.raises(InputError, match="file not found"):
         Pose.load(tmp_path / "absent.json")
 

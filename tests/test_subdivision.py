@@ -6,8 +6,13 @@ import pytest
 from scipy.spatial import cKDTree
 
 from glpose.body import load_base_mesh
-from glpose.subdivision import (catmull_clark_step, edge_table, limit_operator, subdivision_levels,
-                                topology_report)
+from glpose.subdivision import (
+    catmull_clark_step,
+    edge_table,
+    limit_operator,
+    subdivision_levels,
+    topology_report,
+)
 
 
 def torus_grid(n, m, rng):

@@ -32,7 +32,8 @@ def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
                                                for i, c in enumerate(rig)})
     out = tmp_path / "out"
     argv = ["track", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
-            str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--smooth", "3", "--out", str(out)]
+            str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--smooth", "3",
+            "--out", str(out)]
     assert main(argv) == 0
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert [r["frame"] for r in rows] == [0, 10]

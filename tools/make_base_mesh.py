@@ -14,8 +14,8 @@ bind pose) and ``binding.json`` (joint per vertex, bind pose, reference shape).
 """
 
 import argparse
-import sys
 import json
+import sys
 from pathlib import Path
 
 import numpy as np

@@ -58,9 +58,11 @@ def surface_image(B, A, F, optima, truth, scale=3):
     cv2.putText(pad, "beta3 (deg) ->", (50, h + 32), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1)
     cv2.putText(pad, "alpha4", (2, 20), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1)
     for a in (A[0], A[-1]):
-        cv2.putText(pad, f"{a:.0f}", (5, to_px(B[0], a)[1] + 14), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1)
+        cv2.putText(pad, f"{a:.0f}", (5, to_px(B[0], a)[1] + 14), cv2.FONT_HERSHEY_SIMPLEX, 0.4,
+                    (0, 0, 0), 1)
     for b in (B[0], B[-1]):
-        cv2.putText(pad, f"{b:.0f}", (40 + to_px(b, A[0])[0], h + 22), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 0, 0), 1)
+        cv2.putText(pad, f"{b:.0f}", (40 + to_px(b, A[0])[0], h + 22), cv2.FONT_HERSHEY_SIMPLEX,
+                    0.4, (0, 0, 0), 1)
     return pad
 
 

@@ -19,7 +19,7 @@ from ..pipeline import mpjpe, result_dict
 from ..resources import asset_path
 from ..skeleton import JOINT_NAMES, Pose
 from ..synthetic import camera_images, damage_mask
-from .fit import add_fit_args, fit_with_args, write_dumps
+from .fit import add_fit_args, dump_files, fit_with_args, write_dumps
 
 
 def add_parser(sub):
@@ -37,23 +37,25 @@ def add_parser(sub):
 def run(args):
     out = args.out
     result_path = out / "result.json"
-    refuse_existing([result_path, out / "model.glb"], args.overwrite)
     rig = load_rig(asset_path("rigs", "studio.toml"))
+    masks_out = [out / "masks" / f"{c.name}.png" for c in rig]
+    refuse_existing([result_path, out / "model.glb"] + masks_out
+                    + dump_files(out / "dump", rig.names), args.overwrite)
     truth = Pose.load(asset_path("poses", "seated_ground_truth.json"))
     model = BodyModel(up=rig.up)
     rng = np.random.default_rng(args.seed)
     masks = [damage_mask(m, rng) for m in camera_images(model, rig, truth.vector)[0]]
     os.makedirs(out / "masks", exist_ok=True)
-    for camera, mask in zip(rig, masks):
-        write_png(out / "masks" / f"{camera.name}.png", mask.astype(np.uint8) * 255,
-                  args.overwrite)
+    for path, mask in zip(masks_out, masks):
+        write_png(path, mask.astype(np.uint8) * 255, args.overwrite)
     if not args.quiet:
         print(f"rendered damaged silhouettes of {len(rig)} cameras into {out / 'masks'}; fitting "
               f"({args.method}, {args.fitness} fitness, {args.particles} particles, scale "
               f"{args.scale})")
     with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
         fit, counts = fit_with_args(ev, model, rig, masks, args)
-        error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
+        error, per_joint = mpjpe(model.joint_positions(fit.pose),
+                                 model.joint_positions(truth.vector))
         result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
                              args.fitness, args.seed, args.scale, ground_truth=truth.to_dict(),
                              mpjpe_mm=error, joint_errors_mm=per_joint)

@@ -1,16 +1,17 @@
 """``glpose fit``: estimate the pose from one silhouette per camera."""
 
 import os
+import sys
 from pathlib import Path
 
 import cv2
 
 from ..body import DEFAULT_LEVEL, MAX_LEVEL, BodyModel
 from ..evaluator import Evaluator
-from ..fileio import refuse_existing, write_json, write_png
+from ..fileio import check_writable, json_text, refuse_existing, write_json, write_png
 from ..fitness import FITNESSES
 from ..fitting import SCHEDULES
-from ..overlap import dump_pose
+from ..overlap import dump_paths, dump_pose
 from ..pipeline import fit_silhouettes, load_masks, result_dict, undistort_masks
 from ..plot import convergence_plot
 from ..progress import StageProgress
@@ -68,6 +69,11 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
+def dump_files(folder, names):
+    """The files :func:`write_dumps` writes, for the check before any work."""
+    return dump_paths(folder, names) + [os.path.join(folder, "convergence.png")]
+
+
 def write_dumps(evaluator, fit, masks, folder, overwrite):
     files = dump_pose(evaluator, fit.pose, folder, observed=masks, overwrite=overwrite)
     plot = write_png(os.path.join(folder, "convergence.png"),
@@ -87,9 +93,22 @@ def fit_with_args(ev, model, rig, masks, args):
     return fit, counts
 
 
+def write_result(path, result, overwrite):
+    """Write the result JSON; when the write fails (a full disk, a folder gone), the result
+    is printed on stdout before the error, so the fit is not lost."""
+    try:
+        return write_json(path, result, overwrite=overwrite)
+    except OSError:
+        print(json_text(result, path, indent=2))
+        print(f"glpose fit: the result above could not be written to {path}", file=sys.stderr)
+        raise
+
+
 def run(args):
-    refuse_existing([args.out], args.overwrite)
     rig = load_rig_arg(args)
+    outputs = [args.out] + (dump_files(args.dump, rig.names) if args.dump else [])
+    refuse_existing(outputs, args.overwrite)
+    check_writable(args.out, args.overwrite)
     masks = load_masks(args.masks, rig)
     rig, masks = undistort_masks(rig, masks)
     model = BodyModel(load_shape_arg(args), up=world_up(args, rig), max_level=args.level)
@@ -97,7 +116,7 @@ def run(args):
         fit, counts = fit_with_args(ev, model, rig, masks, args)
         result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
                              args.fitness, args.seed, args.scale)
-        write_json(args.out, result, overwrite=args.overwrite)
+        write_result(args.out, result, args.overwrite)
         if args.dump:
             write_dumps(ev, fit, masks, args.dump, args.overwrite)
     ious = ", ".join(f"{n} {c['iou']:.3f}" for n, c in result["cameras"].items())

@@ -3,6 +3,7 @@
 from pathlib import Path
 
 from ..body import MAX_LEVEL, BodyModel, export_mesh, save_joints
+from ..fileio import check_writable, refuse_existing
 from ._common import add_shape_arg, add_up_arg, load_pose_arg, load_shape_arg, world_up
 
 
@@ -26,6 +27,10 @@ def add_parser(sub):
 
 
 def run(args):
+    refuse_existing([args.export, args.joints], args.overwrite)
+    check_writable(args.export, args.overwrite)
+    if args.joints:
+        check_writable(args.joints, args.overwrite)
     shape = load_shape_arg(args)
     pose = load_pose_arg(args.pose)
     model = BodyModel(shape, up=world_up(args), max_level=args.level)

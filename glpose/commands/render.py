@@ -10,9 +10,11 @@ import cv2
 import numpy as np
 
 from ..body import DEFAULT_LEVEL, MAX_LEVEL, PART_NAMES, BodyModel
+from ..camera import MAX_IMAGE_SIDE
+from ..errors import InputError
 from ..evaluator import Evaluator
 from ..fileio import refuse_existing, write_png
-from ..overlap import dump_overlaps, overlap_figures, prepare_mask
+from ..overlap import dump_overlaps, dump_paths, overlap_figures, prepare_mask
 from ._common import (
     add_rig_args,
     add_shape_arg,
@@ -78,13 +80,19 @@ def run(args):
     model = BodyModel(load_shape_arg(args), up=world_up(args, rig), max_level=args.level)
     names = rig.names
     silhouettes = [args.out / f"{n}.png" for n in names]
+    dumps = (dump_paths(args.out, names, images=args.images is not None)
+             if args.observed is not None or args.images is not None else [])
+    refuse_existing(silhouettes + dumps, args.overwrite)
+    largest = max(max(c.size) for c in rig) * args.scale
+    if largest > MAX_IMAGE_SIDE:
+        raise InputError(f"--scale {args.scale:g} makes a {largest:.0f}-pixel image, larger than "
+                         f"{MAX_IMAGE_SIDE} pixels a side")
     observed = images = None
     if args.observed is not None:
         observed = [read_image(find_image(args.observed, n), grey=True) for n in names]
     if args.images is not None:
         images = [read_image(p) if p else None
                   for p in (find_image(args.images, n, required=False) for n in names)]
-    refuse_existing(silhouettes, args.overwrite)
     with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
         masks = ev.render_masks(pose.vector, args.visible)[0]
         cams = ev.cameras

@@ -22,7 +22,8 @@ def add_parser(sub):
         "DIR/<camera>/video.avi, DIR/<camera>/ (images) or DIR/<camera>.avi.")
     add_rig_args(p)
     src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument("--videos", nargs="+", metavar="CAM=PATH", help="per-camera video or image folder")
+    src.add_argument("--videos", nargs="+", metavar="CAM=PATH",
+                     help="per-camera video or image folder")
     src.add_argument("--video-dir", type=Path, metavar="DIR", help="rig folder layout of videos")
     src.add_argument("--masks", type=Path, metavar="DIR",
                      help="silhouettes DIR/<camera>/<frame:06d>.png (as --save-masks writes them)")

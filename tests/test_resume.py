@@ -1,0 +1,167 @@
+"""Signals during ``fit`` and ``track``, and ``track --resume``: an interrupted run keeps its
+finished frames, leaves no half-written output under a final name, and resumes to exactly the
+results of a run that was never interrupted."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from glpose.calibration import load_rig
+from glpose.cli import main
+from glpose.resources import asset_path
+from glpose.segment import save_masks
+from glpose.skeleton import DOF_INDEX, Pose
+
+pytestmark = pytest.mark.gl
+ROOT = Path(__file__).resolve().parents[1]
+STUDIO = asset_path("rigs", "studio.toml")
+FRAMES = 4
+
+
+@pytest.fixture(scope="module")
+def sequence(gl_session, tmp_path_factory):
+    """A 4-frame mask sequence of the studio rig (the right elbow bending), and its frames as
+    grey-on-blue images for chroma keying: (mask folder, [--videos items])."""
+    import cv2
+
+    from glpose.body import BodyModel
+    from glpose.synthetic import camera_images
+
+    root = tmp_path_factory.mktemp("sequence")
+    rig = load_rig(STUDIO)
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    poses = np.repeat(truth[None], FRAMES, axis=0)
+    poses[:, DOF_INDEX["alpha7"]] += np.radians(4.0) * np.arange(FRAMES)
+    frames = camera_images(BodyModel(up=rig.up), rig, poses, ctx=gl_session)
+    videos = []
+    for k, masks in enumerate(frames):
+        save_masks(root / "masks", k, {c.name: m for c, m in zip(rig, masks)})
+        for c, m in zip(rig, masks):
+            image = np.zeros(m.shape + (3,), np.uint8)
+            image[:] = (200, 40, 20)
+            image[m] = (128, 128, 128)
+            (root / "images" / c.name).mkdir(parents=True, exist_ok=True)
+            cv2.imwrite(str(root / "images" / c.name / f"{k:04d}.png"), image)
+    videos = [f"{c.name}={root / 'images' / c.name}" for c in rig]
+    return root / "masks", videos
+
+
+def cli(*argv):
+    """``python -m glpose`` in a subprocess that imports this checkout (Popen, not waited)."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH",
+                                                                                   "")])}
+    return subprocess.Popen([sys.executable, "-m", "glpose", *map(str, argv)], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def interrupt_when(process, ready, sig, timeout=300):
+    """Send ``sig`` once ``ready()`` is true; returns (exit code, stderr)."""
+    t0 = time.monotonic()
+    while not ready():
+        if process.poll() is not None:
+            raise AssertionError(f"finished before the signal: {process.communicate()[1]}")
+        if time.monotonic() - t0 > timeout:
+            process.kill()
+            raise AssertionError("never became ready")
+        time.sleep(0.05)
+    process.send_signal(sig)
+    _, err = process.communicate(timeout=timeout)
+    return process.returncode, err
+
+
+def lines(path):
+    return path.read_text().splitlines() if path.is_file() else []
+
+
+def rows(path):
+    return [json.loads(line) for line in lines(path)]
+
+
+def same_results(a, b):
+    """Rows equal in everything but the wall-clock time."""
+    strip = [{k: v for k, v in r.items() if k != "seconds"} for r in a]
+    return strip == [{k: v for k, v in r.items() if k != "seconds"} for r in b]
+
+
+def test_track_sigint_then_resume_matches_an_uninterrupted_run(sequence, tmp_path, capsys):
+    masks, _ = sequence
+    base = [str(a) for a in ("track", "--calib", STUDIO, "--masks", masks, "--scale", "0.25",
+                             "--quiet")]
+    assert main(base + ["--out", str(tmp_path / "whole")]) == 0
+    whole = rows(tmp_path / "whole" / "results.jsonl")
+    assert [r["frame"] for r in whole] == list(range(FRAMES))
+
+    out = tmp_path / "cut"
+    part = out / "results.jsonl.part"
+    code, err = interrupt_when(cli(*base, "--out", out), lambda: len(lines(part)) >= 2,
+                               signal.SIGINT)
+    assert code == 130 and "Traceback" not in err and "--resume" in err
+    kept = lines(part)
+    assert 2 <= len(kept) <= FRAMES  # the settings line and the finished frames
+    assert "glpose_track" in json.loads(kept[0])
+    assert sorted(p.name for p in out.iterdir()) == ["results.jsonl.part"]  # nothing else
+
+    # without --resume the partial run is refused and left as it is
+    capsys.readouterr()
+    assert main(base + ["--out", str(out)]) == 2
+    assert "a partial run is here" in capsys.readouterr().err
+    assert lines(part) == kept
+    # other settings: refused, the partial run left as it is
+    assert main(base + ["--seed", "3", "--out", str(out), "--resume"]) == 2
+    assert "other settings (seed=0)" in capsys.readouterr().err
+    assert lines(part) == kept
+
+    assert main(base + ["--out", str(out), "--resume"]) == 0
+    assert same_results(rows(out / "results.jsonl"), whole)
+    assert not part.exists()
+    assert (out / "motion.bvh").read_text() == (tmp_path / "whole" / "motion.bvh").read_text()
+    assert (out / "joints.csv").read_text() == (tmp_path / "whole" / "joints.csv").read_text()
+
+
+def test_track_sigterm_with_videos_leaves_no_half_video_then_resumes(sequence, tmp_path):
+    import cv2
+
+    _, videos = sequence
+    out = tmp_path / "out"
+    part = out / "results.jsonl.part"
+    argv = ["track", "--calib", STUDIO, "--videos", *videos, "--segment", "chroma", "--scale",
+            "0.25", "--quiet", "--save-masks", tmp_path / "saved", "--out", out]
+    code, err = interrupt_when(cli(*argv), lambda: len(lines(part)) >= 2, signal.SIGTERM)
+    assert code == 143 and "Traceback" not in err
+    assert sorted(p.name for p in out.iterdir()) == ["results.jsonl.part"]  # no MP4, no temp
+    done = len(lines(part)) - 1
+    process = cli(*argv, "--resume")
+    _, err = process.communicate(timeout=300)
+    assert process.returncode == 0, err
+    assert [r["frame"] for r in rows(out / "results.jsonl")] == list(range(FRAMES))
+    for name in ("left", "top"):
+        video = cv2.VideoCapture(str(out / f"overlay_{name}.mp4"))
+        assert int(video.get(cv2.CAP_PROP_FRAME_COUNT)) == FRAMES  # rebuilt for every frame
+        video.release()
+        assert len(list((tmp_path / "saved" / name).glob("*.png"))) == FRAMES
+    assert not [p.name for p in out.iterdir() if p.name.startswith(".")]
+    assert done >= 1
+
+
+@pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_fit_signal_leaves_nothing_behind(sequence, tmp_path, sig, code):
+    masks, _ = sequence
+    frame = tmp_path / "frame"
+    frame.mkdir()
+    for camera in load_rig(STUDIO):
+        os.link(masks / camera.name / "000000.png", frame / f"{camera.name}.png")
+    before = sorted(p.name for p in tmp_path.iterdir())
+    process = cli("fit", "--calib", STUDIO, "--masks", frame, "--scale", "0.25", "--out",
+                  tmp_path / "result.json", "--dump", tmp_path / "dump")
+    t0 = time.monotonic()
+    # the progress line on stderr says the fit has started; signal it mid-fit
+    returncode, err = interrupt_when(process, lambda: time.monotonic() - t0 > 4.0, sig)
+    assert returncode == code and "Traceback" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
