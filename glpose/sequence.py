@@ -18,7 +18,8 @@ the outputs into one folder. How it keeps a user's files safe:
   only to rebuild the overlay videos (and, for ``mog2``, the background model). The results are
   the same as those of a run that was never interrupted. A leftover ``.part`` without
   ``resume`` is refused, or with ``overwrite`` deleted and started again; it is never
-  truncated behind the user's back.
+  truncated behind the user's back. A run that stops before its first frame is finished
+  removes its ``.part`` (there is nothing to resume).
 * **Atomic outputs.** Videos are written under hidden temporary names and renamed when the run
   ends; the other files are written atomically (:mod:`glpose.fileio`). An interrupted or failed
   run removes its temporary files and leaves no half-written output under a final name.
@@ -496,6 +497,8 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
     except BaseException:
         videos.discard()
         part.close()
+        if not part.rows:  # no frame finished: nothing to resume, leave no partial run behind
+            discard(part_path)
         raise
     part.close()
     os.remove(part_path)

@@ -524,8 +524,8 @@ def test_render_and_model_agree_on_a_tilted_rig_without_up(tmp_path, gl_session,
     """On a rig with tilted cameras and no up, ``render`` and ``model`` pose the same body:
     the model's exported mesh, rasterised on the CPU, matches render's silhouettes."""
     import trimesh
-
     from _cpu_raster import silhouette
+
     from glpose.calibration import Rig, save_toml
     from glpose.camera import Camera
     from glpose.skeleton import Pose
