@@ -325,6 +325,8 @@ def export_mesh(path, vertices, faces, overwrite=False):
     if ext not in ("obj", "ply", "glb"):
         raise InputError("unsupported mesh format; use .obj, .ply or .glb", path)
     check_writable(path, overwrite)
+    if not np.isfinite(np.asarray(vertices, dtype=np.float64)).all():
+        raise ValueError(f"{path}: refusing to write non-finite vertices (NaN or Infinity)")
     faces = np.asarray(faces)
     tris = triangulate(faces) if faces.shape[1] == 4 else faces
     mesh = trimesh.Trimesh(np.asarray(vertices), tris, process=False)

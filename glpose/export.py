@@ -54,14 +54,16 @@ _GIMBAL_EPS = 1e-9  # |cos| of the middle Euler angle below which the twist is s
 _CHILDREN = [[c for c in range(N_JOINTS) if PARENTS[c] == j] for j in range(N_JOINTS)]
 
 
-def _check_poses(poses):
+def _check_poses(poses, path=None):
+    where = "" if path is None else f"{os.fspath(path)}: "
     poses = np.asarray(poses, dtype=np.float64)
     if poses.ndim == 1:
         poses = poses[None]
     if poses.ndim != 2 or poses.shape[1] != N_DOF or poses.shape[0] == 0:
-        raise ValueError(f"poses must have shape (F, {N_DOF}) with F >= 1, got {poses.shape}")
+        raise ValueError(f"{where}poses must have shape (F, {N_DOF}) with F >= 1, got "
+                         f"{poses.shape}")
     if not np.isfinite(poses).all():
-        raise ValueError("poses must be finite")
+        raise ValueError(f"{where}refusing to write non-finite poses (NaN or Infinity)")
     return poses
 
 
@@ -191,7 +193,7 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
     frame_time = float(frame_time)
     if not np.isfinite(frame_time) or frame_time <= 0:
         raise ValueError(f"frame_time must be a positive number of seconds, got {frame_time}")
-    offsets, end_sites, root_position, angles = bvh_channels(poses, shape, up)
+    offsets, end_sites, root_position, angles = bvh_channels(_check_poses(poses, path), shape, up)
     scale = UNIT_SCALE[units]
     lines = ["HIERARCHY"]
     order = []  # joints in file (depth-first) order: the order of the MOTION columns
@@ -230,7 +232,8 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False)
     if X.ndim != 3 or X.shape[1:] != (N_JOINTS, 3):
         raise ValueError(f"joint_positions must have shape (F, {N_JOINTS}, 3), got {X.shape}")
     if not np.isfinite(X).all():
-        raise ValueError("joint_positions must be finite")
+        raise ValueError(f"{os.fspath(path)}: refusing to write non-finite joint positions "
+                         "(NaN or Infinity)")
     if frame_indices is None:
         frames = np.arange(len(X))
     else:
@@ -278,7 +281,7 @@ def write_mesh_sequence(folder, model, poses, level=DEFAULT_LEVEL, fmt="obj", ov
     """
     if fmt not in MESH_FORMATS:
         raise ValueError(f"unknown mesh format {fmt!r}; valid: {', '.join(MESH_FORMATS)}")
-    poses = _check_poses(poses)
+    poses = _check_poses(poses, folder)
     folder = os.fspath(folder)
     if os.path.exists(folder) and not os.path.isdir(folder):
         raise NotADirectoryError(f"{folder}: exists and is not a folder")

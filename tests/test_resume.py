@@ -165,3 +165,19 @@ def test_fit_signal_leaves_nothing_behind(sequence, tmp_path, sig, code):
     returncode, err = interrupt_when(process, lambda: time.monotonic() - t0 > 4.0, sig)
     assert returncode == code and "Traceback" not in err
     assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+def test_overwrite_removes_a_linked_part_file_without_following_it(sequence, tmp_path):
+    masks, _ = sequence
+    out = tmp_path / "out"
+    out.mkdir()
+    victim = tmp_path / "victim.txt"
+    victim.write_text("the user's own file\n")
+    os.symlink(victim, out / "results.jsonl.part")
+    assert main([str(a) for a in ("track", "--calib", STUDIO, "--masks", masks, "--frames",
+                                  "0:2", "--scale", "0.25", "--quiet", "--out", out,
+                                  "--overwrite")]) == 0
+    assert victim.read_text() == "the user's own file\n"
+    assert not (out / "results.jsonl").is_symlink()
+    assert [r["frame"] for r in rows(out / "results.jsonl")] == [0, 1]
+    assert not os.path.lexists(out / "results.jsonl.part")
