@@ -9,11 +9,12 @@ is rendered in the default studio rig at 640x480 by glpose, damaged as in ``glpo
 (:func:`glpose.synthetic.damage_mask`), and fitted. Reports per (method, fitness): mean and
 median MPJPE (mm), the share of poses with every joint within 50 mm, evaluations and seconds
 per pose. ``--cma`` adds ``combined`` driven by CMA-ES (package ``cma``) at the same
-evaluation budget per stage, restarts and preselected forearms included (the same stages,
-torso pivot and refinement holds; CMA-ES starts each stage from the current pose with
-sigma = 0.3 of the range, 0.05 for the refinement and combined steps, not from the hull
-screen); ``--noise`` and ``--focal`` report how ``combined`` degrades with
-segmentation noise and with a 1% error in the focal lengths.
+evaluation budget per stage (``Fitter(optimiser=CMAOptimiser(budgets))``: the same stages,
+hull screens, preselected forearms, torso pivot and refinement holds; CMA-ES starts each
+stage from its first start position, the current pose or the screen's best candidate, with
+sigma = 0.3 of the range, 0.05 for the refinement and combined steps); ``--noise`` and
+``--focal`` report how ``combined`` degrades with segmentation noise and with a 1% error in
+the focal lengths.
 """
 
 import argparse
@@ -30,9 +31,10 @@ from glpose.body import BodyModel  # noqa: E402
 from glpose.calibration import Rig, load_rig  # noqa: E402
 from glpose.camera import Camera  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
-from glpose.fitting import Fitter, default_start, get_schedule  # noqa: E402
+from glpose.fitting import Fitter  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.hull import SilhouetteTest  # noqa: E402
+from glpose.optimisers import CMAOptimiser  # noqa: E402
 from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
 from glpose.skeleton import DOF_INDEX, N_DOF  # noqa: E402
@@ -68,36 +70,6 @@ def perturbed_focal(rig, factor):
         K[1, 1] *= factor
         cams.append(Camera(c.name, K, c.dist, c.R, c.t, c.size))
     return Rig(cams, up=rig.up)
-
-
-class CMAStageRunner:
-    """Drives a fitting schedule with CMA-ES instead of PSO, same evaluation budget per stage."""
-
-    def __init__(self, fitter):
-        import cma
-
-        self.cma, self.fitter = cma, fitter
-
-    def run(self, stages, start, budgets, seed):
-        pose = np.array(start, float)
-        fitted = set()
-        for stage, budget in zip(stages, budgets):
-            idx = np.array([DOF_INDEX[n] for n in stage.dofs])
-            lo, hi = self.fitter.bounds[:, idx]
-            visible = tuple(sorted(fitted | set(stage.parts)))
-            x0 = np.clip(pose[idx], lo, hi)
-            x0 = (x0 - lo) / (hi - lo)  # CMA works in the unit box
-            sigma = 0.05 if stage.init_sigma is not None else 0.3
-            es = self.cma.CMAEvolutionStrategy(x0, sigma, {"bounds": [0, 1], "seed": seed + 1,
-                                                           "verbose": -9, "maxfevals": budget})
-            while not es.stop():
-                X = np.array(es.ask())
-                poses = self.fitter._place(stage, pose, lo + X * (hi - lo))  # pivot included
-                es.tell(list(X), list(self.fitter.costs(poses, visible)))
-            best = lo + np.asarray(es.result.xbest)[None] * (hi - lo)
-            pose = self.fitter._place(stage, pose, best)[0]
-            fitted |= set(stage.parts)
-        return pose
 
 
 def main():
@@ -136,16 +108,14 @@ def main():
                                 hull=SilhouetteTest(fit_rig, masks))
                 t0 = time.perf_counter()
                 fit = fitter.fit(method)
-                if driver == "cma":
-                    budgets = [r.evaluations * st.restarts + st.preselect
-                               for r, st in zip(fit.stages, get_schedule(method))]
+                if driver == "cma":  # the same schedule with CMA-ES, PSO's budget per stage
+                    budgets = {r.stage: r.evaluations for r in fit.stages}
+                    cma = Fitter(ev, model, bounds, fitness=fitness, seed=args.seed + i,
+                                 hull=SilhouetteTest(fit_rig, masks),
+                                 optimiser=CMAOptimiser(budgets))
                     t0 = time.perf_counter()
-                    fitter.evaluations = 0
-                    pose = CMAStageRunner(fitter).run(get_schedule(method), default_start(bounds),
-                                                      budgets, args.seed + i)
-                    n_evals = fitter.evaluations
-                else:
-                    pose, n_evals = fit.pose, fit.evaluations
+                    fit = cma.fit(method)
+                pose, n_evals = fit.pose, fit.evaluations
                 secs.append(time.perf_counter() - t0)
                 e, per = mpjpe(model.joint_positions(pose), model.joint_positions(truth))
                 errs.append(e)

@@ -63,3 +63,56 @@ def per_camera_report(names, model, overlap, observed):
                      "silhouette_pixels": int(t), "iou": float(o / union) if union else 0.0,
                      "precision": float(o / m) if m else 0.0, "recall": float(o / t) if t else 0.0}
     return out
+
+
+# Below these a fit is flagged poor (quality_report); measured on benchmarks/random_rigs.py:
+# good fits (every joint within 50 mm) there have mean IoU >= 0.80 and part precision >= 0.8.
+POOR_MEAN_IOU = 0.75  # mean over cameras of overlap / union
+POOR_CAMERA_IOU = 0.60  # the worst camera's IoU
+POOR_PART_PRECISION = 0.70  # share of a body part's model pixels inside the silhouette
+MIN_PART_SHARE = 0.01  # parts adding less than this share of the body's pixels are not judged
+
+
+def quality_report(names, model, overlap, observed, parts, part_model, part_overlap):
+    """How well a fitted pose explains the silhouettes, without ground truth.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Camera names (C,).
+    model, overlap, observed : (C,) array_like
+        Pixel counts of the whole body: model, model AND observed, observed (``T_c``).
+    parts : sequence of str
+        Body part names (K,).
+    part_model, part_overlap : (K, C) array_like
+        The same counts with only that part drawn.
+
+    Returns
+    -------
+    dict
+        ``score`` (mean IoU over the cameras, 0..1), ``worst_camera`` and its ``iou``,
+        ``precision`` (model pixels inside the silhouette) and ``recall`` (silhouette pixels
+        explained) over all cameras, ``parts`` (each part's precision: a limb outside the
+        silhouettes scores low; None for a part adding under :data:`MIN_PART_SHARE` of the
+        body's pixels, hidden behind others), ``poor`` (bool) and ``reasons`` (why).
+    """
+    m, o, t = (np.asarray(a, float) for a in (model, overlap, observed))
+    iou = o / np.maximum(m + t - o, 1.0)
+    pm, po = np.asarray(part_model, float), np.asarray(part_overlap, float)
+    seen = MIN_PART_SHARE * max(m.sum(), 1.0)  # a part adding less is hidden: not judged
+    precision = {p: float(np.clip(po[k].sum() / pm[k].sum(), 0.0, 1.0))
+                 if pm[k].sum() >= seen else None for k, p in enumerate(parts)}
+    worst = int(np.argmin(iou))
+    reasons = []
+    if iou.mean() < POOR_MEAN_IOU:
+        reasons.append(f"mean IoU {iou.mean():.2f} < {POOR_MEAN_IOU}")
+    if iou[worst] < POOR_CAMERA_IOU:
+        reasons.append(f"camera {names[worst]} IoU {iou[worst]:.2f} < {POOR_CAMERA_IOU}")
+    for p, v in precision.items():
+        if v is not None and v < POOR_PART_PRECISION:
+            reasons.append(f"{p} precision {v:.2f} < {POOR_PART_PRECISION}")
+    return {"score": float(iou.mean()), "worst_camera": names[worst],
+            "worst_camera_iou": float(iou[worst]),
+            "precision": float(o.sum() / max(m.sum(), 1.0)),
+            "recall": float(o.sum() / max(t.sum(), 1.0)),
+            "parts": precision, "poor": bool(reasons), "reasons": reasons}

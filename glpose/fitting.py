@@ -17,11 +17,13 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .body import PART_NAMES, PARTS, descends
-from .fitness import get_fitness
+from .fitness import POOR_PART_PRECISION, get_fitness, quality_report
 from .hull import SilhouetteTest
-from .pso import PSO, ExponentialInertia, run_swarms_batched
+from .optimisers import PSOOptimiser
+from .pso import run_swarms_batched
 from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINTS, N_DOF
 
+BETA0 = DOF_INDEX["beta0"]  # the torso's facing: its twist about the spine (eq. 3)
 # Child joints of every joint (the bones hanging from it), for screening.
 CHILDREN = {i: [c for c, (_, parent) in enumerate(JOINTS) if parent == i]
             for i in range(len(JOINTS))}
@@ -75,6 +77,15 @@ class Stage:
         (beyond the paper; :func:`refinement` sets it). Empty = no hold.
     hold_by : tuple of str
         DOF names re-solved to hold ``hold`` (the stage's own DOF are never among them).
+    mirror : bool
+        After this stage, carry two hypotheses through the following stages: the stage's
+        result and its mirror, the torso turned half a turn about its own spine (``beta0``
+        + 180 degrees, the innermost rotation of eq. 3). Silhouettes barely tell a torso's
+        front from its back; the arms, which bend only forwards at the elbow, and the head
+        do. The hypothesis with the lower whole-body cost is kept at the first ``decide``
+        stage (or at the end of the schedule): a beam of two, not a prior on the facing.
+    decide : bool
+        Keep the best hypothesis of the beam before this stage runs (see ``mirror``).
     """
 
     name: str
@@ -90,6 +101,8 @@ class Stage:
     pivot: tuple = ()
     hold: tuple = ()
     hold_by: tuple = ()
+    mirror: bool = False
+    decide: bool = False
 
 
 # N per stage: the paper samples the 4-DOF upper-arm stages more densely (§VI-D); we use
@@ -115,7 +128,7 @@ TORSO_CENTRE = ("root", "clavicle_neck")  # joints whose mean is the torso's cen
 HIERARCHICAL = (
     Stage("root location", ("root_x", "root_y", "root_z"), ("torso",), 20, "torso-location"),
     Stage("root orientation", ("alpha0", "beta0", "gamma0"), ("torso",), 20, "torso-orientation",
-          pivot=TORSO_CENTRE),
+          pivot=TORSO_CENTRE, mirror=True),
     Stage("neck and head", ("alpha1", "gamma1"), ("head",), 20, "upper"),
     Stage("left upper arm", ("alpha2", "gamma2", "alpha3", "gamma3"), ("left_upper_arm",), 35,
           "upper", screen=2000),
@@ -126,8 +139,8 @@ HIERARCHICAL = (
     Stage("right lower arm", ("beta6", "alpha7"), ("right_lower_arm",), 20, "lower",
           screen=500, preselect=40),
 )
-PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, preselect=0, pivot=())
-                           for s in HIERARCHICAL)
+PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, preselect=0, pivot=(),
+                                   mirror=False) for s in HIERARCHICAL)
 FULL = (Stage("full", DOF_NAMES, PART_NAMES, 60, "full"),)
 COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start=0.5,
                       init_sigma=0.03)
@@ -155,11 +168,21 @@ def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
         out.append(replace(s, name=f"{label} {s.name}", parts=PART_NAMES, n_changes=n_changes,
                            group=f"{label} {s.group}", w_start=0.5, init_sigma=sigma,
                            restarts=1, screen=0, hold=tuple(dict.fromkeys(hold)),
-                           hold_by=tuple(dict.fromkeys(hold_by))))
+                           hold_by=tuple(dict.fromkeys(hold_by)), mirror=False,
+                           decide=False))
+    out[0] = replace(out[0], decide=True)  # the facing hypotheses are decided by now
     return tuple(out)
 
 
 REFINEMENT = refinement(HIERARCHICAL)
+ARMS = (("left_upper_arm", "left_lower_arm"), ("right_upper_arm", "right_lower_arm"))
+# The arm stages of the hierarchy (fresh hull-screened starts) and a holding refinement of
+# them: what Fitter.recover runs again for a failing arm.
+_ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
+ARM_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}")
+                    for s in _ARM_STAGES) + refinement(_ARM_STAGES, label="restart refine")
+RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
+FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
 SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
@@ -190,6 +213,9 @@ class FitResult:
     evaluations: int = 0
     seconds: float = 0.0
     counts: tuple = None
+    hypotheses: list = field(default_factory=list)
+    quality: dict = None
+    restarts: list = field(default_factory=list)
 
 
 class Fitter:
@@ -211,10 +237,16 @@ class Fitter:
         ``progress(stage_name, iteration, gbest, w, evaluations)`` after every iteration.
     hull : glpose.hull.SilhouetteTest, optional
         Enables the stages' ``screen``.
+    restart_budget : int
+        Evaluations :meth:`fit` may spend on :meth:`recover` when a fit is poor (0 = never).
+    optimiser : callable, optional
+        The stage optimiser (:mod:`glpose.optimisers`): default the paper's PSO
+        (:class:`~glpose.optimisers.PSOOptimiser`); e.g. ``CMAOptimiser(budgets)`` runs the
+        same schedule, screens, holds and preselection with CMA-ES.
     """
 
     def __init__(self, evaluator, model, bounds, fitness="xor", n_particles=10, seed=0,
-                 progress=None, hull=None):
+                 progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET):
         self.evaluator, self.model = evaluator, model
         self.bounds = np.asarray(bounds, dtype=np.float64)
         self.fitness_name = fitness
@@ -223,6 +255,8 @@ class Fitter:
         self.rng = np.random.default_rng(seed)
         self.progress = progress
         self.hull = hull
+        self.optimiser = optimiser if optimiser is not None else PSOOptimiser()
+        self.restart_budget = int(restart_budget)
         self.evaluations = 0
 
     # --- objective -------------------------------------------------------------------
@@ -254,8 +288,8 @@ class Fitter:
             centre = pose[idx]
             init = centre + sigma * self.rng.standard_normal((self.n_particles, len(idx)))
             init[0] = centre
-        schedule = ExponentialInertia(stage.n_changes, w_start=stage.w_start)
-        return idx, PSO(bounds, self.n_particles, schedule, self.rng.integers(2**63), init)
+        return idx, self.optimiser(stage, bounds, self.n_particles, self.rng.integers(2**63),
+                                   init)
 
     def _screened_swarms(self, stages, pose, fitted, visible):
         """One swarm per stage; a stage with ``screen`` (and a :attr:`hull`) starts from the
@@ -343,11 +377,47 @@ class Fitter:
                           max(sw.schedule.w for sw in live), self.evaluations)
         return costs
 
-    def run_stages(self, stages, start_pose, batched=True):
-        """Run ``stages`` from ``start_pose`` (20,); returns a :class:`FitResult`."""
+    def run_stages(self, stages, start_pose, batched=True, fitted=()):
+        """Run ``stages`` from ``start_pose`` (20,) with the parts ``fitted`` already fitted
+        (visible from the start); returns a :class:`FitResult`. A ``mirror`` stage starts a
+        beam of two facing hypotheses (:meth:`run_beam`)."""
+        for k, stage in enumerate(stages):
+            if stage.mirror and k + 1 < len(stages):
+                return self.run_beam(stages, k, start_pose, batched, fitted)
+        return self._run_stages(stages, start_pose, batched, fitted)
+
+    def run_beam(self, stages, k, start_pose, batched=True, fitted=()):
+        """Stages up to the ``mirror`` stage ``k``, then the stages up to the next ``decide``
+        stage once from its result and once from the mirrored torso (``beta0`` + 180
+        degrees), then the rest from the hypothesis with the lower whole-body cost.
+
+        The result's ``hypotheses`` lists each one's facing (``beta0``, degrees) and cost."""
+        t0, evals0 = time.perf_counter(), self.evaluations
+        decide = next((j for j in range(k + 1, len(stages)) if stages[j].decide), len(stages))
+        head = self._run_stages(stages[: k + 1], start_pose, batched, fitted)
+        seen = set(fitted) | {p for st in stages[: k + 1] for p in st.parts}
+        branches = []
+        for turn in (0.0, np.pi):
+            start = head.pose.copy()
+            start[BETA0] = wrap_angle(start[BETA0] + turn)
+            branches.append(self._run_stages(stages[k + 1 : decide], start, batched, seen))
+        best = min(range(len(branches)), key=lambda b: branches[b].cost)
+        fit = branches[best]
+        fit.stages = head.stages + fit.stages
+        if decide < len(stages):
+            seen |= {p for st in stages[k + 1 : decide] for p in st.parts}
+            tail = self.run_stages(stages[decide:], fit.pose, batched, seen)
+            fit = replace(tail, stages=fit.stages + tail.stages)
+        fit.hypotheses = [{"beta0_deg": float(np.degrees(b.pose[BETA0])), "cost": b.cost,
+                           "kept": j == best} for j, b in enumerate(branches)]
+        fit.evaluations = self.evaluations - evals0
+        fit.seconds = time.perf_counter() - t0
+        return fit
+
+    def _run_stages(self, stages, start_pose, batched=True, fitted=()):
         t0, evals0 = time.perf_counter(), self.evaluations
         pose = np.array(start_pose, dtype=np.float64).copy()
-        fitted = set()
+        fitted = set(fitted)
         results = []
         groups = []
         for stage in stages:
@@ -382,6 +452,7 @@ class Fitter:
                 if not batched:
                     fitted |= {p for st in unit for p in st.parts}
             fitted |= {p for st in group for p in st.parts}
+        pose[BETA0] = wrap_angle(pose[BETA0])
         cost, (m, o) = self.costs_batch([(pose[None], PART_NAMES)], counts=True)
         return FitResult(pose, float(cost[0]), results, self.evaluations - evals0,
                          time.perf_counter() - t0, (m[0], o[0]))
@@ -389,11 +460,70 @@ class Fitter:
     def fit(self, method="combined", start_pose=None, batched=True):
         """Fit with a named schedule (:data:`SCHEDULES`). ``start_pose`` (20,) gives the values
         of DOF not yet optimised (default: the centre of the bounds for the root, zero angles
-        clipped to the bounds)."""
+        clipped to the bounds). The result carries its :meth:`assess` ``quality``."""
         stages = get_schedule(method)
         if start_pose is None:
             start_pose = default_start(self.bounds)
-        return self.run_stages(stages, start_pose, batched=batched)
+        fit = self.run_stages(stages, start_pose, batched=batched)
+        fit.quality = self.assess(fit.pose)
+        if self.restart_budget and fit.quality["poor"] and any(s.screen for s in stages):
+            fit = self.recover(fit, batched)
+        return fit
+
+    def recover(self, fit, batched=True):
+        """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms whose parts
+        fall outside the silhouettes (or, when none does, both arms) are fitted again from
+        fresh hull-screened starts with the rest of the body in place and visible, followed
+        by a holding refinement of those arms (:data:`ARM_RESTART`), at most
+        :attr:`restart_budget` evaluations in all and no more than keeps the whole fit within
+        :data:`FIT_BUDGET`. The new pose is kept if its whole-body cost is lower.
+        ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
+        """
+        t0, evals0 = time.perf_counter(), self.evaluations
+        poor = {p for p, v in fit.quality["parts"].items()
+                if v is not None and v < POOR_PART_PRECISION}
+        sides = [arm for arm in ARMS if poor & set(arm)] or list(ARMS)
+        for attempt in range(2):
+            parts = {p for arm in sides for p in arm}
+            dofs = {n for s in _ARM_STAGES if set(s.parts) <= parts for n in s.dofs}
+            stages = tuple(s for s in ARM_RESTART if set(s.dofs) <= dofs)
+            spend = self.evaluations - evals0 + self._cost_estimate(stages)
+            if spend > self.restart_budget or fit.evaluations + spend > FIT_BUDGET:
+                break
+            rest = set(PART_NAMES) - parts
+            trial = self._run_stages(stages, fit.pose, batched, fitted=rest)
+            kept = trial.cost < fit.cost
+            fit.restarts.append({"parts": sorted(parts), "cost_before": fit.cost,
+                                 "cost_after": trial.cost, "kept": bool(kept),
+                                 "evaluations": trial.evaluations})
+            if kept:
+                fit.pose, fit.cost, fit.counts = trial.pose, trial.cost, trial.counts
+                fit.stages = fit.stages + trial.stages
+            fit.quality = self.assess(fit.pose)
+            if not fit.quality["poor"]:
+                break
+        fit.evaluations += self.evaluations - evals0
+        fit.seconds += time.perf_counter() - t0
+        return fit
+
+    def _cost_estimate(self, stages):
+        """Evaluations a run of ``stages`` is expected to take (for the restart budget):
+        about 30 iterations of the swarm per stage, plus screens' preselection."""
+        return sum(30 * self.n_particles + s.preselect for s in stages)
+    def assess(self, pose):
+        """:func:`glpose.fitness.quality_report` of a pose (20,), in one batch of 1 + 6
+        evaluations: the whole body; the torso alone; and for every other part the body
+        without it (hiding a part hides the parts hanging from it), whose difference to the
+        whole body is what the part, with its children, adds to each camera's picture."""
+        others = [p for p in PART_NAMES if p != "torso"]
+        items = [(pose[None], PART_NAMES), (pose[None], ("torso",))]
+        items += [(pose[None], tuple(q for q in PART_NAMES if q != p)) for p in others]
+        _, (m, o) = self.costs_batch(items, counts=True)
+        names = [c.name for c in self.evaluator.cameras]
+        part_m = np.concatenate([m[1:2], m[0] - m[2:]])
+        part_o = np.concatenate([o[1:2], o[0] - o[2:]])
+        return quality_report(names, m[0], o[0], self.evaluator.observed_pixels,
+                              ["torso"] + others, part_m, part_o)
 
 
 def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1e-4,
@@ -425,6 +555,11 @@ def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1
         delta = np.linalg.solve(normal, -(jac @ residual[..., None]))[..., 0]
         poses[:, dofs] = np.clip(poses[:, dofs] + delta, lo, hi)
     return poses
+
+
+def wrap_angle(angle):
+    """An angle (radians) wrapped into [-pi, pi)."""
+    return (angle + np.pi) % (2 * np.pi) - np.pi
 
 
 def default_start(bounds):

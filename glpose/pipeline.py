@@ -12,7 +12,7 @@ from .fitness import per_camera_report
 from .fitting import Fitter
 from .hull import SilhouetteTest, root_bounds
 from .segment import load_mask
-from .skeleton import DOF_INDEX, JOINT_NAMES, Pose, base_rotation, dof_bounds
+from .skeleton import JOINT_NAMES, Pose, dof_bounds
 
 
 def load_masks(folder, rig):
@@ -36,35 +36,12 @@ def load_masks(folder, rig):
     return masks
 
 
-FACING_RANGE = np.radians(100.0)  # radians: beta0 half-range around facing the cameras
-
-
-def facing_yaw(rig, root, model):
-    """``beta0`` (radians) that turns the person towards the cameras' mean centre.
-
-    The paper's setup, and most seated capture, has the cameras in front of the person;
-    silhouettes alone hardly tell front from back, so the torso twist is searched around
-    this direction (:data:`FACING_RANGE`).
-    """
-    up = model.up / np.linalg.norm(model.up)
-    d = np.mean([c.center for c in rig], axis=0) - np.asarray(root)
-    d -= (d @ up) * up
-    forward = base_rotation(model.up) @ [0.0, 0.0, 1.0]  # world facing at beta0 = 0
-    left = base_rotation(model.up) @ [1.0, 0.0, 0.0]
-    if np.linalg.norm(d) < 1e-9:
-        return 0.0
-    return float(np.arctan2(d @ left, d @ forward))
-
-
-def search_bounds(rig, masks, model, facing=True):
-    """(2, 20) search box: anatomical angle ranges, the root box from the silhouettes and,
-    with ``facing``, the torso twist within ±100° of facing the cameras (:func:`facing_yaw`)."""
+def search_bounds(rig, masks, model):
+    """(2, 20) search box: the anatomical angle ranges (the torso's facing ``beta0`` over the
+    full circle: no assumption about where the cameras stand) and the root box from the
+    silhouettes' visual hull."""
     lo, hi = root_bounds(rig, masks, model.shape, model.up)
-    bounds = dof_bounds(lo, hi)
-    if facing:
-        yaw = facing_yaw(rig, 0.5 * (lo + hi), model)
-        bounds[:, DOF_INDEX["beta0"]] = yaw - FACING_RANGE, yaw + FACING_RANGE
-    return bounds
+    return dof_bounds(lo, hi)
 
 
 def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xor",
@@ -107,6 +84,8 @@ def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale,
         "seconds": float(fit.seconds),
         "seed": seed,
         "scale": scale,
+        "quality": fit.quality,
+        "facing_hypotheses": list(fit.hypotheses),
         "stages": [{"name": r.stage, "iterations": int(r.iterations),
                     "evaluations": int(r.evaluations), "best_cost": float(r.best_cost),
                     "hit_iteration_cap": bool(r.hit_iteration_cap)} for r in fit.stages],

@@ -337,3 +337,63 @@ def test_convergence_plot_legend_names_every_stage():
     for k in range(columns):  # every legend column has text in it
         x = many.shape[1] - LEGEND_WIDTH * (columns - k)
         assert (many[30:320, x : x + LEGEND_WIDTH - 10] < 200).any()
+
+
+def test_a_start_facing_backwards_recovers_through_the_mirror_hypothesis(
+        gl_session, model, rig, truth):
+    """Stage 2 is kept from turning the torso (beta0 not among its DOF) and the fit starts
+    facing backwards: only the mirror hypothesis of the beam can face the right way, and the
+    whole-body cost must pick it."""
+    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
+    stages = list(HIERARCHICAL)
+    stages[1] = dataclasses.replace(stages[1], dofs=("alpha0", "gamma0"))
+    assert stages[1].mirror
+    beta0 = DOF_INDEX["beta0"]
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        assert np.allclose(np.degrees(bounds[:, beta0]), [-180, 180])  # no facing prior
+        start = np.clip(np.zeros(len(DOF_NAMES)), *bounds)
+        start[:3] = bounds[:, :3].mean(axis=0)
+        start[beta0] = truth.vector[beta0] + np.pi
+        fitter = Fitter(ev, model, bounds, seed=3, hull=SilhouetteTest(rig, masks))
+        fit = fitter.run_stages(tuple(stages), start)
+    kept = [h for h in fit.hypotheses if h["kept"]]
+    assert len(fit.hypotheses) == 2 and len(kept) == 1 and not fit.hypotheses[0]["kept"]
+    assert kept[0]["cost"] < fit.hypotheses[0]["cost"]
+    turn = np.angle(np.exp(1j * (fit.pose[beta0] - truth.vector[beta0])))
+    assert abs(np.degrees(turn)) < 15
+    error, _ = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
+    assert error < 40
+
+
+def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
+    """A fit whose left arm points away from the silhouettes is poor by its own quality
+    figure; recover() fits that arm again (and only that arm) and puts it back."""
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    wrong = truth.vector.copy()
+    wrong[DOF_INDEX["alpha3"]] += np.radians(100)
+    wrong[DOF_INDEX["gamma3"]] += np.radians(40)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=5,
+                        hull=SilhouetteTest(rig, masks))
+        good = fitter.assess(truth.vector)
+        assert not good["poor"] and good["score"] > 0.85
+        bad = fitter.assess(wrong)
+        assert bad["poor"] and bad["parts"]["left_upper_arm"] < 0.7
+        assert bad["parts"]["right_upper_arm"] > 0.9
+        cost = float(fitter.costs(wrong[None], PART_NAMES)[0])
+        from glpose.fitting import FitResult
+
+        fit = fitter.recover(FitResult(wrong.copy(), cost, quality=bad))
+    assert [r["parts"] for r in fit.restarts][0] == ["left_lower_arm", "left_upper_arm"]
+    assert fit.restarts[0]["kept"] and fit.cost < cost
+    assert not fit.quality["poor"]
+    assert fit.evaluations <= fitter.restart_budget
+    joints = model.joint_positions(fit.pose)
+    want = model.joint_positions(truth.vector)
+    for name in ("l_elbow", "l_wrist"):
+        assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
+    right = [DOF_INDEX[n] for n in ("alpha6", "gamma6", "beta6", "alpha7")]
+    assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone

@@ -1,0 +1,257 @@
+"""Fitting accuracy on random rigs, facings, subjects' poses, rendered by an independent rasteriser.
+
+    python benchmarks/random_rigs.py [--poses 50] [--seed 0] [--method combined]
+        [--scale 0.5] [--noise 1.5] [--json FILE] [--only I,J,...]
+
+Nothing here is tuned to glpose's studio: for every pose (seeded by ``--seed`` and the pose
+number, so a second seed draws a different set of rigs, facings and poses)
+
+* **a random rig** (:func:`random_rig`): 3-8 cameras at azimuths uniform over the full circle,
+  elevations -10 to 60 degrees, 1.8-5 m from the person, focal lengths drawn in 400-1500 px
+  (reduced, 10% at a time, until the whole body is in the picture), image sizes from 640x480 to
+  1920x1080, principal points up to 8% off centre, and with probability 0.3 one camera overhead
+  (elevation 75-88 degrees); world up +z, as ``glpose fit --up 0 0 1`` is told;
+* **the facing** uniform over 360 degrees (``beta0``);
+* **a seated pose** (:func:`sample_pose`) from one of eight families: near neutral, hands on
+  the lap, hands on the knees, arms crossed, reaching forward, a hand at the face, leaning
+  (with one of the arm families), and uniform within the anatomical bounds;
+* **silhouettes** rasterised on the CPU by the tests' rasteriser (``tests/_cpu_raster.py``, no
+  GL, no code shared with the evaluator) from the level-2 subdivided skin, then damaged as in
+  ``glpose demo`` (``--noise`` px of boundary noise, 3 holes, 6 specks).
+
+Each pose is fitted exactly as ``glpose fit`` fits it (:func:`glpose.pipeline.fit_silhouettes`,
+default options). Reported: mean and median MPJPE (mm), the share of poses with every joint
+within 50 mm, evaluations and seconds per pose, and every failure (worst joint > 50 mm) with its
+cause (:func:`failure_cause`). Where the fit reports a quality figure (``FitResult.quality``),
+how well its ``poor`` flag separates the failures from the good fits.
+"""
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))
+
+from _cpu_raster import silhouette  # noqa: E402
+
+from glpose.body import BodyModel  # noqa: E402
+from glpose.calibration import Rig  # noqa: E402
+from glpose.camera import Camera, look_at  # noqa: E402
+from glpose.evaluator import Evaluator  # noqa: E402
+from glpose.glcontext import create_context  # noqa: E402
+from glpose.pipeline import fit_silhouettes, mpjpe  # noqa: E402
+from glpose.skeleton import DOF_BOUNDS_DEG, DOF_INDEX, JOINT_NAMES, N_DOF  # noqa: E402
+from glpose.synthetic import damage_mask  # noqa: E402
+
+UP = np.array([0.0, 0.0, 1.0])  # world up of every random scene
+SEAT = np.array([0.0, 0.0, 0.70])  # metres: the waist of the seated person, before jitter
+SIZES = ((640, 480), (800, 600), (1024, 768), (1280, 720), (1280, 960), (1920, 1080))
+TRUTH_LEVEL = 2  # subdivision level of the rasterised truth (the fit draws level 1)
+MARGIN = 0.03  # share of the image side kept free around the body
+
+# Seated pose families: uniform ranges in degrees per DOF; DOF not named keep NEUTRAL's range.
+# Arm ranges are given once and used for both arms (mirrored by the model's conventions).
+NEUTRAL = {
+    "alpha0": (-5, 20), "gamma0": (-8, 8), "alpha1": (-10, 30), "gamma1": (-15, 15),
+    "alpha2": (-5, 15), "gamma2": (-5, 15),
+    "alpha3": (-10, 60), "beta3": (-20, 50), "gamma3": (0, 45), "alpha4": (20, 120),
+}
+ARM_FAMILIES = {
+    "hands on lap": {"alpha3": (5, 30), "beta3": (10, 40), "gamma3": (0, 20),
+                     "alpha4": (50, 85)},
+    "hands on knees": {"alpha3": (30, 60), "beta3": (0, 30), "gamma3": (0, 15),
+                       "alpha4": (10, 45)},
+    "arms crossed": {"alpha3": (25, 50), "beta3": (55, 85), "gamma3": (0, 15),
+                     "alpha4": (95, 130)},
+    "reaching forward": {"alpha3": (70, 105), "beta3": (-10, 20), "gamma3": (0, 25),
+                         "alpha4": (0, 25)},
+}
+FAMILIES = ("neutral", "hands on lap", "hands on knees", "arms crossed", "reaching forward",
+            "hand at face", "leaning", "uniform")
+HAND_AT_FACE = {"alpha3": (50, 80), "beta3": (30, 60), "gamma3": (10, 35), "alpha4": (125, 145)}
+ARM_DOFS = {"alpha3": "alpha6", "beta3": "beta6", "gamma3": "gamma6", "alpha4": "alpha7",
+            "alpha2": "alpha5", "gamma2": "gamma5"}
+
+
+def _draw(rng, ranges):
+    return {name: rng.uniform(*r) for name, r in ranges.items()}
+
+
+def sample_pose(rng, family):
+    """One pose (20,) of a family (:data:`FAMILIES`): radians and metres, facing uniform."""
+    deg = {}
+    if family == "uniform":
+        for name, (lo, hi) in DOF_BOUNDS_DEG.items():
+            deg[name] = rng.uniform(lo, hi)
+    else:
+        base = dict(NEUTRAL)
+        deg.update(_draw(rng, base))
+        left = right = base
+        if family in ARM_FAMILIES:
+            left = right = {**base, **ARM_FAMILIES[family]}
+        elif family == "hand at face":
+            left, right = ({**base, **HAND_AT_FACE}, base)[:: 1 if rng.random() < 0.5 else -1]
+        elif family == "leaning":
+            arms = ARM_FAMILIES[list(ARM_FAMILIES)[rng.integers(len(ARM_FAMILIES))]]
+            left = right = {**base, **arms}
+            deg["alpha0"] = rng.choice([-1, 1]) * rng.uniform(15, 30) + 5
+            deg["gamma0"] = rng.choice([-1, 1]) * rng.uniform(10, 25)
+        deg.update(_draw(rng, {k: left[k] for k in ARM_DOFS}))
+        deg.update({ARM_DOFS[k]: v for k, v in _draw(rng, {k: right[k] for k in ARM_DOFS}).items()})
+        deg["beta0"] = rng.uniform(-180, 180)
+    pose = np.zeros(N_DOF)
+    for name, value in deg.items():
+        lo, hi = DOF_BOUNDS_DEG[name]
+        pose[DOF_INDEX[name]] = np.radians(np.clip(value, lo, hi))
+    pose[:3] = SEAT + rng.uniform(-0.05, 0.05, 3)
+    return pose
+
+
+def _fits(camera, vertices):
+    """True if every vertex projects inside the image with :data:`MARGIN` to spare."""
+    z = camera.world_to_camera(vertices)[:, 2]
+    if np.any(z < 0.3):
+        return False
+    uv = camera.project_pinhole(vertices)
+    w, h = camera.size
+    m = MARGIN * np.array([w, h])
+    return bool(np.all(uv >= m) and np.all(uv <= np.array([w, h]) - 1 - m))
+
+
+def random_rig(rng, vertices, name_prefix="cam"):
+    """3-8 cameras around ``vertices`` (the posed body, (K, 3) metres), module docstring."""
+    centre = 0.5 * (vertices.min(axis=0) + vertices.max(axis=0))
+    n = int(rng.integers(3, 9))
+    overhead = rng.random() < 0.3
+    cameras = []
+    while len(cameras) < n:
+        top = overhead and len(cameras) == n - 1
+        azimuth = rng.uniform(0, 2 * np.pi)
+        elevation = np.radians(rng.uniform(75, 88) if top else rng.uniform(-10, 60))
+        distance = rng.uniform(2.0, 3.5) if top else rng.uniform(1.8, 5.0)
+        eye = centre + distance * np.array([np.cos(elevation) * np.cos(azimuth),
+                                            np.cos(elevation) * np.sin(azimuth),
+                                            np.sin(elevation)])
+        target = centre + rng.uniform(-0.1, 0.1, 3)
+        R, t = look_at(eye, target, UP)
+        w, h = SIZES[rng.integers(len(SIZES))]
+        f = rng.uniform(400, 1500)
+        c = np.array([w, h]) / 2 - 0.5 + rng.uniform(-0.08, 0.08, 2) * [w, h]
+        for _ in range(30):
+            K = np.array([[f, 0, c[0]], [0, f, c[1]], [0, 0, 1.0]])
+            camera = Camera(f"{name_prefix}{len(cameras)}", K, None, R, t, (w, h))
+            if _fits(camera, vertices):
+                cameras.append(camera)
+                break
+            f *= 0.9
+    return Rig(cameras, up=UP)
+
+
+def failure_cause(pose, truth, errors):
+    """Why a fit failed (worst joint > 50 mm): ``facing`` (beta0 off by more than 90 degrees),
+    ``root`` (waist > 50 mm off), ``arm`` (an elbow or wrist > 100 mm off), else ``other``."""
+    d_beta = np.degrees(np.angle(np.exp(1j * (pose[DOF_INDEX["beta0"]]
+                                             - truth[DOF_INDEX["beta0"]]))))
+    if abs(d_beta) > 90:
+        return f"facing (beta0 off by {d_beta:+.0f} deg)"
+    if errors["root"] > 50:
+        return f"root ({errors['root']:.0f} mm)"
+    limbs = {n: e for n, e in errors.items() if n.endswith(("elbow", "wrist"))}
+    worst = max(limbs, key=limbs.get)
+    if limbs[worst] > 100:
+        return f"arm ({worst} {limbs[worst]:.0f} mm)"
+    name = max(errors, key=errors.get)
+    return f"other ({name} {errors[name]:.0f} mm)"
+
+
+def make_case(i, seed, model, noise):
+    """Truth pose, rig and damaged masks of pose ``i`` of seed ``seed``."""
+    rng = np.random.default_rng([seed, i])
+    family = FAMILIES[i % len(FAMILIES)]
+    truth = sample_pose(rng, family)
+    vertices = model.vertices(truth, TRUTH_LEVEL)[0]
+    triangles = model.triangles_at(TRUTH_LEVEL) if hasattr(model, "triangles_at") else None
+    if triangles is None:
+        from glpose.subdivision import triangulate
+
+        triangles = triangulate(model.faces_at(TRUTH_LEVEL))
+    rig = random_rig(rng, vertices)
+    masks = [damage_mask(silhouette(c, vertices, triangles), rng, boundary_noise=noise,
+                         holes=3 if noise else 0, specks=6 if noise else 0) for c in rig]
+    return family, truth, rig, masks
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--poses", type=int, default=50)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--method", default="combined")
+    p.add_argument("--scale", type=float, default=0.5)
+    p.add_argument("--noise", type=float, default=1.5)
+    p.add_argument("--only", default=None, help="comma-separated pose numbers to run")
+    p.add_argument("--json", type=Path)
+    args = p.parse_args()
+    model = BodyModel(up=UP)
+    ctx = create_context()
+    rows = []
+    only = [int(k) for k in args.only.split(",")] if args.only else range(args.poses)
+    for i in only:
+        family, truth, rig, masks = make_case(i, args.seed, model, args.noise)
+        t0 = time.perf_counter()
+        with Evaluator(model, rig, scale=args.scale, ctx=ctx) as ev:
+            ev.set_observed(masks)
+            fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i)
+        seconds = time.perf_counter() - t0
+        error, per = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth))
+        worst = max(per.values())
+        quality = getattr(fit, "quality", None)
+        row = {"pose": i, "family": family, "cameras": len(rig),
+               "sizes": [list(c.size) for c in rig],
+               "focal_px": [round(float(c.K[0, 0])) for c in rig],
+               "facing_deg": float(np.degrees(truth[DOF_INDEX["beta0"]])),
+               "mpjpe_mm": error, "worst_joint_mm": worst, "joint_errors_mm": per,
+               "evaluations": int(fit.evaluations), "seconds": seconds, "cost": fit.cost,
+               "quality": quality,
+               "cause": failure_cause(fit.pose, truth, per) if worst > 50 else None}
+        rows.append(row)
+        flag = "" if quality is None else f" quality {quality['score']:.3f}" + (
+            " POOR" if quality["poor"] else "")
+        print(f"pose {i:3d} {family:<17} {len(rig)} cams: MPJPE {error:6.1f} mm, worst "
+              f"{worst:6.1f} mm, {fit.evaluations:5d} evals, {seconds:5.1f} s, cost "
+              f"{fit.cost:.3f}{flag}" + (f"  FAIL {row['cause']}" if row["cause"] else ""),
+              flush=True)
+    report(rows)
+    ctx.release()
+    if args.json:
+        args.json.write_text(json.dumps({"seed": args.seed, "method": args.method,
+                                         "scale": args.scale, "noise": args.noise,
+                                         "joints": list(JOINT_NAMES), "rows": rows}, indent=1))
+
+
+def report(rows):
+    err = np.array([r["mpjpe_mm"] for r in rows])
+    good = np.array([r["worst_joint_mm"] <= 50 for r in rows])
+    print(f"\n{len(rows)} poses: median MPJPE {np.median(err):.1f} mm, mean {err.mean():.1f} mm, "
+          f"every joint within 50 mm {100 * good.mean():.0f}%, evaluations per pose mean "
+          f"{np.mean([r['evaluations'] for r in rows]):.0f} max "
+          f"{max(r['evaluations'] for r in rows)}, seconds per pose "
+          f"{np.mean([r['seconds'] for r in rows]):.1f}")
+    for r in rows:
+        if r["cause"]:
+            print(f"  failure pose {r['pose']} ({r['family']}, {r['cameras']} cameras): "
+                  f"{r['cause']}, MPJPE {r['mpjpe_mm']:.0f} mm")
+    if rows and rows[0]["quality"] is not None:
+        poor = np.array([r["quality"]["poor"] for r in rows])
+        bad = ~good
+        print(f"quality flag: {poor[bad].sum()}/{bad.sum()} failures flagged, "
+              f"{poor[good].sum()}/{good.sum()} good fits flagged")
+
+
+if __name__ == "__main__":
+    main()
