@@ -46,7 +46,7 @@ from glpose.camera import Camera, look_at  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.pipeline import fit_silhouettes, mpjpe  # noqa: E402
-from glpose.skeleton import DOF_BOUNDS_DEG, DOF_INDEX, JOINT_NAMES, N_DOF  # noqa: E402
+from glpose.skeleton import DOF_BOUNDS_DEG, DOF_INDEX, JOINT_NAMES, N_DOF, Pose  # noqa: E402
 from glpose.synthetic import damage_mask  # noqa: E402
 
 UP = np.array([0.0, 0.0, 1.0])  # world up of every random scene
@@ -216,6 +216,8 @@ def main():
                "focal_px": [round(float(c.K[0, 0])) for c in rig],
                "facing_deg": float(np.degrees(truth[DOF_INDEX["beta0"]])),
                "mpjpe_mm": error, "worst_joint_mm": worst, "joint_errors_mm": per,
+               "fit_dof": Pose(fit.pose).to_dict(), "truth_dof": Pose(truth).to_dict(),
+               "hypotheses": fit.hypotheses, "restarts": fit.restarts,
                "evaluations": int(fit.evaluations), "seconds": seconds, "cost": fit.cost,
                "quality": quality,
                "cause": failure_cause(fit.pose, truth, per) if worst > 50 else None}

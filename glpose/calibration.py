@@ -465,6 +465,9 @@ def load_easymocap(path, units=None, size=None):
     names = fi.value("names")
     if not isinstance(names, list) or not names:
         raise InputError("the 'names' list of cameras is missing or empty", intri)
+    if not all(isinstance(n, (str, float)) for n in names):
+        raise InputError("the 'names' list must hold camera names (strings or numbers), found "
+                         f"{names!r}", intri)
     names = [n if isinstance(n, str) else f"{n:g}" for n in names]
     cameras = []
     for name in names:
@@ -610,7 +613,7 @@ def unit_problem(rig):
 
 
 DEFAULT_UP = (0.0, 0.0, 1.0)  # world up when neither the user nor the rig file gives one
-UP_DISAGREEMENT = 45.0  # degrees: warn when the cameras' mean up is further than this from up
+UP_DISAGREEMENT = 45.0  # degrees: the cameras' mean up this far from +z needs an explicit up
 
 
 def load_rig_checked(path, units=None, size=None, strict=True):
@@ -629,9 +632,11 @@ def world_up(up=None, rig=None):
     """World up, the one rule of every command: ``up`` if given, else the rig file's
     ``[metadata] up``, else +z (:data:`DEFAULT_UP`).
 
-    When the rule falls back to +z and the cameras' mean image-up direction
-    (:func:`average_up`) is more than :data:`UP_DISAGREEMENT` degrees from it, a warning names
-    the direction the cameras suggest; the cameras never silently decide.
+    When the rule falls back to +z but the cameras' mean image-up direction
+    (:func:`average_up`) is more than :data:`UP_DISAGREEMENT` degrees from it (a y-down
+    OpenCV world, the Utrecht recording's -z), fitting with +z would go wrong without a word:
+    that is an InputError naming the direction the cameras suggest. The cameras never decide
+    silently; within the tolerance +z is used as the rule says.
 
     Returns
     -------
@@ -650,11 +655,14 @@ def world_up(up=None, rig=None):
             mean = average_up(rig)
         except ValueError:
             mean = None
-        if mean is not None and np.degrees(np.arccos(np.clip(mean @ DEFAULT_UP, -1, 1))) > \
-                UP_DISAGREEMENT:
-            logging.getLogger("glpose").warning(
-                "the calibration has no world up, so +z is used, but the cameras look mounted "
-                "for up (%.2f, %.2f, %.2f): pass --up X Y Z if that is right", *mean)
+        angle = None if mean is None else np.degrees(np.arccos(np.clip(mean @ DEFAULT_UP, -1, 1)))
+        if angle is not None and angle > UP_DISAGREEMENT:
+            raise InputError(
+                f"the calibration has no world up and the cameras look mounted for up "
+                f"({mean[0]:.2f}, {mean[1]:.2f}, {mean[2]:.2f}), {angle:.0f} degrees from the "
+                "default +z: pass --up X Y Z (e.g. --up "
+                f"{' '.join(f'{round(v):g}' for v in mean)}), or record it with calib convert "
+                "--up", rig.source or None)
     return DEFAULT_UP
 
 

@@ -38,7 +38,8 @@ DEFAULT_Z_NEAR = 0.05  # metres: near clipping plane, closer than any camera sit
 DEFAULT_Z_FAR = 20.0  # metres: far clipping plane, beyond any room-sized capture volume
 ROTATION_TOLERANCE = 1e-6  # max |R^T R - I| and |det R - 1| accepted as a rotation
 MAX_IMAGE_SIDE = 16384  # pixels: the largest image width or height accepted (GL's usual limit)
-CAMERA_NAME = re.compile(r"\w[\w.+ -]{0,99}")  # a safe file stem: no separators, no controls
+MAX_NAME_LENGTH = 100  # characters of a camera name (it becomes part of file names)
+_UNSAFE_NAME = re.compile(r"[/\\\x00-\x1f\x7f-\x9f]")  # separators and control characters
 _GL_FROM_CV = np.diag([1.0, -1.0, -1.0, 1.0])  # OpenCV camera frame -> GL eye frame (flip y, z)
 
 
@@ -92,15 +93,18 @@ def check_camera_name(name):
     """``name`` (str) if it is a safe file stem, else ValueError.
 
     Camera names become file names (``<camera>.png``, ``overlay_<camera>.mp4``,
-    ``<camera>/<frame>.png``), so a name is 1 to 100 characters: letters, digits, ``_``, then
-    also ``. + -`` and spaces; it starts with a letter, digit or ``_`` and does not end with
-    ``.`` or a space. No path separators, no ``..``, no control characters.
+    ``<camera>/<frame>.png``), so a name is 1 to :data:`MAX_NAME_LENGTH` characters without
+    path separators (slash, backslash) or control characters, and is not ``.`` or ``..``; it
+    does not begin or end with a space. Anything else (``cam1``, ``Camera (1)``, ``caméra``,
+    ``cam:0``, serial numbers) is kept as it is.
     """
     name = str(name)
-    if not CAMERA_NAME.fullmatch(name) or name.endswith((".", " ")):
+    if (not name or len(name) > MAX_NAME_LENGTH or name in (".", "..")
+            or _UNSAFE_NAME.search(name) or name != name.strip(" ")):
         raise ValueError(
-            f"camera name {ascii(name)} is not a safe file name: use 1-100 letters, digits, "
-            "'_', '.', '+', '-' or spaces, starting with a letter, digit or '_'")
+            f"camera name {ascii(name)} cannot be a file name: use 1-{MAX_NAME_LENGTH} "
+            "characters without '/', '\\' or control characters, not '.' or '..', no "
+            "leading or trailing space")
     return name
 
 

@@ -31,13 +31,27 @@ def check_writable(path, overwrite=False):
 
 def refuse_existing(paths, overwrite=False):
     """Before doing any work: raise if any of ``paths`` (None entries skipped) exists and
-    ``overwrite`` is False. Folders need not exist yet."""
-    if overwrite:
-        return
+    ``overwrite`` is False, or (even with ``overwrite``) if the nearest existing folder above
+    one is not a folder, so that its writer would fail after the work. Folders need not
+    exist yet.
+
+    Raises
+    ------
+    FileExistsError, NotADirectoryError
+    """
     for path in paths:
-        if path is not None and os.path.lexists(path):
-            raise FileExistsError(f"{os.fspath(path)}: already exists (pass --overwrite, or "
+        if path is None:
+            continue
+        path = os.fspath(path)
+        if os.path.lexists(path) and not overwrite:
+            raise FileExistsError(f"{path}: already exists (pass --overwrite, or "
                                   "overwrite=True, to replace it)")
+        parent = os.path.dirname(os.path.abspath(path))
+        while not os.path.lexists(parent):
+            parent = os.path.dirname(parent)
+        if not os.path.isdir(parent):
+            raise NotADirectoryError(f"{parent}: exists and is not a folder, so {path} cannot "
+                                     "be written")
 
 
 def write_bytes_atomic(path, data, overwrite=False):

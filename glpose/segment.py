@@ -304,7 +304,7 @@ def mask_path(folder, camera_name, frame_index):
     return Path(folder) / str(camera_name) / f"{int(frame_index):06d}.png"
 
 
-def save_masks(folder, frame_index, masks, overwrite=False):
+def save_masks(folder, frame_index, masks, overwrite=False, keep_identical=False):
     """Write one frame's masks as ``<folder>/<camera>/<frame:06d>.png`` (module docstring).
 
     Each file is written to a temporary file beside it and moved into place (atomic). Camera
@@ -317,6 +317,9 @@ def save_masks(folder, frame_index, masks, overwrite=False):
     masks : dict of str to (h, w) bool
     overwrite : bool
         Replace existing files; otherwise an existing file raises before anything is written.
+    keep_identical : bool
+        An existing file that already holds exactly this mask is left as it is rather than
+        refused (a resumed run's frame in flight may have saved some of its masks).
 
     Returns
     -------
@@ -327,6 +330,8 @@ def save_masks(folder, frame_index, masks, overwrite=False):
         if not str(name) or Path(str(name)).name != str(name) or str(name) in (".", ".."):
             raise ValueError(f"camera name {name!r} cannot be a folder name")
     paths = {name: mask_path(folder, name, frame_index) for name in masks}
+    if keep_identical and not overwrite:
+        paths = {n: p for n, p in paths.items() if not _holds(p, masks[n])}
     existing = [str(p) for p in paths.values() if p.exists()]
     if existing and not overwrite:
         raise FileExistsError(f"{', '.join(existing)} already exist(s); pass overwrite=True "
@@ -339,7 +344,8 @@ def save_masks(folder, frame_index, masks, overwrite=False):
 
 MAX_COVERAGE = 0.95  # share of the image: a silhouette this large is not a person on a background
 INVERTED_COVERAGE = 0.5  # share of the image above which ...
-INVERTED_BORDER = 0.6  # ... a mask that also covers this share of the image border is inverted
+INVERTED_BORDER = 0.9  # ... a mask that also covers this share of each of the four image edges
+# is inverted: a person, even in a close-up, leaves most of some edge (the top) free
 
 
 def silhouette_problem(mask):
@@ -347,19 +353,27 @@ def silhouette_problem(mask):
 
     A person is white on black and seldom fills the frame: a mask covering more than
     :data:`MAX_COVERAGE` of the image (all white), or more than :data:`INVERTED_COVERAGE` of
-    it together with more than :data:`INVERTED_BORDER` of the image border (black person on
-    white), would give a meaningless fit.
+    it together with more than :data:`INVERTED_BORDER` of every one of the four image edges
+    (a black person on white), would give a meaningless fit. A close-up, which touches the
+    bottom and the sides but leaves the top free, passes.
     """
     mask = np.asarray(mask, bool)
     coverage = float(mask.mean())
-    border = np.concatenate([mask[0], mask[-1], mask[1:-1, 0], mask[1:-1, -1]]).mean()
+    edges = min(mask[0].mean(), mask[-1].mean(), mask[:, 0].mean(), mask[:, -1].mean())
     if coverage > MAX_COVERAGE:
         return f"the silhouette covers {100 * coverage:.0f}% of the image: not a mask of a person"
-    if coverage > INVERTED_COVERAGE and border > INVERTED_BORDER:
-        return (f"the silhouette covers {100 * coverage:.0f}% of the image and "
-                f"{100 * border:.0f}% of its border: is the mask inverted (the person must be "
-                "white on black)?")
+    if coverage > INVERTED_COVERAGE and edges > INVERTED_BORDER:
+        return (f"the silhouette covers {100 * coverage:.0f}% of the image and all four of its "
+                "edges: is the mask inverted (the person must be white on black)?")
     return None
+
+
+def _holds(path, mask):
+    """True if the PNG ``path`` exists and holds exactly the binary ``mask``."""
+    if not Path(path).is_file():
+        return False
+    image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    return image is not None and np.array_equal(image > 127, np.asarray(mask, bool))
 
 
 def load_mask(path, camera, require_person=False):
@@ -386,47 +400,52 @@ def load_mask(path, camera, require_person=False):
     return mask
 
 
-def mask_frames(folder, rig):
-    """Sorted frame indices for which every rig camera has a mask file in ``folder``.
-
-    Raises
-    ------
-    InputError
-        If some frame has masks for some cameras but not all (naming the first missing file):
-        such a frame is not dropped without a word.
-    """
+def _mask_files(folder, rig):
+    """``{camera name: set of frame numbers}`` of the mask files in ``folder``."""
     found = {}
     for name in rig.names:
         sub = Path(folder) / name
         files = sub.glob("*.png") if sub.is_dir() else ()
         found[name] = {int(p.stem) for p in files if p.stem.isdigit()}
-    every = set.union(*found.values())
-    common = set.intersection(*found.values())
-    if common and every - common:
-        frame = min(every - common)
-        missing = [n for n in rig.names if frame not in found[n]]
-        more = len(every - common) - 1
-        raise InputError(f"frame {frame} has no mask for camera(s) {', '.join(missing)}"
-                         + (f" (and {more} more frames lack some camera's mask)" if more else ""),
-                         mask_path(folder, missing[0], frame))
-    return sorted(common)
+    return found
+
+
+def mask_frames(folder, rig):
+    """Sorted frame indices for which every rig camera has a mask file in ``folder``."""
+    return sorted(set.intersection(*_mask_files(folder, rig).values()))
 
 
 def mask_sequence_indices(folder, rig, frames=None):
-    """The frame indices (list of int) that :func:`load_mask_sequence` reads (its docstring)."""
+    """The frame indices (list of int) that :func:`load_mask_sequence` reads (its docstring).
+
+    Raises
+    ------
+    InputError
+        If a selected frame has masks for some cameras but not all (naming the first missing
+        file): such a frame is not dropped without a word. Frames outside the selection are
+        not looked at.
+    """
     folder = Path(folder)
     if not folder.is_dir():
         raise InputError("mask folder not found", folder)
     if frames is not None and not isinstance(frames, (str, slice)):
         return [int(i) for i in frames]
-    available = mask_frames(folder, rig)
-    if not available:
+    found = _mask_files(folder, rig)
+    every = set.union(*found.values())
+    if not every:
         raise InputError(f"no frame has a mask for every camera ({', '.join(rig.names)}); "
                          "expected <camera>/<frame:06d>.png", folder)
-    present = set(available)
-    chosen = [i for i in select_frames(frames, available[-1] + 1) if i in present]
+    chosen = [i for i in select_frames(frames, max(every) + 1) if i in every]
     if not chosen:
         raise InputError("the frame selection picks no frame that has masks", folder)
+    incomplete = [i for i in chosen if any(i not in f for f in found.values())]
+    if incomplete:
+        frame = incomplete[0]
+        missing = [n for n in rig.names if frame not in found[n]]
+        more = len(incomplete) - 1
+        raise InputError(f"frame {frame} has no mask for camera(s) {', '.join(missing)}"
+                         + (f" (and {more} more selected frames lack some camera's mask)"
+                            if more else ""), mask_path(folder, missing[0], frame))
     return chosen
 
 

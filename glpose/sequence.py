@@ -26,6 +26,7 @@ the outputs into one folder. How it keeps a user's files safe:
 """
 
 import dataclasses
+import hashlib
 import json
 import logging
 import os
@@ -111,25 +112,52 @@ class TrackSettings:
     no_overlay: bool = False
 
 
-# Settings that decide the fitted poses: a resumed run must match the interrupted one in these.
+# Settings a resumed run must share with the interrupted one: those that decide the fitted
+# poses, and save_masks (the finished frames' masks were saved, or not, by that run).
 RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up", "segment",
                    "backdrop", "background", "frames", "no_crop", "shape", "method", "fitness",
-                   "particles", "seed", "scale", "level")
+                   "particles", "seed", "scale", "level", "save_masks")
 
 
-def result_settings(settings):
-    """The settings of :data:`RESULT_SETTINGS` as JSON values (paths absolute)."""
-    out = {}
+def result_settings(settings, rig=None, shape=None, files=()):
+    """What a ``.part`` file records of its run, as JSON values: the settings of
+    :data:`RESULT_SETTINGS` (paths absolute), the glpose version, and a digest of the inputs
+    as read (the rig's cameras, the subject shape, and the size and modification time of
+    every frame source file), so that a changed input at the same path is noticed."""
+    out = {"glpose_version": __version__}
     for key in RESULT_SETTINGS:
         value = getattr(settings, key)
-        if key in ("calib", "masks", "video_dir", "shape") and value is not None:
+        if key in ("calib", "masks", "video_dir", "shape", "save_masks") and value is not None:
             value = os.path.abspath(value)
         elif isinstance(value, dict):
             value = {k: os.path.abspath(v) for k, v in sorted(value.items())}
         elif isinstance(value, tuple):
             value = list(value)
         out[key] = value
+    digest = hashlib.sha256()
+    for cam in rig or ():
+        digest.update(repr((cam.name, cam.size, cam.K.tolist(), cam.dist.tolist(),
+                            cam.R.tolist(), cam.t.tolist())).encode())
+    if shape is not None:
+        digest.update(repr(sorted(shape.to_dict().items())).encode())
+    for path in files:
+        info = os.stat(path)
+        digest.update(f"{os.path.abspath(path)}|{info.st_size}|{info.st_mtime_ns}".encode())
+    out["inputs"] = digest.hexdigest()
     return out
+
+
+def _check_row(row, names):
+    """True if ``row`` has what :meth:`glpose.tracking.Tracker.restore` and the exports use."""
+    try:
+        vector = np.asarray(row["pose_vector"], dtype=np.float64)
+        counts = [[int(row["cameras"][n][k]) for k in ("model_pixels", "overlap_pixels",
+                                                       "silhouette_pixels")] for n in names]
+        return (vector.shape == (20,) and bool(np.isfinite(vector).all())
+                and isinstance(row["reinitialised"], bool) and isinstance(row["frame"], int)
+                and len(counts) == len(names))
+    except (KeyError, TypeError, ValueError, IndexError):
+        return False
 
 
 # --- the .part file ---------------------------------------------------------------------------
@@ -155,9 +183,10 @@ class PartFile:
         return part
 
     @classmethod
-    def resume(cls, path, settings):
-        """Open an existing ``.part`` after checking its settings against ``settings``; a
-        last line left incomplete by the interruption is cut off."""
+    def resume(cls, path, settings, names):
+        """Open an existing ``.part`` after checking its settings against ``settings`` and
+        every row (cameras ``names``); a last line left incomplete by the interruption (no
+        newline after it) is cut off, a damaged complete line is an error."""
         try:
             fd = os.open(path, os.O_RDWR | os.O_NOFOLLOW)
         except OSError as exc:
@@ -169,28 +198,30 @@ class PartFile:
             if not stat.S_ISREG(os.fstat(fd).st_mode):
                 raise InputError("is not a regular file", path)
             data = os.read(fd, os.fstat(fd).st_size)
-            lines, keep = [], 0
-            for raw in data.split(b"\n")[:-1]:  # the piece after the last newline is incomplete
+            complete = data.split(b"\n")[:-1]  # what follows the last newline was cut short
+            lines = []
+            for k, raw in enumerate(complete):
                 try:
                     lines.append(json.loads(raw))
                 except (ValueError, RecursionError):
-                    break  # a line cut short or damaged: keep what came before
-                keep += len(raw) + 1
+                    raise InputError(f"line {k + 1} is damaged; remove the file to start "
+                                     "again", path) from None
             header = lines[0].get(PART_HEADER) if lines and isinstance(lines[0], dict) else None
             if not isinstance(header, dict) or not isinstance(header.get("settings"), dict):
                 raise InputError("not a glpose partial results file (no settings line); "
-                                 "remove it or pass --overwrite to start again", path)
+                                 "remove it to start again", path)
             differ = sorted(k for k in set(settings) | set(header["settings"])
                             if header["settings"].get(k) != settings.get(k))
             if differ:
                 was = ", ".join(f"{k}={header['settings'].get(k)!r}" for k in differ)
-                raise InputError(f"was made with other settings ({was}); resume with the same "
-                                 "options, or pass --overwrite to start again", path)
-            os.ftruncate(fd, keep)
+                raise InputError(f"was made with other settings or inputs ({was}); resume "
+                                 "with the same options and files, or remove it to start "
+                                 "again", path)
             rows = lines[1:]
             for k, row in enumerate(rows):
-                if not isinstance(row, dict) or "frame" not in row or "pose_vector" not in row:
-                    raise InputError(f"line {k + 2} is not a result row", path)
+                if not isinstance(row, dict) or not _check_row(row, names):
+                    raise InputError(f"line {k + 2} is not a result row of this rig", path)
+            os.ftruncate(fd, sum(len(raw) + 1 for raw in complete))
         except BaseException:
             os.close(fd)
             raise
@@ -265,7 +296,7 @@ class FrameSource:
 
     def __init__(self, settings, rig):
         self.settings, self.rig = settings, rig
-        self.segmenter, self._video = None, None
+        self.segmenter, self._video, self._plates = None, None, {}
         if settings.masks is not None:
             self.indices = mask_sequence_indices(settings.masks, rig, settings.frames)
             return
@@ -297,6 +328,21 @@ class FrameSource:
                 raise InputError(f"no clean plate for camera {camera.name!r} (--background)")
             self.segmenter.set_plate(camera.name, plates[camera.name],
                                      expected_size=camera.size)
+        self._plates = plates
+
+    def files(self):
+        """Every file the run reads its frames from (for :func:`result_settings`)."""
+        if self._video is None:
+            return [mask_path(self.settings.masks, c.name, i) for i in self.indices
+                    for c in self.rig]
+        out = []
+        for source in self._video.sources.values():
+            out += list(getattr(source, "files", [source.path]))
+        for plate in self._plates.values():
+            plate = Path(plate)
+            out += sorted(p for p in plate.rglob("*") if p.is_file()) if plate.is_dir() \
+                else [plate]
+        return out
 
     @property
     def has_images(self):
@@ -367,18 +413,6 @@ def _on_sheet(k, n):
     return k == 0 or k == n - 1 or k % max(1, n // SHEET_ROWS) == 0
 
 
-def _same_masks(folder, index, masks):
-    """True if ``folder`` already holds exactly these masks of frame ``index``."""
-    for name, mask in masks.items():
-        path = mask_path(folder, name, index)
-        if not path.is_file():
-            return False
-        image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-        if image is None or not np.array_equal(image > 127, np.asarray(mask, bool)):
-            return False
-    return True
-
-
 def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
     """Track a sequence and write its outputs into the folder ``out`` (module docstring).
 
@@ -391,7 +425,8 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
         ``pose_vector``), ``motion.bvh``, ``joints.csv``, optionally ``smoothed.jsonl``,
         ``overlay_<camera>.mp4``, ``overlay_sheet.png`` and ``meshes/``.
     overwrite : bool
-        Replace existing outputs (and delete a leftover ``results.jsonl.part``).
+        Replace existing outputs (and, without ``resume``, delete a leftover
+        ``results.jsonl.part``).
     resume : bool
         Continue an interrupted run from its ``results.jsonl.part``.
     progress : glpose.progress.StageProgress, optional
@@ -419,13 +454,14 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
 def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
     n = len(source)
     overlays = source.has_images and not settings.no_overlay
-    refuse_existing(planned_outputs(out, settings, rig, n, source.has_images), overwrite)
-    part_path, recorded = out / PART, result_settings(settings)
+    part_path = out / PART
     leftover = os.path.lexists(part_path)
     if leftover and not resume and not overwrite:
         raise FileExistsError(f"{part_path}: a partial run is here; pass --resume to continue "
                               "it, or --overwrite to start again")
-    part = PartFile.resume(part_path, recorded) if leftover and resume else None
+    refuse_existing(planned_outputs(out, settings, rig, n, source.has_images), overwrite)
+    recorded = result_settings(settings, rig, model.shape, source.files())
+    part = PartFile.resume(part_path, recorded, rig.names) if leftover and resume else None
     try:
         done = part.rows if part is not None else []
         if [r["frame"] for r in done] != source.indices[: len(done)]:
@@ -462,10 +498,9 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
                 if k < resumed:
                     pose = np.array(part.rows[k]["pose_vector"])
                 else:
-                    if settings.save_masks and not (k == resumed and
-                                                    _same_masks(settings.save_masks, index,
-                                                                masks)):
-                        save_masks(settings.save_masks, index, masks, overwrite=overwrite)
+                    if settings.save_masks:  # the frame in flight may have saved some masks
+                        save_masks(settings.save_masks, index, masks, overwrite=overwrite,
+                                   keep_identical=k == resumed)
                     m = [undist[c.name].mask(masks[c.name]) for c in rig]
                     if not settings.no_crop:
                         m, _ = crop_to_upper_body(pinhole, m, model.shape, up)
@@ -490,10 +525,10 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
         if progress is not None:
             progress.close()
         rows = part.rows
-        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite)
-        written += videos.commit(overwrite)
         text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)
         written.append(write_text_atomic(out / RESULTS, text, overwrite))
+        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite)
+        written += videos.commit(overwrite)
     except BaseException:
         videos.discard()
         part.close()

@@ -16,7 +16,7 @@ from .errors import InputError
 from .fileio import write_json
 from .skeleton import JOINT_NAMES, _finite, _read_json
 
-UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}  # metres per unit of a shape file's values
+UNITS = {"m": 1.0, "metres": 1.0, "meters": 1.0, "cm": 0.01, "mm": 0.001}  # metres per unit
 PLAUSIBLE_METRES = (0.01, 3.0)  # metres: any human segment length or girth lies in this range
 
 

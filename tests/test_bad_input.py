@@ -17,6 +17,7 @@ import pytest
 
 from glpose.calibration import load_rig
 from glpose.cli import main
+from glpose.errors import InputError
 from glpose.resources import asset_path
 from glpose.segment import save_masks
 
@@ -243,6 +244,19 @@ def _existing_saved_mask(tmp, masks):
     return argv
 
 
+def _meshes_blocked(tmp, masks):
+    argv = _track_masks(tmp, masks, "--meshes", "obj")
+    _existing(tmp, "out/meshes")
+    return argv
+
+
+def _easymocap_names(tmp, masks):
+    (tmp / "calib").mkdir()
+    (tmp / "calib" / "intri.yml").write_text("%YAML:1.0\n---\nnames:\n  - [1, 2]\n")
+    (tmp / "calib" / "extri.yml").write_text("%YAML:1.0\n---\n")
+    return ["calib", "show", tmp / "calib"]
+
+
 def _missing_mask(tmp, masks):
     argv = _track_masks(tmp, masks)
     os.remove(tmp / "seq" / "top" / "000001.png")
@@ -308,7 +322,7 @@ CASES = {
     "part-symlink": (_part_symlink, 2, "results.jsonl.part"),
     # HIGH 4: camera names become file names
     "camera-escapes": (lambda t, m: _render(t, rig_with_name(t, "../../escape")), 2,
-                       "'../../escape' is not a safe file name"),
+                       "'../../escape' cannot be a file name"),
     "camera-absolute": (lambda t, m: _render(t, rig_with_name(t, "/tmp/glpose-x")), 2,
                         "rig.toml: camera name '/tmp/glpose-x'"),
     "camera-slash-fit": (lambda t, m: _fit(t, m, rig_with_name(t, "a/b")), 2, "camera name 'a/b'"),
@@ -319,7 +333,8 @@ CASES = {
                            "\\x1b[31mred"),
     "camera-newline": (lambda t, m: _render(t, rig_with_name(t, "a\nb")), 2, "'a\\nb'"),
     # HIGH 5
-    "fps-zero": (lambda t, m: _track_masks(t, m, "--fps", "0"), 2, "--fps: must be a positive"),
+    "fps-zero": (lambda t, m: _track_masks(t, m, "--fps", "0"), 2, "--fps: must be a frame rate"),
+    "fps-tiny": (lambda t, m: _track_masks(t, m, "--fps", "1e-310"), 2, "--fps"),
     "fps-negative": (lambda t, m: _track_masks(t, m, "--fps", "-25"), 2, "--fps"),
     # MED 7: malformed OpenCV FileStorage files
     "xml-garbage": (lambda t, m: _opencv(t, b"garbage \x00\x01 stuff"), 2, "cam1.xml: not a"),
@@ -362,6 +377,8 @@ CASES = {
     "existing-joints": (_existing_joints, 2, "joints.json: already exists"),
     "existing-mesh": (_existing_mesh, 2, "frame_000001.obj: already exists"),
     "existing-saved-mask": (_existing_saved_mask, 2, "000001.png: already exists"),
+    "meshes-folder-is-a-file": (_meshes_blocked, 2, "meshes: exists and is not a folder"),
+    "easymocap-names-list": (_easymocap_names, 2, "intri.yml: the 'names' list must hold"),
     "smooth-even": (lambda t, m: _track_masks(t, m, "--smooth", "4"), 2, "--smooth"),
     # MED 15: a frame whose mask is missing is not dropped
     "sequence-missing-mask": (_missing_mask, 2, "top/000001.png: frame 1 has no mask"),
@@ -399,6 +416,34 @@ def test_bad_input_case(case, tmp_path, studio_masks, capsys):
 
 
 # --- outputs: strict JSON, full disks, videos ---------------------------------------------------
+
+
+def test_what_legitimate_users_have_still_passes(tmp_path):
+    """Camera names of real tools, a close-up silhouette, "metres" in a shape file, and a
+    mask sequence whose incomplete frame lies outside the selection."""
+    from glpose.camera import check_camera_name
+    from glpose.segment import mask_sequence_indices, silhouette_problem
+    from glpose.shape import SubjectShape
+
+    for name in ("cam1", "cam_0", "01", "Camera (1)", "caméra", "cam:0", "-1", "A"):
+        assert check_camera_name(name) == name
+    close_up = np.zeros((480, 640), bool)
+    close_up[130:] = True  # shoulders filling the lower frame, the head above them
+    close_up[20:130, 250:390] = True
+    assert close_up.mean() > 0.75 and silhouette_problem(close_up) is None
+    assert silhouette_problem(~close_up) is None  # not every edge covered: not "inverted"
+    frame = np.zeros((480, 640), bool)
+    frame[100:300, 200:400] = True
+    assert "inverted" in silhouette_problem(~frame)
+    (tmp_path / "s.json").write_text('{"units": "metres", "torso_length": 0.5}')
+    assert SubjectShape.load(tmp_path / "s.json").torso_length == 0.5
+    rig = load_rig(STUDIO)
+    for index in (0, 1):
+        save_masks(tmp_path / "seq", index, {c.name: frame for c in rig})
+    os.remove(tmp_path / "seq" / "top" / "000001.png")
+    assert mask_sequence_indices(tmp_path / "seq", rig, "0:1") == [0]
+    with pytest.raises(InputError, match="frame 1 has no mask for camera"):
+        mask_sequence_indices(tmp_path / "seq", rig, None)
 
 
 def test_write_json_refuses_non_finite_numbers(tmp_path):
@@ -499,8 +544,9 @@ def test_video_writer_failure_is_an_error(tmp_path, monkeypatch):
 # --- world up: one rule in every command --------------------------------------------------------
 
 
-def test_world_up_is_one_rule_and_the_help_says_it(tmp_path, caplog, capsys):
+def test_world_up_is_one_rule_and_the_help_says_it(tmp_path, capsys):
     from glpose.calibration import Rig, world_up
+    from glpose.errors import InputError
 
     rig = load_rig(STUDIO)
     bare = Rig(rig.cameras, up=None)
@@ -509,9 +555,9 @@ def test_world_up_is_one_rule_and_the_help_says_it(tmp_path, caplog, capsys):
     assert world_up(None, bare) == (0.0, 0.0, 1.0)  # the cameras do not decide ...
     flipped = Rig([c.__class__(c.name, c.K, c.dist, np.diag([1, -1, -1]) @ c.R,
                                np.diag([1, -1, -1]) @ c.t, c.size) for c in rig], up=None)
-    with caplog.at_level("WARNING", logger="glpose"):
-        assert world_up(None, flipped) == (0.0, 0.0, 1.0)
-    assert "cameras look mounted for up" in caplog.text  # ... but a warning says so
+    with pytest.raises(InputError, match=r"cameras look mounted for up \(.*pass --up"):
+        world_up(None, flipped)  # ... nor is a +z far from what they suggest used silently
+    assert world_up((0, 0, -1), flipped) == (0.0, 0.0, -1.0)
     for command in ("render", "fit", "track", "model"):
         with pytest.raises(SystemExit):
             main([command, "--help"])

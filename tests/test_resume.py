@@ -115,7 +115,7 @@ def test_track_sigint_then_resume_matches_an_uninterrupted_run(sequence, tmp_pat
     assert lines(part) == kept
     # other settings: refused, the partial run left as it is
     assert main(base + ["--seed", "3", "--out", str(out), "--resume"]) == 2
-    assert "other settings (seed=0)" in capsys.readouterr().err
+    assert "other settings or inputs (seed=0)" in capsys.readouterr().err
     assert lines(part) == kept
 
     assert main(base + ["--out", str(out), "--resume"]) == 0
@@ -181,3 +181,67 @@ def test_overwrite_removes_a_linked_part_file_without_following_it(sequence, tmp
     assert not (out / "results.jsonl").is_symlink()
     assert [r["frame"] for r in rows(out / "results.jsonl")] == [0, 1]
     assert not os.path.lexists(out / "results.jsonl.part")
+
+
+def _interrupted_run(sequence, tmp_path, monkeypatch, *extra):
+    """Run track in process and interrupt it as frame 1 starts fitting (its masks saved):
+    returns the command line, whose .part then holds frame 0."""
+    from glpose import tracking
+
+    masks, _ = sequence
+    rig = tmp_path / "rig.toml"
+    rig.write_text(Path(STUDIO).read_text())
+    argv = [str(a) for a in ("track", "--calib", rig, "--masks", masks, "--frames", "0:3",
+                             "--scale", "0.25", "--particles", "5", "--quiet", "--out",
+                             tmp_path / "out", *extra)]
+    real = tracking.Tracker.fit_frame
+
+    def fit_frame(self, frame_masks):
+        if self.frames_done == 1:
+            raise KeyboardInterrupt
+        return real(self, frame_masks)
+
+    monkeypatch.setattr(tracking.Tracker, "fit_frame", fit_frame)
+    assert main(argv) == 130
+    monkeypatch.setattr(tracking.Tracker, "fit_frame", real)
+    assert len(lines(tmp_path / "out" / "results.jsonl.part")) == 2
+    return argv
+
+
+def test_resume_refuses_changed_inputs_and_settings(sequence, tmp_path, monkeypatch, capsys):
+    argv = _interrupted_run(sequence, tmp_path, monkeypatch)
+    part = tmp_path / "out" / "results.jsonl.part"
+    kept = lines(part)
+    rig = tmp_path / "rig.toml"
+    rig.write_text(rig.read_text().replace("600.0, 0.0, 319.5", "610.0, 0.0, 319.5", 1))
+    capsys.readouterr()
+    assert main(argv + ["--resume"]) == 2  # same path, other calibration
+    assert "other settings or inputs (inputs=" in capsys.readouterr().err
+    assert main(argv + ["--resume", "--save-masks", str(tmp_path / "m")]) == 2
+    assert "save_masks=None" in capsys.readouterr().err
+    assert lines(part) == kept
+
+
+def test_resume_accepts_masks_the_frame_in_flight_saved(sequence, tmp_path, monkeypatch):
+    saved = tmp_path / "saved"
+    argv = _interrupted_run(sequence, tmp_path, monkeypatch, "--save-masks", saved)
+    in_flight = sorted((saved / name / "000001.png") for name in ("left", "top"))
+    assert all(p.is_file() for p in in_flight)
+    in_flight[0].unlink()  # interrupted between two cameras' masks
+    assert main(argv + ["--resume"]) == 0
+    assert [r["frame"] for r in rows(tmp_path / "out" / "results.jsonl")] == [0, 1, 2]
+    assert all(len(list((saved / c.name).glob("*.png"))) == 3 for c in load_rig(STUDIO))
+
+
+def test_a_damaged_part_line_is_an_error_not_a_silent_cut(sequence, tmp_path, monkeypatch,
+                                                          capsys):
+    argv = _interrupted_run(sequence, tmp_path, monkeypatch)
+    part = tmp_path / "out" / "results.jsonl.part"
+    text = part.read_text().splitlines()
+    part.write_text(text[0] + "\n" + text[1][:-40] + "\n")  # a complete line, cut short
+    capsys.readouterr()
+    assert main(argv + ["--resume"]) == 2
+    assert "line 2 is damaged" in capsys.readouterr().err
+    part.write_text(text[0] + "\n" + text[1][:-40])  # cut short before its newline: dropped
+    assert main(argv + ["--resume"]) == 0
+    assert [r["frame"] for r in rows(tmp_path / "out" / "results.jsonl")] == [0, 1, 2]

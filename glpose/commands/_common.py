@@ -122,6 +122,19 @@ def positive_float(text):
     return value
 
 
+FPS_RANGE = (0.001, 10000.0)  # frames per second: outside this a frame rate is a typing error
+
+
+def frame_rate(text):
+    """argparse type: frames per second within :data:`FPS_RANGE`."""
+    value = finite_float(text)
+    lo, hi = FPS_RANGE
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(f"must be a frame rate in [{lo:g}, {hi:g}] frames per "
+                                         f"second, got {text}")
+    return value
+
+
 def non_negative_float(text):
     """argparse type: a finite number >= 0."""
     value = finite_float(text)

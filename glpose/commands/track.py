@@ -8,7 +8,7 @@ from ..progress import StageProgress
 from ..segment import METHODS
 from ..sequence import PART, TrackSettings, track_sequence
 from ..video import parse_video_args
-from ._common import add_rig_args, add_shape_arg, add_up_arg, odd_window, positive_float
+from ._common import add_rig_args, add_shape_arg, add_up_arg, frame_rate, odd_window
 from .fit import add_fit_args
 
 
@@ -42,7 +42,7 @@ def add_parser(sub):
     add_fit_args(p)
     p.add_argument("--smooth", type=odd_window, default=0, metavar="W",
                    help="also write smoothed.jsonl: centred moving average over W frames (odd)")
-    p.add_argument("--fps", type=positive_float, default=25.0, help="frame rate for BVH and videos")
+    p.add_argument("--fps", type=frame_rate, default=25.0, help="frame rate for BVH and videos")
     p.add_argument("--meshes", choices=("obj", "ply", "glb"), help="also write a mesh per frame")
     p.add_argument("--no-overlay", action="store_true", help="skip the overlay videos and sheets")
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
@@ -73,12 +73,15 @@ def run(args):
     try:
         rows, written = track_sequence(settings_from_args(args), args.out, args.overwrite,
                                        args.resume, progress)
-    except KeyboardInterrupt:
+    except BaseException:
         progress.close()
         part = args.out / PART
-        if part.is_file() and not part.is_symlink():
-            print(f"glpose track: the finished frames are kept in {part}; run the same command "
-                  "with --resume to continue", file=sys.stderr)
+        done = (len(part.read_bytes().split(b"\n")) - 2
+                if part.is_file() and not part.is_symlink() else 0)
+        if done > 0:
+            print(f"glpose track: {done} finished frame(s) are kept in {part}; run the same "
+                  "command with --resume to continue (and --overwrite to replace outputs a "
+                  "failed run left)", file=sys.stderr)
         raise
     print(f"tracked {len(rows)} frames -> {args.out}: "
           + ", ".join(os.path.basename(p) for p in written if "meshes" not in p))
