@@ -65,9 +65,10 @@ def per_camera_report(names, model, overlap, observed):
     return out
 
 
-# Below these a fit is flagged poor (quality_report); measured on benchmarks/random_rigs.py:
-# good fits (every joint within 50 mm) there have mean IoU >= 0.80 and part precision >= 0.8.
-POOR_MEAN_IOU = 0.75  # mean over cameras of overlap / union
+# Below these a fit is flagged poor (quality_report). Chosen on the first 16 poses of
+# benchmarks/random_rigs.py --seed 0, where the good fits (every joint within 50 mm) had mean
+# IoU 0.907-0.934; the second seed is the check on unseen rigs.
+POOR_MEAN_IOU = 0.85  # mean over cameras of overlap / union
 POOR_CAMERA_IOU = 0.60  # the worst camera's IoU
 POOR_PART_PRECISION = 0.70  # share of a body part's model pixels inside the silhouette
 MIN_PART_SHARE = 0.01  # parts adding less than this share of the body's pixels are not judged

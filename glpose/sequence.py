@@ -510,6 +510,9 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
                                       frame=int(index), reinitialised=bool(reinit),
                                       pose_vector=[float(v) for v in fit.pose])
                     part.append(row)
+                    if fit.quality and fit.quality["poor"]:
+                        log.warning("frame %d: the fit looks poor (%s)", index,
+                                    "; ".join(fit.quality["reasons"]))
                     pose = fit.pose
                 if overlays:
                     model_masks = full.render_masks(pose)[0]

@@ -22,7 +22,7 @@ from .skeleton import DOF_NAMES
 TRACK_BOX_ROOT = 0.06  # metres: half-size of the root search box around the previous frame
 TRACK_BOX_ANGLE = np.radians(15.0)  # radians: half-size of the angle search box
 TRACK_STAGES = tuple(
-    dataclasses.replace(s, n_changes=8, w_start=0.7, init_sigma=0.15, restarts=1)
+    dataclasses.replace(s, n_changes=8, w_start=0.7, init_sigma=0.15, restarts=1, mirror=False)
     for s in HIERARCHICAL) + (
     dataclasses.replace(COMBINED_STEP, n_changes=10),)
 REINIT_RATIO = 0.85  # re-fit from scratch below this share of the reference mean IoU
@@ -101,6 +101,7 @@ class Tracker:
             fitter = Fitter(self.evaluator, self.model, bounds, self.fitness, self.particles,
                             seed, self.progress)
             fit = fitter.run_stages(TRACK_STAGES, np.clip(self.previous, bounds[0], bounds[1]))
+            fit.quality = fitter.assess(fit.pose)
             fit.seconds = time.perf_counter() - t0
             iou = mean_iou(*fit.counts, self.evaluator.observed_pixels)
             if iou >= self.reinit_ratio * self.reference_iou:

@@ -19,7 +19,7 @@ from ..pipeline import mpjpe, result_dict
 from ..resources import asset_path
 from ..skeleton import JOINT_NAMES, Pose
 from ..synthetic import camera_images, damage_mask
-from .fit import add_fit_args, dump_files, fit_with_args, write_dumps
+from .fit import add_fit_args, dump_files, fit_with_args, warn_if_poor, write_dumps
 
 
 def add_parser(sub):
@@ -54,6 +54,7 @@ def run(args):
               f"{args.scale})")
     with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
         fit, counts = fit_with_args(ev, model, rig, masks, args)
+        warn_if_poor(fit.quality)
         error, per_joint = mpjpe(model.joint_positions(fit.pose),
                                  model.joint_positions(truth.vector))
         result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,

@@ -1,5 +1,6 @@
 """``glpose fit``: estimate the pose from one silhouette per camera."""
 
+import logging
 import os
 import sys
 from pathlib import Path
@@ -81,6 +82,14 @@ def write_dumps(evaluator, fit, masks, folder, overwrite):
     return files + [plot]
 
 
+def warn_if_poor(quality, where=""):
+    """One warning line on stderr when a fit's quality figure says it is poor."""
+    if quality and quality["poor"]:
+        logging.getLogger("glpose").warning(
+            "%sthe fit looks poor (%s): check the overlap pictures before using it",
+            where, "; ".join(quality["reasons"]))
+
+
 def fit_with_args(ev, model, rig, masks, args):
     """Set the observed masks, fit them with the command-line options, return the fit and
     its pixel counts (shared by ``fit`` and ``demo``)."""
@@ -119,6 +128,7 @@ def run(args):
         write_result(args.out, result, args.overwrite)
         if args.dump:
             write_dumps(ev, fit, masks, args.dump, args.overwrite)
+    warn_if_poor(fit.quality)
     ious = ", ".join(f"{n} {c['iou']:.3f}" for n, c in result["cameras"].items())
     print(f"wrote {args.out}: {args.method}/{args.fitness}, cost {fit.cost:.4f} "
           f"(paper -E {result['paper_fitness']:.4f}), {fit.evaluations} evaluations, "
