@@ -53,7 +53,9 @@ def user_message(error):
     if isinstance(error, (GlposeError, ValueError)):
         return str(error)
     if isinstance(error, cv2.error):
-        return f"OpenCV could not process the input: {error.err or error}"
+        err = getattr(error, "err", None)  # OpenCV's short reason (a stale class attribute
+        short = err if err and err in str(error) else str(error)  # on errors made by hand)
+        return f"OpenCV could not process the input: {short}"
     if isinstance(error, MemoryError):
         return ("not enough memory for the requested sizes (image size, --scale, particles); "
                 f"{error}".rstrip("; "))

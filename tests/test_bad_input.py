@@ -591,3 +591,24 @@ def test_render_and_model_agree_on_a_tilted_rig_without_up(tmp_path, gl_session,
         gl = cv2.imread(str(tmp_path / "out" / f"{cam.name}.png"), cv2.IMREAD_GRAYSCALE) > 127
         iou = (cpu & gl).sum() / (cpu | gl).sum()
         assert iou > 0.93, (cam.name, iou)
+
+
+def test_the_cli_boundary_names_what_went_wrong():
+    import errno
+
+    from glpose.cli import printable, user_message
+
+    assert user_message(OSError(errno.ENOSPC, "No space left on device", "out/r.json")) == \
+        "out/r.json: No space left on device"
+    assert "not enough memory" in user_message(MemoryError("Unable to allocate 2.2 PiB"))
+    assert "2.2 PiB" in user_message(MemoryError("Unable to allocate 2.2 PiB"))
+    assert user_message(RecursionError()) == "the input is nested too deeply to read"
+    try:
+        cv2.resize(np.zeros((0, 0), np.uint8), (4, 4))
+    except cv2.error as e:
+        assert user_message(e).startswith("OpenCV could not process the input: ")
+    else:
+        raise AssertionError("cv2.resize of an empty image should fail")
+    assert user_message(cv2.error("bare")) == "OpenCV could not process the input: bare"
+    assert user_message(ZeroDivisionError()) is None  # a bug keeps its traceback
+    assert printable("cam\x1b[31m\nx") == "cam\\x1b[31m\\nx"
