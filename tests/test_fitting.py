@@ -141,6 +141,11 @@ def test_fit_command_writes_result_and_dumps(gl_session, model, rig, truth, tmp_
         assert 0.6 < c["iou"] <= 1.0 and c["overlap_pixels"] <= c["model_pixels"]
     assert result["paper_fitness"] < -2.4 and result["evaluations"] > 0
     assert result["glpose_version"] and result["seed"] == 0
+    quality = result["quality"]
+    assert not quality["poor"] and quality["score"] > 0.8 and set(quality["parts"]) == set(
+        PART_NAMES)
+    assert [h["kept"] for h in result["facing_hypotheses"]].count(True) == 1
+    assert result["restarts"] == []
     assert (tmp_path / "dump" / "convergence.png").exists()
     assert (tmp_path / "dump" / "overlap_sheet.png").exists()
     assert main(argv) == 2  # never overwrites without --overwrite
