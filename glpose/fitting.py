@@ -204,8 +204,10 @@ def get_schedule(name):
 
 @dataclass
 class FitResult:
-    """Outcome of a fit: the pose vector (radians, metres), its cost, per-stage PSO runs and
-    the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible."""
+    """Outcome of a fit: the pose vector (radians, metres), its cost, per-stage optimiser runs,
+    the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible, the
+    facing ``hypotheses`` of the beam (:meth:`Fitter.run_beam`), the ``quality`` figure
+    (:meth:`Fitter.assess`) and the arm ``restarts`` (:meth:`Fitter.recover`)."""
 
     pose: np.ndarray
     cost: float
