@@ -498,10 +498,10 @@ class Fitter:
             fit.restarts.append({"parts": sorted(parts), "cost_before": fit.cost,
                                  "cost_after": trial.cost, "kept": bool(kept),
                                  "evaluations": trial.evaluations})
-            if kept:
+            if kept:  # an unchanged pose keeps its quality: no second assessment
                 fit.pose, fit.cost, fit.counts = trial.pose, trial.cost, trial.counts
                 fit.stages = fit.stages + trial.stages
-            fit.quality = self.assess(fit.pose)
+                fit.quality = self.assess(fit.pose)
             if not fit.quality["poor"]:
                 break
         fit.evaluations += self.evaluations - evals0

@@ -151,11 +151,11 @@ def _check_row(row, names):
     """True if ``row`` has what :meth:`glpose.tracking.Tracker.restore` and the exports use."""
     try:
         vector = np.asarray(row["pose_vector"], dtype=np.float64)
-        counts = [[int(row["cameras"][n][k]) for k in ("model_pixels", "overlap_pixels",
-                                                       "silhouette_pixels")] for n in names]
+        for n in names:  # the pixel counts the reference IoU is recomputed from
+            for k in ("model_pixels", "overlap_pixels", "silhouette_pixels"):
+                int(row["cameras"][n][k])
         return (vector.shape == (20,) and bool(np.isfinite(vector).all())
-                and isinstance(row["reinitialised"], bool) and isinstance(row["frame"], int)
-                and len(counts) == len(names))
+                and isinstance(row["reinitialised"], bool) and isinstance(row["frame"], int))
     except (KeyError, TypeError, ValueError, IndexError):
         return False
 
@@ -219,7 +219,7 @@ class PartFile:
                                  "again", path)
             rows = lines[1:]
             for k, row in enumerate(rows):
-                if not isinstance(row, dict) or not _check_row(row, names):
+                if not _check_row(row, names):
                     raise InputError(f"line {k + 2} is not a result row of this rig", path)
             os.ftruncate(fd, sum(len(raw) + 1 for raw in complete))
         except BaseException:

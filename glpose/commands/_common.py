@@ -12,8 +12,8 @@ from ..shape import SubjectShape
 from ..skeleton import Pose
 
 UNIT_CHOICES = ("m", "metres", "meters", "mm", "cm")
-UP_HELP = ("world up direction (default: the rig file's [metadata] up, else +z; a warning "
-           "says when the cameras look mounted for another up)")
+UP_HELP = ("world up direction (default: the rig file's [metadata] up, else +z; an error "
+           "asks for --up when the cameras look mounted for another up)")
 
 
 def add_rig_args(parser, required=True):
@@ -59,26 +59,32 @@ def world_up(args, rig=None):
     return resolve_up(getattr(args, "up", None), rig)
 
 
+def _integer(text, accept, wanted):
+    """``int(text)`` if ``accept`` holds for it, else argparse's error saying ``wanted``."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be {wanted}, got {text!r}") from None
+    if not accept(value):
+        raise argparse.ArgumentTypeError(f"must be {wanted}, got {text}")
+    return value
+
+
 def positive_int(text):
     """argparse type: an integer > 0."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}") from None
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text}")
-    return value
+    return _integer(text, lambda v: v > 0, "a positive integer")
 
 
-def seed_int(text):
-    """argparse type: a random seed, an integer >= 0 (what numpy's generators accept)."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text}")
-    return value
+def non_negative_int(text):
+    """argparse type: an integer >= 0 (counts, and random seeds: what numpy's generators
+    accept)."""
+    return _integer(text, lambda v: v >= 0, "an integer >= 0")
+
+
+def odd_window(text):
+    """argparse type: a smoothing window, 0 (off) or a positive odd number of frames."""
+    return _integer(text, lambda v: v == 0 or (v > 0 and v % 2 == 1),
+                    "0 or a positive odd integer")
 
 
 def finite_float(text):
@@ -89,17 +95,6 @@ def finite_float(text):
         raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"must be a finite number, got {text}")
-    return value
-
-
-def non_negative_int(text):
-    """argparse type: an integer >= 0."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text}")
     return value
 
 
@@ -132,24 +127,4 @@ def frame_rate(text):
     if not lo <= value <= hi:
         raise argparse.ArgumentTypeError(f"must be a frame rate in [{lo:g}, {hi:g}] frames per "
                                          f"second, got {text}")
-    return value
-
-
-def non_negative_float(text):
-    """argparse type: a finite number >= 0."""
-    value = finite_float(text)
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be a number >= 0, got {text}")
-    return value
-
-
-def odd_window(text):
-    """argparse type: a smoothing window, 0 (off) or a positive odd number of frames."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be 0 or a positive odd integer, got {text!r}") \
-            from None
-    if value < 0 or (value and value % 2 == 0):
-        raise argparse.ArgumentTypeError(f"must be 0 or a positive odd integer, got {text}")
     return value

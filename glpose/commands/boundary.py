@@ -22,7 +22,7 @@ from ..pso import PSO, ExponentialInertia, run_swarms_batched
 from ..resources import asset_path
 from ..skeleton import DOF_BOUNDS_DEG, DOF_INDEX, Pose
 from ..synthetic import camera_images, damage_mask
-from ._common import positive_float, positive_int, seed_int
+from ._common import non_negative_int, positive_float, positive_int
 
 FREE = ("beta3", "alpha4")
 
@@ -35,7 +35,7 @@ def add_parser(sub):
                    help="N of the exponential inertia schedule (eq. 10)")
     p.add_argument("--grid", type=positive_float, default=2.0, help="surface grid step, degrees")
     p.add_argument("--scale", type=float, choices=(1.0, 0.5, 0.25), default=0.5)
-    p.add_argument("--seed", type=seed_int, default=0)
+    p.add_argument("--seed", type=non_negative_int, default=0)
     p.add_argument("--out", type=Path, default=Path("glpose-boundary"), help="output folder")
     p.add_argument("--overwrite", action="store_true")
     p.add_argument("--quiet", action="store_true")

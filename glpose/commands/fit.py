@@ -22,8 +22,8 @@ from ._common import (
     add_up_arg,
     load_rig_arg,
     load_shape_arg,
+    non_negative_int,
     positive_int,
-    seed_int,
     world_up,
 )
 
@@ -40,7 +40,7 @@ def add_fit_args(p):
                    help="paper = eq. 9 overlap only; xor = also penalises model pixels outside "
                    "the silhouette (default); iou")
     p.add_argument("--particles", type=positive_int, default=10, help="swarm size (default 10)")
-    p.add_argument("--seed", type=seed_int, default=0, help="random seed (default 0)")
+    p.add_argument("--seed", type=non_negative_int, default=0, help="random seed (default 0)")
     p.add_argument("--scale", type=float, choices=SCALES, default=0.5,
                    help="evaluate at this fraction of the camera resolution (default 0.5)")
     p.add_argument("--level", type=int, choices=range(MAX_LEVEL + 1), default=DEFAULT_LEVEL,
