@@ -485,14 +485,14 @@ class Fitter:
         poor = {p for p, v in fit.quality["parts"].items()
                 if v is not None and v < POOR_PART_PRECISION}
         sides = [arm for arm in ARMS if poor & set(arm)] or list(ARMS)
-        for attempt in range(2):
-            parts = {p for arm in sides for p in arm}
-            dofs = {n for s in _ARM_STAGES if set(s.parts) <= parts for n in s.dofs}
-            stages = tuple(s for s in ARM_RESTART if set(s.dofs) <= dofs)
+        parts = {p for arm in sides for p in arm}
+        dofs = {n for s in _ARM_STAGES if set(s.parts) <= parts for n in s.dofs}
+        stages = tuple(s for s in ARM_RESTART if set(s.dofs) <= dofs)
+        rest = set(PART_NAMES) - parts
+        for _ in range(2):  # at most two attempts, each from fresh screens
             spend = self.evaluations - evals0 + self._cost_estimate(stages)
             if spend > self.restart_budget or fit.evaluations + spend > FIT_BUDGET:
                 break
-            rest = set(PART_NAMES) - parts
             trial = self._run_stages(stages, fit.pose, batched, fitted=rest)
             kept = trial.cost < fit.cost
             fit.restarts.append({"parts": sorted(parts), "cost_before": fit.cost,
