@@ -16,6 +16,7 @@ at an anchor inside the visible body), so the part's vertices all land on one po
 adds no area; a hidden part hides its descendants too.
 """
 
+import copy
 import json
 import os
 
@@ -210,7 +211,7 @@ class BodyModel:
     vertex_joint : (N,) int64
         Joint of each base vertex.
     local_vertices : (N, 3) float64
-        Base vertices in their joint's frame for ``shape``, metres.
+        Base vertices in their joint's frame for ``skin_shape`` (``shape`` unless reshaped), metres.
     """
 
     def __init__(self, shape=None, up=(0.0, 0.0, 1.0), max_level=MAX_LEVEL, limit=True):
@@ -225,6 +226,8 @@ class BodyModel:
             if mask.any():
                 local[mask] = self.shape.local_scale(name, local[mask], reference)
         self.local_vertices = local
+        self.skin_shape = self.shape  # the shape ``local_vertices`` and the blend weights are for
+        self._skin_scale = None  # (12, 3) per-joint scale of a reshaped view (:meth:`reshaped`)
         self.levels = subdivision_levels(self.faces, len(local), max_level)
         self._blend = {}
 
@@ -272,12 +275,43 @@ class BodyModel:
             raise ValueError(f"subdivision level must be 0..{len(self.levels) - 1}, got {level}")
         return self.levels[level]
 
+    def reshaped(self, shape):
+        """This model for another subject ``shape``, sharing its skin (and so an evaluator
+        built on it): the bones take the new lengths and every joint transform is followed
+        by the skin scale of :meth:`glpose.shape.SubjectShape.local_scale` from
+        :attr:`skin_shape` to ``shape``, a diagonal matrix in the joint's frame. Skinning is
+        linear (module docstring), so the skin is exactly that of ``BodyModel(shape)``
+        provided waist and chest girth keep the ratio they have in :attr:`skin_shape` (the
+        torso blends the two by height; :func:`glpose.shapefit.shape_from_vector` keeps it).
+
+        Raises
+        ------
+        ValueError
+            If the waist-to-chest ratio differs.
+        """
+        base = self.skin_shape
+        waist, chest = shape.waist_girth / base.waist_girth, shape.chest_girth / base.chest_girth
+        if abs(waist - chest) > 1e-9 * chest:
+            raise ValueError("a reshaped model scales waist and chest girth by the same ratio "
+                             f"(got {waist:.6g} and {chest:.6g}); build BodyModel(shape) instead")
+        view = copy.copy(self)  # shares levels, blend weights and the base mesh
+        view.shape = shape
+        one = np.ones((1, 3))
+        view._skin_scale = np.array([shape.local_scale(name, one, base)[0]
+                                     for name in JOINT_NAMES])
+        return view
+
     def joint_transforms(self, poses, visible=None):
         """World joint transforms (P, 12, 4, 4) with hidden parts collapsed."""
         T, _ = forward_kinematics(poses, self.shape, up=self.up)
         if T.ndim == 3:
             T = T[None]
-        return apply_visibility(T, visible, self.shape)
+        T = apply_visibility(T, visible, self.shape)
+        if self._skin_scale is not None:  # T_j diag(s_j): the skin scale in the joint frame
+            hidden = hidden_closure(visible)
+            shown = [JOINT_INDEX[j] for p in PART_NAMES if p not in hidden for j in PARTS[p][0]]
+            T[:, shown, :3, :3] *= self._skin_scale[shown][None, :, None, :]
+        return T
 
     def joint_positions(self, poses):
         """World joint positions (P, 12, 3) or (12, 3), metres."""

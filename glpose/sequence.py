@@ -43,11 +43,13 @@ from .errors import InputError
 from .evaluator import Evaluator
 from .export import write_bvh, write_joints_csv, write_mesh_sequence
 from .fileio import (
+    check_writable,
     commit,
     discard,
     json_text,
     refuse_existing,
     temporary_path,
+    write_json,
     write_png,
     write_text_atomic,
 )
@@ -63,6 +65,7 @@ from .segment import (
     silhouette_problem,
 )
 from .shape import SubjectShape
+from .shapefit import ROUNDS, ShapeEstimator
 from .skeleton import PARENTS, Pose
 from .tracking import Tracker, smooth_poses
 from .undistort import undistorters
@@ -74,6 +77,8 @@ RESULTS = "results.jsonl"
 PART = RESULTS + ".part"
 PART_HEADER = "glpose_track"  # key of the .part file's first line
 SHEET_ROWS = 4  # about this many frames (plus the first and last) go on the overlay sheet
+SHAPE_FILE = "shape.json"  # the shape track --fit-shape estimated (and a resumed run reuses)
+MAX_SHAPE_FRAMES = 12  # frames a shape estimate may use: each keeps an evaluator and its fits
 
 
 @dataclasses.dataclass
@@ -110,13 +115,16 @@ class TrackSettings:
     fps: float = 25.0
     meshes: str = None
     no_overlay: bool = False
+    fit_shape: int = 0  # estimate the subject's shape on this many frames first (0: no)
+    shape_rounds: int = ROUNDS
 
 
 # Settings a resumed run must share with the interrupted one: those that decide the fitted
 # poses, and save_masks (the finished frames' masks were saved, or not, by that run).
 RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up", "segment",
                    "backdrop", "background", "frames", "no_crop", "shape", "method", "fitness",
-                   "particles", "seed", "scale", "level", "save_masks")
+                   "particles", "seed", "scale", "level", "save_masks", "fit_shape",
+                   "shape_rounds")
 
 
 def result_settings(settings, rig=None, shape=None, files=()):
@@ -383,6 +391,8 @@ def planned_outputs(out, settings, rig, n_frames, has_images):
     """Every file a run writes into ``out`` (and ``save_masks``), for the up-front check."""
     out = Path(out)
     paths = [out / RESULTS, out / "motion.bvh", out / "joints.csv"]
+    if settings.fit_shape:
+        paths.append(out / SHAPE_FILE)
     if settings.smooth:
         paths.append(out / "smoothed.jsonl")
     if has_images and not settings.no_overlay:
@@ -459,7 +469,17 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
     if leftover and not resume and not overwrite:
         raise FileExistsError(f"{part_path}: a partial run is here; pass --resume to continue "
                               "it, or --overwrite to start again")
-    refuse_existing(planned_outputs(out, settings, rig, n, source.has_images), overwrite)
+    planned = planned_outputs(out, settings, rig, n, source.has_images)
+    reuse_shape = settings.fit_shape and leftover and resume and os.path.isfile(out / SHAPE_FILE)
+    refuse_existing([p for p in planned if not (reuse_shape and p.name == SHAPE_FILE)],
+                    overwrite)
+    if reuse_shape:  # the interrupted run's estimate: the recorded inputs digest checks it
+        model = BodyModel(SubjectShape.load(out / SHAPE_FILE), up=up, max_level=settings.level)
+    elif settings.fit_shape:
+        fit = estimate_shape(settings, rig, up, model.shape, source.indices, progress)
+        os.makedirs(out, exist_ok=True)
+        fit.shape.save(out / SHAPE_FILE, overwrite=overwrite)
+        model = BodyModel(fit.shape, up=up, max_level=settings.level)
     recorded = result_settings(settings, rig, model.shape, source.files())
     part = PartFile.resume(part_path, recorded, rig.names) if leftover and resume else None
     try:
@@ -501,9 +521,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
                     if settings.save_masks:  # the frame in flight may have saved some masks
                         save_masks(settings.save_masks, index, masks, overwrite=overwrite,
                                    keep_identical=k == resumed)
-                    m = [undist[c.name].mask(masks[c.name]) for c in rig]
-                    if not settings.no_crop:
-                        m, _ = crop_to_upper_body(pinhole, m, model.shape, up)
+                    m = prepared_masks(masks, undist, rig, pinhole, settings, model.shape, up)
                     fit, counts, reinit = tracker.fit_frame(m)
                     row = result_dict(fit, model, pinhole, counts, ev.observed_pixels, "track",
                                       settings.fitness, settings.seed, settings.scale,
@@ -541,6 +559,97 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
     part.close()
     os.remove(part_path)
     return rows, written
+
+
+def prepared_masks(masks, undist, rig, pinhole, settings, shape, up):
+    """A frame's silhouettes ``{camera: mask}`` as the fitting takes them: undistorted into
+    the pinhole cameras (``undist``, :func:`glpose.undistort.undistorters`) and, unless
+    ``settings.no_crop``, cropped below the waist (:func:`glpose.hull.crop_to_upper_body`,
+    for ``shape``). Returns a list in rig order."""
+    m = [undist[c.name].mask(masks[c.name]) for c in rig]
+    if not settings.no_crop:
+        m, _ = crop_to_upper_body(pinhole, m, shape, up)
+    return m
+
+
+def spread_frames(indices, n):
+    """``n`` of the selected frame ``indices`` spread evenly from the first to the last (the
+    poses of a shape estimate should differ as much as the sequence allows)."""
+    if n >= len(indices):
+        return list(indices)
+    picks = np.unique(np.round(np.linspace(0, len(indices) - 1, n)).astype(int))
+    return [indices[i] for i in picks]
+
+
+def estimate_shape(settings, rig, up, start, indices, progress=None):
+    """The subject's shape (:class:`glpose.shapefit.ShapeEstimator`) from ``settings.fit_shape``
+    of the selected frame ``indices`` (:func:`spread_frames`), their silhouettes prepared as
+    tracking prepares them (:func:`prepared_masks`, cropped for the ``start`` shape).
+
+    Returns
+    -------
+    glpose.shapefit.ShapeFit
+        With ``frames`` (the frame indices used) set.
+
+    Raises
+    ------
+    InputError
+        For ``--segment mog2`` (its background model needs every frame, not a few spread
+        over the sequence) or more than :data:`MAX_SHAPE_FRAMES` frames.
+    """
+    if settings.masks is None and settings.segment == "mog2":
+        raise InputError("shape estimation reads a few frames spread over the sequence, which "
+                         "--segment mog2 cannot segment; use --segment background or chroma, "
+                         "or --masks")
+    n = int(settings.fit_shape)
+    if not 1 <= n <= MAX_SHAPE_FRAMES:
+        raise InputError(f"shape estimation uses 1 to {MAX_SHAPE_FRAMES} frames, asked for {n}")
+    chosen = spread_frames(indices, n)
+    undist = undistorters(rig)
+    pinhole = Rig([undist[c.name].camera for c in rig], up=up, source=rig.source)
+    source = FrameSource(dataclasses.replace(settings, frames=chosen), rig)
+    frames = []
+    try:
+        for _, _, masks, _ in source.frames(lambda k: True):
+            frames.append(prepared_masks(masks, undist, rig, pinhole, settings, start, up))
+    finally:
+        source.close()
+    model = BodyModel(start, up=up, max_level=settings.level)
+    with ShapeEstimator(model, pinhole, frames, scale=settings.scale, level=settings.level,
+                        fitness=settings.fitness, seed=settings.seed, progress=progress,
+                        particles=settings.particles) as estimator:
+        fit = estimator.run(rounds=settings.shape_rounds)
+    fit.frames = list(chosen)
+    if progress is not None:
+        progress.close()
+    return fit
+
+
+def shape_from_sequence(settings, out, report=None, overwrite=False, progress=None):
+    """``glpose shape``: estimate the subject's shape from every selected frame of ``settings``
+    (at most :data:`MAX_SHAPE_FRAMES`) and write it to ``out`` (a shape JSON file, as
+    :meth:`glpose.shape.SubjectShape.load` reads it) and, if given, the estimate's record
+    (:meth:`glpose.shapefit.ShapeFit.summary`) to ``report``. Every input and both outputs are
+    checked before any work. Returns the :class:`~glpose.shapefit.ShapeFit`."""
+    outputs = [Path(out)] + ([Path(report)] if report is not None else [])
+    refuse_existing(outputs, overwrite)
+    for path in outputs:
+        check_writable(path, overwrite)
+    rig = load_rig_checked(settings.calib, settings.units, settings.size)
+    up = world_up(settings.up, rig)
+    start = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
+    source = FrameSource(settings, rig)
+    source.close()
+    if len(source.indices) > MAX_SHAPE_FRAMES:
+        raise InputError(f"--frames selects {len(source.indices)} frames; a shape estimate uses "
+                         f"at most {MAX_SHAPE_FRAMES}: pick frames with different poses, e.g. "
+                         f"--frames 0::{-(-len(source.indices) // MAX_SHAPE_FRAMES)} over these")
+    settings = dataclasses.replace(settings, fit_shape=len(source.indices))
+    fit = estimate_shape(settings, rig, up, start, source.indices, progress)
+    fit.shape.save(out, overwrite=overwrite)
+    if report is not None:
+        write_json(report, fit.summary(), overwrite=overwrite)
+    return fit
 
 
 def _write_outputs(out, settings, model, up, rows, sheets, overwrite):

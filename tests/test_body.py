@@ -1,5 +1,6 @@
 """Body model: exact precomputed skinning of the subdivided skin, hiding parts, exports."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -155,3 +156,26 @@ def test_save_joints(model, tmp_path):
     data = json.loads((tmp_path / "j.json").read_text())
     assert data["units"] == "m" and len(data["joints"]) == 12 and len(data["dof"]) == 20
     np.testing.assert_allclose(data["joints"]["root"], [0, 0, 0.70])
+
+
+@pytest.mark.parametrize("visible", [None, ("torso", "head"), ("torso", "left_upper_arm")])
+def test_a_reshaped_model_is_the_model_built_for_that_shape(visible):
+    """reshaped() keeps the skin (and an evaluator built on it) and scales the joint
+    transforms; its vertices must be those of BodyModel(shape), hidden parts included."""
+    base = BodyModel(max_level=1)
+    s0 = base.shape
+    shape = dataclasses.replace(
+        s0, torso_length=0.55, shoulder_width=0.40, neck_length=0.12, head_height=0.23,
+        upper_arm_length=0.33, forearm_length=0.22, chest_girth=1.2 * s0.chest_girth,
+        waist_girth=1.2 * s0.waist_girth, neck_girth=0.4, head_girth=0.7,
+        upper_arm_girth=0.26, forearm_girth=0.2)
+    poses = np.random.default_rng(3).normal(0.0, 0.4, (4, N_DOF))
+    built = BodyModel(shape, max_level=1)
+    view = base.reshaped(shape)
+    assert view.shape == shape and base.shape == s0  # the original is untouched
+    np.testing.assert_allclose(view.vertices(poses, 1, visible), built.vertices(poses, 1, visible),
+                               atol=1e-12)
+    np.testing.assert_allclose(view.joint_positions(poses), built.joint_positions(poses))
+    # the torso blends waist and chest girth: a view cannot change their ratio
+    with pytest.raises(ValueError, match="same ratio"):
+        base.reshaped(dataclasses.replace(shape, waist_girth=s0.waist_girth))

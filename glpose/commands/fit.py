@@ -30,12 +30,15 @@ from ._common import (
 SCALES = (1.0, 0.5, 0.25)
 
 
-def add_fit_args(p):
-    p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
-                   help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, or the "
-                   "hierarchy followed by a 20-D PSO around its result (default combined); "
-                   "paper-* run Table II as printed, without the torso pivot and the "
-                   "hull-screened arm starts")
+def add_fit_args(p, method=True):
+    """The fitting options; ``method=False`` leaves out ``--method`` (for a command whose
+    schedule is fixed)."""
+    if method:
+        p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
+                       help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
+                       "or the hierarchy followed by a 20-D PSO around its result (default "
+                       "combined); paper-* run Table II as printed, without the torso pivot "
+                       "and the hull-screened arm starts")
     p.add_argument("--fitness", choices=tuple(FITNESSES), default="xor",
                    help="paper = eq. 9 overlap only; xor = also penalises model pixels outside "
                    "the silhouette (default); iou")

@@ -8,7 +8,14 @@ from ..progress import StageProgress
 from ..segment import METHODS
 from ..sequence import PART, TrackSettings, track_sequence
 from ..video import parse_video_args
-from ._common import add_rig_args, add_shape_arg, add_up_arg, frame_rate, odd_window
+from ._common import (
+    add_rig_args,
+    add_shape_arg,
+    add_up_arg,
+    frame_rate,
+    odd_window,
+    positive_int,
+)
 from .fit import add_fit_args
 
 
@@ -21,23 +28,13 @@ def add_parser(sub):
         "a folder of numbered images per camera) or --video-dir DIR laid out as "
         "DIR/<camera>/video.avi, DIR/<camera>/ (images) or DIR/<camera>.avi.")
     add_rig_args(p)
-    src = p.add_mutually_exclusive_group(required=True)
-    src.add_argument("--videos", nargs="+", metavar="CAM=PATH",
-                     help="per-camera video or image folder")
-    src.add_argument("--video-dir", type=Path, metavar="DIR", help="rig folder layout of videos")
-    src.add_argument("--masks", type=Path, metavar="DIR",
-                     help="silhouettes DIR/<camera>/<frame:06d>.png (as --save-masks writes them)")
-    p.add_argument("--segment", choices=METHODS, default="background",
-                   help="silhouette method for videos (default background)")
-    p.add_argument("--backdrop", default="blue", help="chroma backdrop colour: blue or green")
-    p.add_argument("--background", nargs="+", metavar="CAM=PATH",
-                   help="clean plates (video, image folder or image) per camera for "
-                   "--segment background (default: <video-dir>/<camera>/background.*)")
-    p.add_argument("--frames", default=None, metavar="START:STOP:STEP", help="frame selection")
+    add_source_args(p)
     p.add_argument("--save-masks", type=Path, metavar="DIR", help="write the silhouettes used")
-    p.add_argument("--no-crop", action="store_true",
-                   help="do not remove silhouette parts below the waist (legs, chair)")
     add_shape_arg(p)
+    p.add_argument("--fit-shape", type=positive_int, nargs="?", const=SHAPE_FRAMES, default=0,
+                   metavar="N", help="first estimate the subject's shape (segment lengths and "
+                   f"girths, starting from --shape) on N frames spread over the selection "
+                   f"(default {SHAPE_FRAMES}) and track with it; written to DIR/shape.json")
     add_up_arg(p)
     add_fit_args(p)
     p.add_argument("--smooth", type=odd_window, default=0, metavar="W",
@@ -52,9 +49,32 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
-def settings_from_args(args):
-    """The :class:`glpose.sequence.TrackSettings` of the command line's options."""
-    return TrackSettings(
+SHAPE_FRAMES = 4  # --fit-shape without a number
+
+
+def add_source_args(p):
+    """Where the frames come from and how they become silhouettes (``track`` and ``shape``)."""
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--videos", nargs="+", metavar="CAM=PATH",
+                     help="per-camera video or image folder")
+    src.add_argument("--video-dir", type=Path, metavar="DIR", help="rig folder layout of videos")
+    src.add_argument("--masks", type=Path, metavar="DIR",
+                     help="silhouettes DIR/<camera>/<frame:06d>.png (as --save-masks writes them)")
+    p.add_argument("--segment", choices=METHODS, default="background",
+                   help="silhouette method for videos (default background)")
+    p.add_argument("--backdrop", default="blue", help="chroma backdrop colour: blue or green")
+    p.add_argument("--background", nargs="+", metavar="CAM=PATH",
+                   help="clean plates (video, image folder or image) per camera for "
+                   "--segment background (default: <video-dir>/<camera>/background.*)")
+    p.add_argument("--frames", default=None, metavar="START:STOP:STEP", help="frame selection")
+    p.add_argument("--no-crop", action="store_true",
+                   help="do not remove silhouette parts below the waist (legs, chair)")
+
+
+def source_settings(args):
+    """The frame-source and fitting fields of :class:`glpose.sequence.TrackSettings` from the
+    options of :func:`add_source_args`, the rig, shape and up options and the fit options."""
+    return dict(
         calib=args.calib, masks=args.masks,
         videos=parse_video_args(args.videos) if args.videos else None,
         video_dir=args.video_dir, units=args.units,
@@ -62,10 +82,17 @@ def settings_from_args(args):
         segment=args.segment, backdrop=args.backdrop,
         background=parse_video_args(args.background, "--background") if args.background
         else None,
-        frames=args.frames, no_crop=args.no_crop, shape=args.shape, method=args.method,
+        frames=args.frames, no_crop=args.no_crop, shape=args.shape,
+        method=getattr(args, "method", "combined"),
         fitness=args.fitness, particles=args.particles, seed=args.seed, scale=args.scale,
-        level=args.level, save_masks=args.save_masks, smooth=args.smooth, fps=args.fps,
-        meshes=args.meshes, no_overlay=args.no_overlay)
+        level=args.level)
+
+
+def settings_from_args(args):
+    """The :class:`glpose.sequence.TrackSettings` of the command line's options."""
+    return TrackSettings(**source_settings(args), save_masks=args.save_masks,
+                         smooth=args.smooth, fps=args.fps, meshes=args.meshes,
+                         no_overlay=args.no_overlay, fit_shape=args.fit_shape)
 
 
 def run(args):

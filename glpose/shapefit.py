@@ -1,0 +1,309 @@
+"""The subject's shape from the footage (beyond the paper, whose limb lengths are fixed, §V-B).
+
+A default shape is an average adult; a real subject, or a calibration whose scale is off,
+differs by tens of per cent (the Utrecht forearm is about 1.35x the default), and a model of
+the wrong size hides inside the silhouette in a wrong pose. :class:`ShapeEstimator` fits the
+segment lengths and girths (:data:`SHAPE_DOF`, within :data:`SHAPE_BOUNDS`) jointly with the
+poses of several frames by alternation:
+
+1. every frame's pose is fitted with the current shape (round 0: the ``combined`` schedule;
+   round 1 keeps the better of a fresh ``combined`` fit and a refinement of the previous pose,
+   because the first shape step can move far; later rounds refine);
+2. the shape is fitted given those poses: one PSO over the 11 shape DOF, its cost the mean of
+   the frames' whole-body costs (``xor`` by default, which penalises a model too large as much
+   as one too small; eq. 9's overlap alone would grow it without bound). The step starts
+   with the overall size (one factor on every segment, poses held), then the proportions.
+
+Several frames with different poses separate what one frame cannot (an upper arm from the
+forearm of a straight arm). Every candidate shape is drawn with the frame evaluators' skin
+through :meth:`glpose.body.BodyModel.reshaped`, so a shape step needs no new GPU buffers.
+"""
+
+import time
+from dataclasses import dataclass, field, fields, replace
+
+import numpy as np
+
+from .evaluator import Evaluator
+from .fitness import get_fitness
+from .fitting import COMBINED_STEP, REFINEMENT, Fitter, hold_joints
+from .hull import SilhouetteTest
+from .pipeline import search_bounds
+from .pso import PSO, ExponentialInertia
+from .shape import SubjectShape
+from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINT_NAMES, dof_bounds
+
+# The shape DOF: every length and girth of SubjectShape except the two kept in proportion
+# (waist girth follows chest girth, so the torso keeps its taper and ``reshaped`` stays exact;
+# the shoulder drop, 3 cm, is below what silhouettes resolve).
+SHAPE_DOF = ("torso_length", "shoulder_width", "neck_length", "head_height", "upper_arm_length",
+             "forearm_length", "chest_girth", "neck_girth", "head_girth", "upper_arm_girth",
+             "forearm_girth")
+# Anatomical bounds, metres: adult ranges widened by about 10 % (anthropometric tables give
+# forearm 0.22-0.32 m, upper arm 0.26-0.38 m for the 5th-95th percentile). The head's bounds
+# include hair and headwear, which are part of the silhouette (the Utrecht subject wears a
+# horse mask about twice the size of a head).
+SHAPE_BOUNDS = {
+    "torso_length": (0.34, 0.70),
+    "shoulder_width": (0.26, 0.52),
+    "neck_length": (0.05, 0.18),
+    "head_height": (0.14, 0.42),
+    "upper_arm_length": (0.20, 0.44),
+    "forearm_length": (0.17, 0.42),
+    "chest_girth": (0.70, 1.50),
+    "neck_girth": (0.28, 0.55),
+    "head_girth": (0.45, 1.15),
+    "upper_arm_girth": (0.18, 0.48),
+    "forearm_girth": (0.15, 0.40),
+}
+ROUNDS = 3  # pose / shape alternations
+FRESH_ROUNDS = (1,)  # rounds whose pose step also fits every frame from scratch
+SHAPE_CHANGES = 20  # N of the shape step's inertia schedule (eq. 10)
+SHAPE_PARTICLES = 20  # the shape step's swarm: 11 DOF, and a particle costs only F evaluations
+SHAPE_SIGMA = 0.05  # the shape swarm starts around the current shape, this share of each range
+SCALE_BOUNDS = (0.7, 1.45)  # the overall size step: the whole shape times this factor
+OUTLIER_RATIO = 1.5  # a frame whose cost exceeds this times the median sits out the shape step
+POSE_REFINE = REFINEMENT + (COMBINED_STEP,)  # a later round's pose step, around the last pose
+# What a shape step holds: every joint stays as close as it can to where the last pose step
+# put it, re-solved by all 20 DOF (least squares: a segment that grows, grows about its middle).
+HELD_JOINTS = JOINT_NAMES
+HELD_BY = DOF_NAMES
+
+
+def shape_vector(shape):
+    """The :data:`SHAPE_DOF` of a shape, (11,) metres."""
+    return np.array([getattr(shape, n) for n in SHAPE_DOF], dtype=np.float64)
+
+
+def shape_from_vector(vector, base):
+    """``base`` with the :data:`SHAPE_DOF` of ``vector`` (11,) metres; its waist girth keeps
+    ``base``'s ratio to the chest girth and its shoulder drop ``base``'s value."""
+    values = dict(zip(SHAPE_DOF, (float(v) for v in vector)))
+    values["waist_girth"] = values["chest_girth"] * base.waist_girth / base.chest_girth
+    return replace(base, **values)
+
+
+def shape_bounds():
+    """(2, 11) search box of the shape DOF, metres."""
+    return np.array([SHAPE_BOUNDS[n] for n in SHAPE_DOF], dtype=np.float64).T
+
+
+@dataclass
+class ShapeFit:
+    """Outcome of :meth:`ShapeEstimator.run`: the shape, the poses (F, 20) fitted with it (eq. 8,
+    radians and metres), their mean whole-body cost, one record per round, evaluations and
+    seconds."""
+
+    shape: SubjectShape
+    poses: np.ndarray
+    cost: float
+    rounds: list = field(default_factory=list)
+    evaluations: int = 0
+    seconds: float = 0.0
+    frames: list = None  # the frame indices of the poses, where a sequence gave them
+
+    def summary(self):
+        """JSON-ready record of the fit: the shape (metres), the frames and their poses (eq. 8
+        vectors), the mean cost, evaluations, seconds and every round."""
+        return {"units": "m", "shape": self.shape.to_dict(), "cost": self.cost,
+                "frames": self.frames, "pose_vectors": [[float(v) for v in p]
+                                                        for p in self.poses],
+                "evaluations": int(self.evaluations), "seconds": float(self.seconds),
+                "rounds": self.rounds}
+
+
+class ShapeEstimator:
+    """Fits a subject's shape jointly with the poses of several frames (module docstring).
+
+    Parameters
+    ----------
+    model : glpose.body.BodyModel
+        Its skin is drawn for every candidate shape (:meth:`~glpose.body.BodyModel.reshaped`).
+    rig : glpose.calibration.Rig
+        Pinhole cameras (masks already undistorted).
+    frames : list of list of (h, w) bool
+        Per frame, one observed mask per camera in rig order.
+    scale, level : the evaluators' resolution and subdivision level.
+    ctx : moderngl.Context, optional
+    fitness : str
+        Name in :data:`glpose.fitness.FITNESSES` (default ``xor``).
+    seed : int
+    progress : callable, optional
+        ``progress(stage_name, iteration, gbest, w, evaluations)``, as for
+        :class:`glpose.fitting.Fitter`.
+    particles : int
+    """
+
+    def __init__(self, model, rig, frames, scale=0.5, level=None, ctx=None, fitness="xor",
+                 seed=0, progress=None, particles=10):
+        if not frames:
+            raise ValueError("shape estimation needs at least one frame")
+        self.model, self.rig, self.frames = model, rig, [list(f) for f in frames]
+        self.fitness_name, self.fitness = fitness, get_fitness(fitness)
+        self.seed, self.progress, self.particles = int(seed), progress, int(particles)
+        kwargs = {"scale": scale, "ctx": ctx}
+        if level is not None:
+            kwargs["level"] = level
+        self.evaluators = []
+        try:
+            for masks in self.frames:  # one context for all: the first evaluator's
+                ev = Evaluator(model, rig, **kwargs)
+                kwargs["ctx"] = ev.ctx
+                self.evaluators.append(ev)
+                ev.set_observed(masks)
+        except BaseException:
+            self.release()
+            raise
+        self.hulls = [SilhouetteTest(rig, masks) for masks in self.frames]
+        self.evaluations = 0
+
+    def release(self):
+        for ev in reversed(self.evaluators):  # the first may own the context
+            ev.release()
+        self.evaluators = []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.release()
+
+    # --- the two steps ---------------------------------------------------------------
+    def _fitter(self, f, view, seed):
+        bounds = search_bounds(self.rig, self.frames[f], view)
+        return Fitter(self.evaluators[f], view, bounds, fitness=self.fitness_name,
+                      n_particles=self.particles, seed=seed, progress=self._progress(f),
+                      hull=self.hulls[f])
+
+    def _progress(self, f):
+        if self.progress is None:
+            return None
+        return lambda stage, *rest: self.progress(f"frame {f + 1} {stage}", *rest)
+
+    def fit_poses(self, shape, previous=None, fresh=True, round_index=0):
+        """Step 1: every frame's pose with ``shape``. With ``previous`` (F, 20) each frame is
+        also refined from its previous pose (:data:`POSE_REFINE`); where ``fresh`` (a bool or
+        one per frame) it is fitted from scratch with ``combined``; the lower whole-body cost
+        wins.
+
+        Returns
+        -------
+        poses : (F, 20), costs : (F,)
+        """
+        view = self.model.reshaped(shape)
+        fresh = np.broadcast_to(np.asarray(fresh, bool), (len(self.frames),))
+        poses, costs = [], []
+        for f in range(len(self.frames)):
+            fitter = self._fitter(f, view, seed=[self.seed, round_index, f])
+            candidates = []
+            if fresh[f] or previous is None:
+                candidates.append(fitter.fit("combined"))
+            if previous is not None:
+                candidates.append(fitter.run_stages(POSE_REFINE, previous[f]))
+            best = min(candidates, key=lambda c: c.cost)
+            self.evaluations += fitter.evaluations
+            poses.append(best.pose)
+            costs.append(best.cost)
+        return np.array(poses), np.array(costs)
+
+    def held_poses(self, view, poses, targets):
+        """The poses (F, 20) re-solved for the shape of ``view`` so that the
+        :data:`HELD_JOINTS` come as close as they can to ``targets`` (F, 12, 3), metres, by
+        the :data:`HELD_BY` angles (:func:`glpose.fitting.hold_joints`)."""
+        joints = [JOINT_INDEX[j] for j in HELD_JOINTS]
+        dofs = [DOF_INDEX[n] for n in HELD_BY]
+        bounds = dof_bounds(np.full(3, -np.inf), np.full(3, np.inf))
+        return np.array([hold_joints(view, pose[None], joints, target, dofs, bounds)[0]
+                         for pose, target in zip(poses, targets)])
+
+    def frame_costs(self, shapes, poses, targets=None, frames=None):
+        """Whole-body costs (S, F) of each shape (S, 11) with the frames' poses (F, 20); with
+        ``targets`` (F, 12, 3) each pose is first re-solved to hold the :data:`HELD_JOINTS`
+        there (:meth:`held_poses`). ``frames`` (bool (F,) or indices) picks the frames the
+        poses belong to (default all)."""
+        shapes = np.atleast_2d(shapes)
+        index = np.arange(len(self.frames)) if frames is None else np.arange(
+            len(self.frames))[frames]
+        out = np.empty((len(shapes), len(index)))
+        views = [self.model.reshaped(shape_from_vector(x, self.model.shape)) for x in shapes]
+        held = [poses if targets is None else self.held_poses(v, poses, targets) for v in views]
+        for k, f in enumerate(index):
+            ev = self.evaluators[f]
+            T = np.concatenate([v.joint_transforms(h[k][None]) for v, h in zip(views, held)])
+            model_px, overlap_px = ev.evaluate_transforms(T)
+            out[:, k] = self.fitness(model_px, overlap_px, ev.observed_pixels)
+        self.evaluations += out.size
+        return out
+
+    def fit_shape(self, shape, poses, round_index=0, frames=None):
+        """Step 2: the shape (:data:`SHAPE_DOF`) given the poses (F, 20): one PSO with the
+        inertia schedule of eq. 10 (N = :data:`SHAPE_CHANGES`, w from 0.5), started around
+        ``shape``; the cost is the mean of the frames' whole-body costs, each pose re-solved
+        for the candidate shape to hold the :data:`HELD_JOINTS` where ``poses`` put them
+        (:meth:`held_poses`). ``frames`` (bool (F,) or indices) picks the frames ``poses``
+        belong to (default all). Returns the shape, the held poses and the cost."""
+        bounds = shape_bounds()
+        rng = np.random.default_rng([self.seed, round_index, 7919])
+        view = self.model.reshaped(shape)
+        targets = view.joint_positions(poses)[:, [JOINT_INDEX[j] for j in HELD_JOINTS]]
+        x0 = np.clip(shape_vector(shape), *bounds)
+        size = PSO(np.array([SCALE_BOUNDS]).T, self.particles,
+                   ExponentialInertia(SHAPE_CHANGES, w_start=0.5), rng,
+                   np.r_[1.0, rng.uniform(*SCALE_BOUNDS, self.particles - 1)][:, None])
+        while not size.done:  # the overall size first: the first poses were fitted without it
+            X = np.clip(x0 * size.ask(), *bounds)
+            size.tell(self.frame_costs(X, poses, targets, frames).mean(axis=1))
+            if self.progress is not None:
+                self.progress(f"size round {round_index}", size.iterations, size.gbest_cost,
+                              size.schedule.w, self.evaluations)
+        x0 = np.clip(x0 * size.gbest_pos[0], *bounds)
+        spread = SHAPE_SIGMA * (bounds[1] - bounds[0])
+        n = SHAPE_PARTICLES
+        init = np.vstack([x0, x0 + rng.normal(0.0, 1.0, (n - 1, len(x0))) * spread])
+        swarm = PSO(bounds, n, ExponentialInertia(SHAPE_CHANGES, w_start=0.5), rng, init)
+        while not swarm.done:
+            swarm.tell(self.frame_costs(swarm.ask(), poses, targets, frames).mean(axis=1))
+            if self.progress is not None:
+                self.progress(f"shape round {round_index}", swarm.iterations,
+                              swarm.gbest_cost, swarm.schedule.w, self.evaluations)
+        best = shape_from_vector(swarm.gbest_pos, self.model.shape)
+        held = self.held_poses(self.model.reshaped(best), poses, targets)
+        return best, held, float(swarm.gbest_cost)
+
+    # --- the alternation -------------------------------------------------------------
+    def run(self, start=None, rounds=ROUNDS):
+        """Alternate the two steps ``rounds`` times from ``start`` (default the model's shape;
+        its waist-to-chest ratio is the model's), then fit the poses once more with the final
+        shape. Returns a :class:`ShapeFit`."""
+        t0, evals0 = time.perf_counter(), self.evaluations
+        shape = shape_from_vector(shape_vector(start or self.model.shape), self.model.shape)
+        poses, costs = self.fit_poses(shape, round_index=0)
+        records = [_record(0, "poses", costs, shape)]
+        for r in range(1, rounds + 1):
+            used = outlier_free(costs)
+            shape, held, cost = self.fit_shape(shape, poses[used], round_index=r, frames=used)
+            poses[used] = held
+            records.append(_record(r, "shape", cost, shape, used))
+            fresh = ~used | (r in FRESH_ROUNDS)  # a failed frame is fitted from scratch again
+            poses, costs = self.fit_poses(shape, previous=poses, fresh=fresh, round_index=r)
+            records.append(_record(r, "poses", costs, shape))
+        return ShapeFit(shape, poses, float(costs[outlier_free(costs)].mean()), records,
+                        self.evaluations - evals0, time.perf_counter() - t0)
+
+
+def outlier_free(costs, ratio=OUTLIER_RATIO):
+    """Frames (bool (F,)) whose cost is at most ``ratio`` times the median: the others are
+    taken for failed pose fits (a facing turned round, an arm in a local minimum) and sit out
+    the shape step, which they would pull towards whatever explains the wrong pose."""
+    costs = np.asarray(costs, dtype=np.float64)
+    return costs <= ratio * np.median(costs)
+
+
+def _record(round_index, step, costs, shape, used=None):
+    costs = np.atleast_1d(np.asarray(costs, dtype=np.float64))
+    out = {"round": round_index, "step": step, "cost": float(costs.mean()),
+           "frame_costs": [float(c) for c in costs],
+           "shape": {f.name: float(getattr(shape, f.name)) for f in fields(shape)}}
+    if used is not None:
+        out["frames_used"] = [int(i) for i in np.flatnonzero(used)]
+    return out

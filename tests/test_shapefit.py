@@ -1,0 +1,88 @@
+"""Shape estimation (glpose.shapefit) on synthetic subjects whose silhouettes come from the tests'
+CPU rasteriser (not the evaluator), drawn from the finer level-2 skin and damaged."""
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+from _cpu_raster import silhouette
+
+from glpose.body import BodyModel
+from glpose.cli import main
+from glpose.resources import asset_path
+from glpose.segment import save_masks
+from glpose.shape import SubjectShape
+from glpose.shapefit import ShapeEstimator, outlier_free, shape_from_vector, shape_vector
+from glpose.skeleton import DOF_INDEX, Pose
+from glpose.synthetic import damage_mask
+
+pytestmark = pytest.mark.gl
+LENGTHS = ("torso_length", "neck_length", "head_height", "upper_arm_length", "forearm_length")
+# Arm poses that differ (elbows bent by different amounts, arms raised and crossed), around
+# the studio's seated ground truth, facing the cameras.
+ARM_POSES = (
+    {"alpha3": 30, "gamma3": 20, "alpha4": 90, "alpha6": 10, "gamma6": 35, "alpha7": 30},
+    {"alpha3": 75, "beta3": 10, "alpha4": 20, "alpha6": 45, "beta6": 40, "alpha7": 110},
+    {"alpha3": 5, "gamma3": 45, "alpha4": 60, "alpha6": 60, "gamma6": 10, "alpha7": 70},
+    {"alpha3": 50, "beta3": 40, "alpha4": 120, "alpha6": 20, "gamma6": 25, "alpha7": 50},
+    {"alpha3": 15, "gamma3": 30, "alpha4": 40, "alpha6": 80, "gamma6": 5, "alpha7": 15},
+)
+
+
+def scaled(base, factors):
+    return dataclasses.replace(base, **{k: getattr(base, k) * f for k, f in factors.items()})
+
+
+def subject_frames(rig, shape, n, seed=0, noise=1.5):
+    """Truth poses (n, 20) and damaged CPU-rasterised masks of a subject of ``shape``."""
+    model = BodyModel(shape, up=rig.up, max_level=2)
+    base = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    rng = np.random.default_rng(seed)
+    poses, frames = [], []
+    for arms in ARM_POSES[:n]:
+        pose = base.copy()
+        for name, deg in arms.items():
+            pose[DOF_INDEX[name]] = np.radians(deg)
+        vertices, triangles = model.vertices(pose, 2)[0], model.triangles_at(2)
+        frames.append([damage_mask(silhouette(c, vertices, triangles), rng,
+                                   boundary_noise=noise, holes=3, specks=6) for c in rig])
+        poses.append(pose)
+    return np.array(poses), frames
+
+
+def test_shape_vector_round_trip_keeps_the_torso_taper():
+    base = SubjectShape()
+    shape = shape_from_vector(shape_vector(base) * 1.2, base)
+    assert shape.chest_girth == pytest.approx(1.2 * base.chest_girth)
+    assert shape.waist_girth / shape.chest_girth == pytest.approx(base.waist_girth /
+                                                                  base.chest_girth)
+    assert shape.shoulder_drop == base.shoulder_drop
+    np.testing.assert_allclose(shape_vector(shape), 1.2 * shape_vector(base))
+
+
+def test_failed_frames_sit_out_the_shape_step():
+    assert outlier_free([0.30, 0.32, 0.29, 0.75]).tolist() == [True, True, True, False]
+    assert outlier_free([0.4]).tolist() == [True]
+
+
+def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
+    """A subject 15 % larger than the default, two frames, two rounds at a quarter of the
+    resolution. What the estimate reaches here (measured, see ARCHITECTURE): the segment
+    lengths' median ratio to the truth within 8 % (from 13 % too small), the torso within
+    6 %, and a mean cost less than half that of the poses fitted with the default shape. It
+    does not reach the 5 % per segment of the issue: the upper arm / forearm split and the
+    shoulder width stay off by up to 15 %."""
+    every = [f for f in SubjectShape().to_dict() if f != "shoulder_drop"]
+    truth = scaled(SubjectShape(), {f: 1.15 for f in every})
+    _, frames = subject_frames(rig, truth, 2)
+    model = BodyModel(up=rig.up, max_level=1)
+    with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, seed=1) as est:
+        fit = est.run(rounds=2)
+    ratios = {n: getattr(fit.shape, n) / getattr(truth, n) for n in LENGTHS}
+    assert abs(np.median(list(ratios.values())) - 1) < 0.08, ratios
+    assert ratios["torso_length"] == pytest.approx(1, abs=0.06), ratios
+    first, last = fit.rounds[0], fit.rounds[-1]
+    assert last["cost"] < 0.5 * first["cost"], fit.rounds
+    assert fit.poses.shape == (2, 20) and fit.evaluations > 0
+    assert [r["step"] for r in fit.rounds] == ["poses", "shape", "poses", "shape", "poses"]
