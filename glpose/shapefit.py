@@ -302,8 +302,9 @@ def outlier_free(costs, ratio=OUTLIER_RATIO):
 def _record(round_index, step, costs, shape, used=None):
     costs = np.atleast_1d(np.asarray(costs, dtype=np.float64))
     out = {"round": round_index, "step": step, "cost": float(costs.mean()),
-           "frame_costs": [float(c) for c in costs],
            "shape": {f.name: float(getattr(shape, f.name)) for f in fields(shape)}}
+    if step == "poses":
+        out["frame_costs"] = [float(c) for c in costs]
     if used is not None:
         out["frames_used"] = [int(i) for i in np.flatnonzero(used)]
     return out

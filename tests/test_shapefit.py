@@ -86,3 +86,67 @@ def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
     assert last["cost"] < 0.5 * first["cost"], fit.rounds
     assert fit.poses.shape == (2, 20) and fit.evaluations > 0
     assert [r["step"] for r in fit.rounds] == ["poses", "shape", "poses", "shape", "poses"]
+
+
+def save_sequence(folder, rig, frames, indices):
+    for index, masks in zip(indices, frames):
+        save_masks(folder, index, {c.name: m for c, m in zip(rig, masks)})
+
+
+def test_shape_command_writes_a_shape_file_that_fit_and_track_read(gl_session, rig, tmp_path):
+    truth = scaled(SubjectShape(), {"forearm_length": 1.1, "torso_length": 1.1})
+    _, frames = subject_frames(rig, truth, 2)
+    save_sequence(tmp_path / "masks", rig, frames, [0, 5])
+    calib = str(asset_path("rigs", "studio.toml"))
+    out, report = tmp_path / "subject.json", tmp_path / "report.json"
+    argv = ["shape", "--calib", calib, "--masks", str(tmp_path / "masks"), "--frames", "0:6:5",
+            "--rounds", "1", "--scale", "0.25", "--particles", "4", "--quiet", "--out", str(out),
+            "--report", str(report)]
+    assert main(argv) == 0
+    shape = SubjectShape.load(out)
+    record = json.loads(report.read_text())
+    assert record["frames"] == [0, 5] and len(record["pose_vectors"]) == 2
+    assert record["shape"] == shape.to_dict()
+    assert [r["step"] for r in record["rounds"]] == ["poses", "shape", "poses"]
+    before = out.read_bytes()
+    assert main(argv) == 2  # an existing shape file is not replaced without --overwrite
+    assert out.read_bytes() == before
+
+
+def test_shape_estimation_refuses_what_it_cannot_use(rig, tmp_path, capsys):
+    from glpose.errors import InputError
+    from glpose.sequence import TrackSettings, estimate_shape
+
+    _, frames = subject_frames(rig, SubjectShape(), 1)
+    save_sequence(tmp_path / "masks", rig, frames * 13, range(13))
+    calib = str(asset_path("rigs", "studio.toml"))
+    out = tmp_path / "subject.json"
+    assert main(["shape", "--calib", calib, "--masks", str(tmp_path / "masks"), "--quiet",
+                 "--out", str(out)]) == 2
+    assert "selects 13 frames" in capsys.readouterr().err and not out.exists()
+    settings = TrackSettings(calib=calib, videos={c.name: str(tmp_path) for c in rig},
+                             segment="mog2", fit_shape=2)
+    with pytest.raises(InputError, match="mog2"):
+        estimate_shape(settings, rig, rig.up, SubjectShape(), [0, 1])
+
+
+def test_track_fit_shape_tracks_with_the_estimated_shape(gl_session, rig, tmp_path):
+    from glpose.sequence import SHAPE_FILE, TrackSettings, track_sequence
+
+    truth = scaled(SubjectShape(), {"forearm_length": 1.12, "upper_arm_length": 1.1})
+    _, frames = subject_frames(rig, truth, 2)
+    save_sequence(tmp_path / "masks", rig, frames, [0, 1])
+    settings = TrackSettings(calib=str(asset_path("rigs", "studio.toml")),
+                             masks=str(tmp_path / "masks"), scale=0.25, fit_shape=1,
+                             shape_rounds=1, particles=4)
+    out = tmp_path / "out"
+    rows, written = track_sequence(settings, out)
+    shape = SubjectShape.load(out / SHAPE_FILE)
+    assert shape != SubjectShape()  # estimated, not the default
+    assert [r["frame"] for r in rows] == [0, 1]
+    model = BodyModel(shape, up=rig.up)
+    joints = json.loads((out / "results.jsonl").read_text().splitlines()[0])["joints"]
+    np.testing.assert_allclose(model.joint_positions(np.array(rows[0]["pose_vector"])),
+                               np.array(list(joints.values())), atol=1e-9)
+    with pytest.raises(FileExistsError):  # shape.json is an output like the others
+        track_sequence(settings, tmp_path / "out")
