@@ -18,6 +18,8 @@ from ._common import (
 )
 from .fit import add_fit_args
 
+SHAPE_FRAMES = 4  # --fit-shape without a number
+
 
 def add_parser(sub):
     p = sub.add_parser(
@@ -47,9 +49,6 @@ def add_parser(sub):
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted run from DIR/results.jsonl.part (same options)")
     p.set_defaults(func=run)
-
-
-SHAPE_FRAMES = 4  # --fit-shape without a number
 
 
 def add_source_args(p):
