@@ -80,6 +80,12 @@ def lines(path):
     return path.read_text().splitlines() if path.is_file() else []
 
 
+def finished_lines(path):
+    """Complete lines of a file being written (a row longer than the writer's buffer can be
+    seen half written)."""
+    return path.read_bytes().count(b"\n") if path.is_file() else 0
+
+
 def rows(path):
     return [json.loads(line) for line in lines(path)]
 
@@ -100,7 +106,7 @@ def test_track_sigint_then_resume_matches_an_uninterrupted_run(sequence, tmp_pat
 
     out = tmp_path / "cut"
     part = out / "results.jsonl.part"
-    code, err = interrupt_when(cli(*base, "--out", out), lambda: len(lines(part)) >= 2,
+    code, err = interrupt_when(cli(*base, "--out", out), lambda: finished_lines(part) >= 2,
                                signal.SIGINT)
     assert code == 130 and "Traceback" not in err and "--resume" in err
     kept = lines(part)
@@ -133,7 +139,7 @@ def test_track_sigterm_with_videos_leaves_no_half_video_then_resumes(sequence, t
     part = out / "results.jsonl.part"
     argv = ["track", "--calib", STUDIO, "--videos", *videos, "--segment", "chroma", "--scale",
             "0.25", "--quiet", "--save-masks", tmp_path / "saved", "--out", out]
-    code, err = interrupt_when(cli(*argv), lambda: len(lines(part)) >= 2, signal.SIGTERM)
+    code, err = interrupt_when(cli(*argv), lambda: finished_lines(part) >= 2, signal.SIGTERM)
     assert code == 143 and "Traceback" not in err
     assert sorted(p.name for p in out.iterdir()) == ["results.jsonl.part"]  # no MP4, no temp
     done = len(lines(part)) - 1
