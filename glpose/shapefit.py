@@ -209,7 +209,7 @@ class ShapeEstimator:
     def held_poses(self, view, poses, targets):
         """The poses (F, 20) re-solved for the shape of ``view`` so that the
         :data:`HELD_JOINTS` come as close as they can to ``targets`` (F, 12, 3), metres, by
-        the :data:`HELD_BY` angles (:func:`glpose.fitting.hold_joints`)."""
+        the :data:`HELD_BY` DOF (:func:`glpose.fitting.hold_joints`)."""
         joints = [JOINT_INDEX[j] for j in HELD_JOINTS]
         dofs = [DOF_INDEX[n] for n in HELD_BY]
         bounds = dof_bounds(np.full(3, -np.inf), np.full(3, np.inf))
