@@ -56,7 +56,8 @@ class Stage:
         random candidates are screened before the swarm starts and it starts from the
         ``n_particles`` whose bones lie most inside the silhouettes: the limb's small basin
         is found by geometry instead of by chance, for no fitness evaluations. 0 = start
-        uniformly at random (the paper).
+        uniformly at random (the paper). A Fitter without a hull refuses a stage that asks
+        for a screen or a preselection (ValueError), rather than skip it without a word.
     preselect : int
         With ``screen``: the swarm starts from the ``n_particles`` best **by the fitness** of
         the ``preselect`` best-screened candidates, evaluated in one batch (``preselect``
@@ -298,8 +299,15 @@ class Fitter:
         candidates whose bones lie most inside the silhouettes (:meth:`_hull_screen`), or
         with ``preselect`` from the best of those by the fitness (with ``visible[k]`` the
         parts stage ``k`` sees; every stage's candidates in one batch)."""
+        if self.hull is None:  # a setting that cannot apply is an error, not a no-op
+            asking = [st.name for st in stages if st.screen or st.preselect]
+            if asking:
+                raise ValueError(
+                    f"stage(s) {', '.join(asking)} screen their starts against the silhouettes "
+                    "(Stage.screen, Stage.preselect) but this Fitter has no hull: pass "
+                    "Fitter(hull=SilhouetteTest(rig, masks)) or set screen=0, preselect=0")
         residual = None
-        if self.hull is not None and any(st.screen for st in stages):
+        if any(st.screen for st in stages):
             residual = self._residual(pose, fitted)
         inits = [self._hull_screen(st, pose, residual, max(st.preselect, self.n_particles))
                  if residual is not None and st.screen else None for st in stages]

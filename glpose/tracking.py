@@ -21,8 +21,11 @@ from .skeleton import DOF_NAMES
 
 TRACK_BOX_ROOT = 0.06  # metres: half-size of the root search box around the previous frame
 TRACK_BOX_ANGLE = np.radians(15.0)  # radians: half-size of the angle search box
+# Local stages around the previous pose: no hull screens (their uniform candidates would
+# throw away the previous pose; a frame that needs them is re-fitted from scratch instead).
 TRACK_STAGES = tuple(
-    dataclasses.replace(s, n_changes=8, w_start=0.7, init_sigma=0.15, restarts=1, mirror=False)
+    dataclasses.replace(s, n_changes=8, w_start=0.7, init_sigma=0.15, restarts=1, mirror=False,
+                        screen=0, preselect=0)
     for s in HIERARCHICAL) + (
     dataclasses.replace(COMBINED_STEP, n_changes=10),)
 REINIT_RATIO = 0.85  # re-fit from scratch below this share of the reference mean IoU

@@ -402,3 +402,14 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
         assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
     right = [DOF_INDEX[n] for n in ("alpha6", "gamma6", "beta6", "alpha7")]
     assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone
+
+
+def test_a_screen_without_a_hull_is_an_error_not_a_silent_no_op(model, truth):
+    from glpose.tracking import TRACK_STAGES
+
+    bounds = dof_bounds(truth.vector[:3] - 0.1, truth.vector[:3] + 0.1)
+    screened = next(s for s in HIERARCHICAL if s.screen)
+    with pytest.raises(ValueError, match="no hull"):
+        Fitter(None, model, bounds).run_stages((screened,), truth.vector)
+    # the tracker's local stages fit around the previous pose without screens
+    assert all(s.screen == 0 and s.preselect == 0 for s in TRACK_STAGES)
