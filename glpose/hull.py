@@ -163,16 +163,21 @@ def crop_to_upper_body(rig, masks, shape, up=(0.0, 0.0, 1.0), below=0.12, voxel=
     height = hull @ up
     cut = height.max() - (shape.torso_length + shape.neck_length + shape.head_height) - below
     keep = hull[height >= cut]
-    out = []
-    for camera, mask in zip(rig, masks):
-        h, w = np.asarray(mask).shape
-        roi = np.zeros((h, w), np.uint8)
-        uv = np.round(camera.project(keep)).astype(np.int64)
-        depth = camera.world_to_camera(keep)[:, 2]
-        fx = camera.K[0, 0]
-        radius = np.clip(np.ceil(fx * voxel / np.maximum(depth, 1e-3)), 1, 50).astype(int)
-        ok = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
-        for (u, v), r in zip(uv[ok], radius[ok]):
-            cv2.circle(roi, (int(u), int(v)), int(r), 1, -1)
-        out.append(np.asarray(mask, bool) & (roi > 0))
+    out = [np.asarray(mask, bool) & splat(camera, keep, voxel, np.asarray(mask).shape)
+           for camera, mask in zip(rig, masks)]
     return out, float(cut)
+
+
+def splat(camera, points, radius, shape, max_px=50):
+    """Pixels (h, w) bool of ``shape`` covered by disks at the projections of ``points``
+    (N, 3), metres: each of ``radius`` metres at its depth (at least 1, at most ``max_px``
+    pixels); points behind the camera or outside the image are skipped."""
+    h, w = shape
+    roi = np.zeros((h, w), np.uint8)
+    uv = np.round(camera.project(points)).astype(np.int64)
+    depth = camera.world_to_camera(points)[:, 2]
+    px = np.clip(np.ceil(camera.K[0, 0] * radius / np.maximum(depth, 1e-3)), 1, max_px)
+    ok = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
+    for (u, v), r in zip(uv[ok], px[ok].astype(int)):
+        cv2.circle(roi, (int(u), int(v)), int(r), 1, -1)
+    return roi > 0

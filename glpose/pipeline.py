@@ -3,14 +3,13 @@
 import os
 import time
 
-import cv2
 import numpy as np
 
 from . import __version__
 from .errors import InputError
 from .fitness import per_camera_report
 from .fitting import Fitter
-from .hull import SilhouetteTest, root_bounds
+from .hull import SilhouetteTest, crop_to_upper_body, root_bounds
 from .segment import load_mask
 from .skeleton import JOINT_NAMES, Pose, dof_bounds
 
@@ -105,28 +104,45 @@ def mpjpe(joints, truth):
     return float(err.mean()), {n: float(e) for n, e in zip(JOINT_NAMES, err)}
 
 
-def undistort_masks(rig, masks):
-    """Masks of distorted cameras resampled into pinhole cameras with the same K.
+class MaskPreparation:
+    """The one owner of how observed silhouettes become the masks a fit takes (``fit``,
+    ``track``, ``shape``): each camera's mask is undistorted into its pinhole twin
+    (:class:`glpose.undistort.Undistorter`: skew honoured, pixels sampled outside the observed
+    image or beyond the lens model's valid range are False) and, with ``crop_shape``, cut
+    below the waist (:func:`glpose.hull.crop_to_upper_body` for that shape).
 
-    The evaluator renders pinhole cameras; a camera with lens distortion gets its mask
-    remapped (``cv2.initUndistortRectifyMap`` with ``newCameraMatrix = K``, nearest pixel) and
-    is replaced by :meth:`~glpose.camera.Camera.undistorted`.
-
-    Returns
-    -------
+    Parameters
+    ----------
     rig : glpose.calibration.Rig
-        The pinhole rig.
-    masks : list of (h, w) bool
-    """
-    from .calibration import Rig
+        The calibrated cameras, with their distortion.
+    up : (3,) array_like, optional
+        World up (default the rig's, else +z), for the crop.
+    crop_shape : glpose.shape.SubjectShape, optional
+        Crop below the waist of this subject; None keeps the whole silhouette.
 
-    cams, out = [], []
-    for camera, mask in zip(rig, masks):
-        if np.any(camera.dist != 0):
-            w, h = camera.size
-            mx, my = cv2.initUndistortRectifyMap(camera.K, camera.dist, None, camera.K, (w, h),
-                                                 cv2.CV_32FC1)
-            mask = cv2.remap(np.asarray(mask, np.uint8) * 255, mx, my, cv2.INTER_NEAREST) > 127
-        cams.append(camera.undistorted())
-        out.append(np.asarray(mask, bool))
-    return Rig(cams, up=rig.up, source=rig.source), out
+    Attributes
+    ----------
+    rig : glpose.calibration.Rig
+        The pinhole cameras the prepared masks belong to (same K, pose and size).
+    undistorters : dict of {camera name: Undistorter}
+    """
+
+    def __init__(self, rig, up=None, crop_shape=None):
+        from .calibration import Rig
+        from .undistort import undistorters
+
+        self.source, self.crop_shape = rig, crop_shape
+        self.undistorters = undistorters(rig)
+        self.rig = Rig([self.undistorters[c.name].camera for c in rig],
+                       up=up if up is not None else rig.up, source=rig.source)
+        self.up = self.rig.up if self.rig.up is not None else np.array([0.0, 0.0, 1.0])
+
+    def __call__(self, masks):
+        """Prepared masks (list of (h, w) bool, rig order) of one frame's observed masks: a
+        list in rig order or ``{camera name: mask}``."""
+        if isinstance(masks, dict):
+            masks = [masks[c.name] for c in self.source]
+        out = [self.undistorters[c.name].mask(m) for c, m in zip(self.source, masks)]
+        if self.crop_shape is not None:
+            out, _ = crop_to_upper_body(self.rig, out, self.crop_shape, self.up)
+        return out

@@ -38,7 +38,7 @@ import numpy as np
 
 from . import __version__
 from .body import DEFAULT_LEVEL, BodyModel
-from .calibration import Rig, load_rig_checked, world_up
+from .calibration import load_rig_checked, world_up
 from .errors import InputError
 from .evaluator import Evaluator
 from .export import write_bvh, write_joints_csv, write_mesh_sequence
@@ -53,9 +53,8 @@ from .fileio import (
     write_png,
     write_text_atomic,
 )
-from .hull import crop_to_upper_body
 from .overlap import contact_sheet, outline_image
-from .pipeline import result_dict
+from .pipeline import MaskPreparation, result_dict
 from .segment import (
     Segmenter,
     load_mask_sequence,
@@ -68,7 +67,6 @@ from .shape import SubjectShape
 from .shapefit import ROUNDS, ShapeEstimator
 from .skeleton import PARENTS, Pose
 from .tracking import Tracker, smooth_poses
-from .undistort import undistorters
 from .video import MultiCameraFrames, layout_paths
 
 log = logging.getLogger("glpose")
@@ -79,6 +77,7 @@ PART_HEADER = "glpose_track"  # key of the .part file's first line
 SHEET_ROWS = 4  # about this many frames (plus the first and last) go on the overlay sheet
 SHAPE_FILE = "shape.json"  # the shape track --fit-shape estimated (and a resumed run reuses)
 MAX_SHAPE_FRAMES = 12  # frames a shape estimate may use: each keeps an evaluator and its fits
+CHECK_FRAMES = 5  # frames the calibration check carves by default
 
 
 @dataclasses.dataclass
@@ -490,8 +489,9 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
             # a resumed run's frame in flight may have saved its masks: compared when saved
             for index in source.indices[len(done) + (part is not None):]:
                 refuse_existing([mask_path(settings.save_masks, c.name, index) for c in rig])
-        undist = undistorters(rig)
-        pinhole = Rig([undist[c.name].camera for c in rig], up=up, source=rig.source)
+        prepare = MaskPreparation(rig, up, None if settings.no_crop else model.shape)
+        pinhole = prepare.rig
+        undist = prepare.undistorters
         os.makedirs(out, exist_ok=True)
         if part is None:
             if leftover:  # overwrite: delete it (a link is removed, not followed)
@@ -521,7 +521,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
                     if settings.save_masks:  # the frame in flight may have saved some masks
                         save_masks(settings.save_masks, index, masks, overwrite=overwrite,
                                    keep_identical=k == resumed)
-                    m = prepared_masks(masks, undist, rig, pinhole, settings, model.shape, up)
+                    m = prepare(masks)
                     fit, counts, reinit = tracker.fit_frame(m)
                     row = result_dict(fit, model, pinhole, counts, ev.observed_pixels, "track",
                                       settings.fitness, settings.seed, settings.scale,
@@ -561,17 +561,6 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
     return rows, written
 
 
-def prepared_masks(masks, undist, rig, pinhole, settings, shape, up):
-    """A frame's silhouettes ``{camera: mask}`` as the fitting takes them: undistorted into
-    the pinhole cameras (``undist``, :func:`glpose.undistort.undistorters`) and, unless
-    ``settings.no_crop``, cropped below the waist (:func:`glpose.hull.crop_to_upper_body`,
-    for ``shape``). Returns a list in rig order."""
-    m = [undist[c.name].mask(masks[c.name]) for c in rig]
-    if not settings.no_crop:
-        m, _ = crop_to_upper_body(pinhole, m, shape, up)
-    return m
-
-
 def spread_frames(indices, n):
     """``n`` of the selected frame ``indices`` spread evenly from the first to the last (the
     poses of a shape estimate should differ as much as the sequence allows)."""
@@ -584,7 +573,8 @@ def spread_frames(indices, n):
 def estimate_shape(settings, rig, up, start, indices, progress=None):
     """The subject's shape (:class:`glpose.shapefit.ShapeEstimator`) from ``settings.fit_shape``
     of the selected frame ``indices`` (:func:`spread_frames`), their silhouettes prepared as
-    tracking prepares them (:func:`prepared_masks`, cropped for the ``start`` shape).
+    tracking prepares them (:class:`glpose.pipeline.MaskPreparation`, cropped for the ``start``
+    shape unless ``settings.no_crop``).
 
     Returns
     -------
@@ -605,17 +595,14 @@ def estimate_shape(settings, rig, up, start, indices, progress=None):
     if not 1 <= n <= MAX_SHAPE_FRAMES:
         raise InputError(f"shape estimation uses 1 to {MAX_SHAPE_FRAMES} frames, asked for {n}")
     chosen = spread_frames(indices, n)
-    undist = undistorters(rig)
-    pinhole = Rig([undist[c.name].camera for c in rig], up=up, source=rig.source)
+    prepare = MaskPreparation(rig, up, None if settings.no_crop else start)
     source = FrameSource(dataclasses.replace(settings, frames=chosen), rig)
-    frames = []
     try:
-        for _, _, masks, _ in source.frames(lambda k: True):
-            frames.append(prepared_masks(masks, undist, rig, pinhole, settings, start, up))
+        frames = [prepare(masks) for _, _, masks, _ in source.frames(lambda k: True)]
     finally:
         source.close()
     model = BodyModel(start, up=up, max_level=settings.level)
-    with ShapeEstimator(model, pinhole, frames, scale=settings.scale, level=settings.level,
+    with ShapeEstimator(model, prepare.rig, frames, scale=settings.scale, level=settings.level,
                         fitness=settings.fitness, seed=settings.seed, progress=progress,
                         particles=settings.particles) as estimator:
         fit = estimator.run(rounds=settings.shape_rounds)
@@ -650,6 +637,38 @@ def shape_from_sequence(settings, out, report=None, overwrite=False, progress=No
     if report is not None:
         write_json(report, fit.summary(), overwrite=overwrite)
     return fit
+
+
+def check_calibration(settings, out=None, n_frames=CHECK_FRAMES, overwrite=False):
+    """``glpose calib check``: :func:`glpose.calibcheck.check_rig` on ``n_frames`` frames
+    spread over the selection of ``settings`` (undistorted, not cropped), written to ``out``
+    (JSON) if given. Returns the report."""
+    from .calibcheck import check_rig
+
+    if out is not None:
+        refuse_existing([Path(out)], overwrite)
+        check_writable(out, overwrite)
+    rig = load_rig_checked(settings.calib, settings.units, settings.size)
+    up = world_up(settings.up, rig)
+    source = FrameSource(settings, rig)
+    source.close()
+    if settings.masks is None and settings.segment == "mog2":
+        raise InputError("the check reads a few frames spread over the sequence, which "
+                         "--segment mog2 cannot segment; use --segment background or chroma, "
+                         "or --masks")
+    if not 1 <= int(n_frames) <= MAX_SHAPE_FRAMES:
+        raise InputError(f"the check carves 1 to {MAX_SHAPE_FRAMES} frames, asked for {n_frames}")
+    chosen = spread_frames(source.indices, int(n_frames))
+    prepare = MaskPreparation(rig, up)
+    source = FrameSource(dataclasses.replace(settings, frames=chosen), rig)
+    try:
+        frames = [prepare(masks) for _, _, masks, _ in source.frames(lambda k: True)]
+    finally:
+        source.close()
+    report = {"frames": chosen, "cameras": check_rig(prepare.rig, frames)}
+    if out is not None:
+        write_json(out, report, overwrite=overwrite)
+    return report
 
 
 def _write_outputs(out, settings, model, up, rows, sheets, overwrite):

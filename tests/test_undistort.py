@@ -130,3 +130,34 @@ def test_wrong_size_is_refused():
     und = Undistorter(synthetic_camera())
     with pytest.raises(ValueError, match="expected \\(480, 640\\)"):
         und.image(np.zeros((100, 100), np.uint8))
+
+
+def test_mask_preparation_of_fit_and_track_puts_a_distorted_skewed_mask_on_the_pinhole():
+    """fit, track and shape prepare masks through one owner (pipeline.MaskPreparation): a
+    binary disk at the distorted projection of a 3-D point lands on its pinhole projection,
+    skew included, and pixels sampled outside the observed image are background."""
+    from glpose.calibration import Rig
+    from glpose.pipeline import MaskPreparation
+
+    camera = synthetic_camera(skew=3.0)
+    pinhole, distorted = dot_targets(camera, step=80)
+    w, h = camera.size
+    vs, us = np.mgrid[0:h, 0:w]
+    mask = np.zeros((h, w), bool)
+    for cu, cv in distorted:
+        mask |= (us - cu) ** 2 + (vs - cv) ** 2 <= 4.0**2
+    prepare = MaskPreparation(Rig([camera]))
+    (out,) = prepare([mask])
+    assert prepare.rig[0].dist.tolist() == [0.0] * 5 and prepare.rig[0].K[0, 1] == 3.0
+    error = np.linalg.norm(centroids(out.astype(np.float32), pinhole) - pinhole, axis=1)
+    # nearest-neighbour sampling moves each boundary pixel of a binary disk by up to 0.5 px
+    assert error.max() < 0.6 and np.median(error) < 0.3, error
+    assert np.linalg.norm(distorted - pinhole, axis=1).max() > 5  # the test can fail
+    assert prepare({camera.name: mask})[0].tolist() == out.tolist()  # dict or list
+    # a pincushion lens: the pinhole image's corners sample outside the observed image
+    pincushion = Camera("pin", camera.K, [0.25, 0.0, 0.0, 0.0, 0.0], camera.R, camera.t,
+                        camera.size)
+    prepare = MaskPreparation(Rig([pincushion]))
+    (full,) = prepare([np.ones((h, w), bool)])
+    valid = prepare.undistorters["pin"].valid
+    assert not valid.all() and not full[~valid].any() and full[valid].all()

@@ -2,10 +2,20 @@
 
 from pathlib import Path
 
+from ..calibcheck import describe
 from ..calibration import Rig, describe_rig, save_toml
 from ..errors import InputError
 from ..fileio import refuse_existing
-from ._common import UNIT_CHOICES, finite_float, load_rig_arg, positive_int
+from ..sequence import CHECK_FRAMES, MAX_SHAPE_FRAMES, TrackSettings, check_calibration
+from ._common import (
+    UNIT_CHOICES,
+    add_rig_args,
+    add_up_arg,
+    finite_float,
+    load_rig_arg,
+    positive_int,
+)
+from .track import add_source_args, source_settings
 
 
 def add_parser(sub):
@@ -29,6 +39,20 @@ def add_parser(sub):
         a.add_argument("--size", type=positive_int, nargs=2, metavar=("W", "H"),
                        help="image size, for formats that do not store it")
         a.set_defaults(func=run_convert if name == "convert" else run_show)
+    text = ("check each camera's calibration against the others: how well the visual hull of "
+            "the other cameras' silhouettes explains its own, and the shift and scale in pixels "
+            "that align them best")
+    a = actions.add_parser("check", help="check each camera against the others' visual hull",
+                           description=text)
+    add_rig_args(a)
+    add_source_args(a, crop=False)
+    add_up_arg(a)
+    a.add_argument("--frames-used", type=positive_int, default=CHECK_FRAMES, metavar="N",
+                   help=f"frames spread over the selection to carve (default {CHECK_FRAMES}, "
+                   f"at most {MAX_SHAPE_FRAMES})")
+    a.add_argument("--out", type=Path, metavar="REPORT.json", help="also write the report")
+    a.add_argument("--overwrite", action="store_true", help="replace REPORT if it exists")
+    a.set_defaults(func=run_check, shape=None)
 
 
 def run_convert(args):
@@ -40,6 +64,14 @@ def run_convert(args):
         rig = Rig(rig.cameras, up=args.up, source=rig.source)
     save_toml(rig, args.out, overwrite=args.overwrite)
     print(f"wrote {args.out}: {len(rig)} cameras ({', '.join(rig.names)}), metres")
+    return 0
+
+
+def run_check(args):
+    report = check_calibration(TrackSettings(**source_settings(args)), args.out,
+                               args.frames_used, args.overwrite)
+    print(f"frames {', '.join(map(str, report['frames']))}")
+    print(describe(report["cameras"]))
     return 0
 
 

@@ -13,7 +13,7 @@ from ..fileio import check_writable, json_text, refuse_existing, write_json, wri
 from ..fitness import FITNESSES
 from ..fitting import SCHEDULES
 from ..overlap import dump_paths, dump_pose
-from ..pipeline import fit_silhouettes, load_masks, result_dict, undistort_masks
+from ..pipeline import MaskPreparation, fit_silhouettes, load_masks, result_dict
 from ..plot import convergence_plot
 from ..progress import StageProgress
 from ._common import (
@@ -65,6 +65,9 @@ def add_parser(sub):
                    help="folder with <camera>.png silhouettes (white = person)")
     add_shape_arg(p)
     add_up_arg(p)
+    p.add_argument("--crop", action="store_true",
+                   help="remove silhouette parts below the waist (legs, chair), as track does "
+                   "by default")
     add_fit_args(p)
     p.add_argument("--out", type=Path, required=True, metavar="RESULT.json")
     p.add_argument("--dump", type=Path, metavar="DIR",
@@ -121,9 +124,12 @@ def run(args):
     outputs = [args.out] + (dump_files(args.dump, rig.names) if args.dump else [])
     refuse_existing(outputs, args.overwrite)
     check_writable(args.out, args.overwrite)
-    masks = load_masks(args.masks, rig)
-    rig, masks = undistort_masks(rig, masks)
-    model = BodyModel(load_shape_arg(args), up=world_up(args, rig), max_level=args.level)
+    up = world_up(args, rig)
+    shape = load_shape_arg(args)
+    prepare = MaskPreparation(rig, up, shape if args.crop else None)
+    masks = prepare(load_masks(args.masks, rig))
+    rig = prepare.rig
+    model = BodyModel(shape, up=up, max_level=args.level)
     with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
         fit, counts = fit_with_args(ev, model, rig, masks, args)
         result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,

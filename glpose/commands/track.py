@@ -51,8 +51,9 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
-def add_source_args(p):
-    """Where the frames come from and how they become silhouettes (``track`` and ``shape``)."""
+def add_source_args(p, crop=True):
+    """Where the frames come from and how they become silhouettes (``track``, ``shape`` and,
+    without ``--no-crop``, ``calib check``)."""
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--videos", nargs="+", metavar="CAM=PATH",
                      help="per-camera video or image folder")
@@ -66,13 +67,15 @@ def add_source_args(p):
                    help="clean plates (video, image folder or image) per camera for "
                    "--segment background (default: <video-dir>/<camera>/background.*)")
     p.add_argument("--frames", default=None, metavar="START:STOP:STEP", help="frame selection")
-    p.add_argument("--no-crop", action="store_true",
-                   help="do not remove silhouette parts below the waist (legs, chair)")
+    if crop:
+        p.add_argument("--no-crop", action="store_true",
+                       help="do not remove silhouette parts below the waist (legs, chair)")
 
 
 def source_settings(args):
     """The frame-source and fitting fields of :class:`glpose.sequence.TrackSettings` from the
-    options of :func:`add_source_args`, the rig, shape and up options and the fit options."""
+    options of :func:`add_source_args`, the rig, shape and up options and the fit options
+    (those a command does not have keep their defaults)."""
     return dict(
         calib=args.calib, masks=args.masks,
         videos=parse_video_args(args.videos) if args.videos else None,
@@ -81,10 +84,9 @@ def source_settings(args):
         segment=args.segment, backdrop=args.backdrop,
         background=parse_video_args(args.background, "--background") if args.background
         else None,
-        frames=args.frames, no_crop=args.no_crop, shape=args.shape,
-        method=getattr(args, "method", "combined"),
-        fitness=args.fitness, particles=args.particles, seed=args.seed, scale=args.scale,
-        level=args.level)
+        frames=args.frames, no_crop=getattr(args, "no_crop", True), shape=args.shape,
+        **{k: getattr(args, k) for k in ("method", "fitness", "particles", "seed", "scale",
+                                         "level") if hasattr(args, k)})
 
 
 def settings_from_args(args):
