@@ -71,7 +71,9 @@ def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES):
         ``precision``, ``recall`` and ``iou`` of the other cameras' hull against the camera's
         silhouette (pixels summed over frames), the best ``shift_px`` ``[dx, dy]`` (moving the
         hull's projection onto the silhouette; +x right, +y down) and ``scale`` (about the
-        silhouette's centroid), the ``aligned_iou`` there, and ``frames`` used.
+        silhouette's centroid), the ``aligned_iou`` there, the best shift at scale 1
+        (``shift_at_scale_1_px``; the scale search can trade shift for the hull's ghost
+        volumes), and ``frames`` used.
     """
     if len(rig) < 3:
         raise ValueError("a calibration check needs at least three cameras (a hull of the "
@@ -105,20 +107,25 @@ def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES):
                 area[s] += b.sum()
         if not used:
             report[camera.name] = {"frames": 0, "precision": None, "recall": None, "iou": None,
-                                   "shift_px": None, "scale": None, "aligned_iou": None}
+                                   "shift_px": None, "scale": None, "aligned_iou": None,
+                                   "shift_at_scale_1_px": None}
             continue
-        best = None
+        best, plain = None, None
         for s in scales:
             iou = totals[s] / np.maximum(sil_total + area[s] - totals[s], 1)
             dy, dx = np.unravel_index(int(np.argmax(iou)), iou.shape)
-            if best is None or iou[dy, dx] > best[0]:
-                best = (float(iou[dy, dx]), float(s), int(dx) - max_shift, int(dy) - max_shift)
+            found = (float(iou[dy, dx]), float(s), int(dx) - max_shift, int(dy) - max_shift)
+            if best is None or found[0] > best[0]:
+                best = found
+            if s == 1.0:
+                plain = found
         report[camera.name] = {
             "frames": used,
             "precision": float(hit / max(drawn, 1)),
             "recall": float(hit / max(sil_total, 1)),
             "iou": float(hit / max(sil_total + drawn - hit, 1)),
             "shift_px": [best[2], best[3]], "scale": best[1], "aligned_iou": best[0],
+            "shift_at_scale_1_px": [plain[2], plain[3]] if plain else None,
         }
     return report
 
@@ -126,14 +133,17 @@ def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES):
 def describe(report):
     """The report as a table, one camera per line, and how to read it."""
     lines = [f"{'camera':<12} {'frames':>6} {'recall':>7} {'precision':>9} {'IoU':>6} "
-             f"{'shift px':>10} {'scale':>6} {'aligned IoU':>11}"]
+             f"{'shift px':>10} {'scale':>6} {'aligned IoU':>11} {'shift at scale 1':>16}"]
     for name, r in report.items():
         if not r["frames"]:
             lines.append(f"{name:<12} {0:>6}  (no usable frame: empty silhouette or hull)")
             continue
         shift = f"{r['shift_px'][0]:+d},{r['shift_px'][1]:+d}"
+        plain = r["shift_at_scale_1_px"]
+        plain = f"{plain[0]:+d},{plain[1]:+d}" if plain else "-"
         lines.append(f"{name:<12} {r['frames']:>6} {r['recall']:>7.3f} {r['precision']:>9.3f} "
-                     f"{r['iou']:>6.3f} {shift:>10} {r['scale']:>6.2f} {r['aligned_iou']:>11.3f}")
+                     f"{r['iou']:>6.3f} {shift:>10} {r['scale']:>6.2f} {r['aligned_iou']:>11.3f} "
+                     f"{plain:>16}")
     lines.append("The hull of fewer cameras is larger than the body, so every camera's best "
                  "scale is below 1 and its precision low: compare the cameras with each other. "
                  "A camera that is off also moves the hulls it helps carve: the cameras it "

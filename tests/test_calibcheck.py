@@ -39,5 +39,7 @@ def test_a_camera_whose_principal_point_is_off_is_found_by_its_shift(rig, tmp_pa
         assert reports["right"][c]["recall"] > 0.97
     shift = reports["off"][wrong.name]["shift_px"]
     assert -10 <= shift[0] <= -5 and abs(shift[1]) <= 3, shift  # moved back onto the person
+    plain = reports["off"][wrong.name]["shift_at_scale_1_px"]
+    assert -10 <= plain[0] <= -5 and abs(plain[1]) <= 3, plain
     for c in ("left", "right"):  # cameras that see it from the side are not blamed
         assert np.abs(reports["off"][c]["shift_px"]).max() <= 2, (c, reports["off"][c])
