@@ -66,6 +66,7 @@ def test_failed_frames_sit_out_the_shape_step():
     assert outlier_free([0.4]).tolist() == [True]
 
 
+@pytest.mark.slow  # about 90 s on 2 cores: run with --runslow
 def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
     """A subject 15 % larger than the default, two frames, two rounds at a quarter of the
     resolution. What the estimate reaches here (measured, see ARCHITECTURE): the segment
