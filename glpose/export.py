@@ -208,8 +208,8 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
 
 
 # --- joint positions ------------------------------------------------------------------
-def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False):
-    """Write joint positions as CSV: ``frame,root_x,root_y,root_z,...`` (metres).
+def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False, times=None):
+    """Write joint positions as CSV: ``frame[,time_s],root_x,root_y,root_z,...`` (metres).
 
     Parameters
     ----------
@@ -221,6 +221,8 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False)
         Frame number of each row (default ``0 .. F-1``).
     overwrite : bool
         Replace an existing file; otherwise :class:`FileExistsError`.
+    times : (F,) array_like of float, optional
+        Seconds from the start of the recording of each row: adds a ``time_s`` column.
 
     Returns
     -------
@@ -242,9 +244,14 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False)
             raise ValueError(
                 f"frame_indices must be {len(X)} integers, got {frames.dtype} {frames.shape}"
             )
-    header = ["frame"] + [f"{name}_{axis}" for name in JOINT_NAMES for axis in "xyz"]
+    stamps = [] if times is None else [f"{float(t):.6f}," for t in times]
+    if times is not None and len(stamps) != len(X):
+        raise ValueError(f"times must be {len(X)} numbers, got {len(stamps)}")
+    header = ["frame"] + (["time_s"] if stamps else []) + [
+        f"{name}_{axis}" for name in JOINT_NAMES for axis in "xyz"]
     rows = [",".join(header)]
-    rows += [f"{int(i)}," + ",".join(f"{v:.6f}" for v in x.ravel()) for i, x in zip(frames, X)]
+    rows += [f"{int(i)}," + (stamps[k] if stamps else "") + ",".join(f"{v:.6f}" for v in x.ravel())
+             for k, (i, x) in enumerate(zip(frames, X))]
     path = os.fspath(path)
     write_text_atomic(path, "\n".join(rows) + "\n", overwrite)
     return path

@@ -75,6 +75,7 @@ RESULTS = "results.jsonl"
 PART = RESULTS + ".part"
 PART_HEADER = "glpose_track"  # key of the .part file's first line
 SHEET_ROWS = 4  # about this many frames (plus the first and last) go on the overlay sheet
+DEFAULT_FPS = 25.0  # frames per second assumed for image folders and masks without --fps
 SHAPE_FILE = "shape.json"  # the shape track --fit-shape estimated (and a resumed run reuses)
 MAX_SHAPE_FRAMES = 12  # frames a shape estimate may use: each keeps an evaluator and its fits
 CHECK_FRAMES = 5  # frames the calibration check carves by default
@@ -87,7 +88,8 @@ class TrackSettings:
     Frames come from exactly one of ``masks`` (a folder laid out as
     :func:`glpose.segment.save_masks` writes it), ``videos`` (``{camera: video or image
     folder}``) or ``video_dir`` (a rig folder, :mod:`glpose.video`). Lengths are metres,
-    ``up`` a world direction, ``fps`` frames per second of the BVH and the videos.
+    ``up`` a world direction, ``fps`` the frame rate of image folders and mask sequences
+    (videos record their own; :func:`frame_rate`).
     """
 
     calib: str
@@ -111,7 +113,7 @@ class TrackSettings:
     level: int = DEFAULT_LEVEL
     save_masks: str = None
     smooth: int = 0
-    fps: float = 25.0
+    fps: float = None
     meshes: str = None
     no_overlay: bool = False
     fit_shape: int = 0  # estimate the subject's shape on this many frames first (0: no)
@@ -123,7 +125,7 @@ class TrackSettings:
 RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up", "segment",
                    "backdrop", "background", "frames", "no_crop", "shape", "method", "fitness",
                    "particles", "seed", "scale", "level", "save_masks", "fit_shape",
-                   "shape_rounds")
+                   "shape_rounds", "fps")
 
 
 def result_settings(settings, rig=None, shape=None, files=()):
@@ -355,6 +357,11 @@ class FrameSource:
     def has_images(self):
         return self._video is not None
 
+    @property
+    def fps(self):
+        """The videos' recorded frame rate, or None (image folders, masks)."""
+        return self._video.fps if self._video is not None else None
+
     def __len__(self):
         return len(self.indices)
 
@@ -422,6 +429,32 @@ def _on_sheet(k, n):
     return k == 0 or k == n - 1 or k % max(1, n // SHEET_ROWS) == 0
 
 
+def frame_rate(settings, source):
+    """Frames per second of the sequence: the videos' recorded rate, else ``settings.fps``,
+    else :data:`DEFAULT_FPS` (with a warning).
+
+    Raises
+    ------
+    InputError
+        If ``settings.fps`` contradicts the rate the videos record (more than 0.1 % apart).
+    """
+    recorded = source.fps
+    if recorded is not None:
+        if settings.fps is not None and abs(settings.fps - recorded) > 1e-3 * recorded:
+            raise InputError(f"--fps {settings.fps:g} contradicts the {recorded:g} fps the videos "
+                             "record; --fps is for image folders and mask sequences")
+        return float(recorded)
+    if settings.fps is None:
+        log.warning("the frames record no frame rate: assuming %g fps (pass --fps)", DEFAULT_FPS)
+        return DEFAULT_FPS
+    return float(settings.fps)
+
+
+def frame_step(indices):
+    """Frames of the source between two selected frames (the median step; 1 for one frame)."""
+    return float(np.median(np.diff(indices))) if len(indices) > 1 else 1.0
+
+
 def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
     """Track a sequence and write its outputs into the folder ``out`` (module docstring).
 
@@ -462,6 +495,7 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
 
 def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
     n = len(source)
+    fps = frame_rate(settings, source)
     overlays = source.has_images and not settings.no_overlay
     part_path = out / PART
     leftover = os.path.lexists(part_path)
@@ -503,7 +537,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
         if part is not None:
             part.close()
         raise
-    videos = OverlayVideos(out, pinhole, settings.fps)
+    videos = OverlayVideos(out, pinhole, fps / frame_step(source.indices))
     sheets, written = [], []
     try:
         with Evaluator(model, pinhole, level=settings.level, scale=settings.scale) as ev, \
@@ -525,7 +559,8 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
                     fit, counts, reinit = tracker.fit_frame(m)
                     row = result_dict(fit, model, pinhole, counts, ev.observed_pixels, "track",
                                       settings.fitness, settings.seed, settings.scale,
-                                      frame=int(index), reinitialised=bool(reinit),
+                                      frame=int(index), time_s=float(index / fps),
+                                      reinitialised=bool(reinit),
                                       pose_vector=[float(v) for v in fit.pose])
                     part.append(row)
                     if fit.quality and fit.quality["poor"]:
@@ -548,7 +583,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
         rows = part.rows
         text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)
         written.append(write_text_atomic(out / RESULTS, text, overwrite))
-        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite)
+        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps)
         written += videos.commit(overwrite)
     except BaseException:
         videos.discard()
@@ -671,13 +706,13 @@ def check_calibration(settings, out=None, n_frames=CHECK_FRAMES, overwrite=False
     return report
 
 
-def _write_outputs(out, settings, model, up, rows, sheets, overwrite):
+def _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps):
     poses = np.array([r["pose_vector"] for r in rows])
     indices = [int(r["frame"]) for r in rows]
     written = [write_bvh(out / "motion.bvh", poses, model.shape, up=up,
-                         frame_time=1.0 / settings.fps, overwrite=overwrite),
+                         frame_time=frame_step(indices) / fps, overwrite=overwrite),
                write_joints_csv(out / "joints.csv", model.joint_positions(poses), indices,
-                                overwrite=overwrite)]
+                                overwrite=overwrite, times=[i / fps for i in indices])]
     if settings.smooth:
         smooth = smooth_poses(poses, settings.smooth)
         lines = [json_text({"frame": i, "filter": f"centred moving average, {settings.smooth} "

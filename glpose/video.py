@@ -69,6 +69,8 @@ class VideoSource:
     ----------
     size : (int, int)
         Frame (width, height) in pixels.
+    fps : float or None
+        The frame rate the container records (None when it records none).
     """
 
     def __init__(self, path):
@@ -80,6 +82,8 @@ class VideoSource:
             raise InputError("OpenCV cannot open this video (unknown format or codec)", self.path)
         self.size = (int(self._cap.get(cv2.CAP_PROP_FRAME_WIDTH)),
                      int(self._cap.get(cv2.CAP_PROP_FRAME_HEIGHT)))
+        fps = float(self._cap.get(cv2.CAP_PROP_FPS))
+        self.fps = fps if np.isfinite(fps) and 0 < fps <= 10000 else None  # None: not recorded
         self._count = self._decodable_count()
         if self._count == 0:
             raise InputError("the video has no decodable frames", self.path)
@@ -164,6 +168,7 @@ class ImageFolderSource:
         if not self.path.is_dir():
             raise InputError("image folder not found", self.path)
         self.files = _images_in(self.path)
+        self.fps = None  # an image folder records no frame rate
         if not self.files:
             raise InputError(f"no images ({' '.join(IMAGE_SUFFIXES)}) in the folder", self.path)
         self.size = self._load(self.files[0]).shape[1::-1]
@@ -355,6 +360,8 @@ class MultiCameraFrames:
         The selected frame indices, in iteration order.
     n_available : int
         Frames of the shortest source.
+    fps : float or None
+        The videos' common frame rate (None for image folders).
     """
 
     def __init__(self, sources, rig, frames=None):
@@ -369,6 +376,13 @@ class MultiCameraFrames:
                     f"calibrated for {camera.size[0]}x{camera.size[1]}", source.path)
         self.n_available = min(len(s) for s in self.sources.values())
         self.frames = select_frames(frames, self.n_available)
+        rates = {n: s.fps for n, s in self.sources.items() if s.fps is not None}
+        if rates and max(rates.values()) > 1.001 * min(rates.values()):
+            self.close()
+            listed = ", ".join(f"{n} {r:g}" for n, r in sorted(rates.items()))
+            raise InputError(f"the cameras' videos record different frame rates ({listed} fps); "
+                             "frames would not be synchronised")
+        self.fps = min(rates.values()) if rates else None
 
     def __len__(self):
         return len(self.frames)

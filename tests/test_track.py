@@ -6,6 +6,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+from bvh import Bvh
 
 from glpose.body import BodyModel
 from glpose.calibration import load_rig
@@ -33,10 +34,15 @@ def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
     out = tmp_path / "out"
     argv = ["track", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
             str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--smooth", "3",
-            "--out", str(out)]
+            "--fps", "50", "--out", str(out)]
     assert main(argv) == 0
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert [r["frame"] for r in rows] == [0, 10]
+    assert [r["time_s"] for r in rows] == [0.0, 0.2]  # frame / fps
+    with open(out / "motion.bvh") as f:  # an independent reader: the bvh package
+        assert Bvh(f.read()).frame_time == pytest.approx(10 / 50)  # the --frames step / fps
+    header, first, second = (out / "joints.csv").read_text().splitlines()
+    assert header.startswith("frame,time_s,root_x") and second.startswith("10,0.200000,")
     assert all(min(c["iou"] for c in r["cameras"].values()) > 0.7 for r in rows)
     assert rows[1]["evaluations"] < rows[0]["evaluations"]  # tracked, not re-fitted
     assert "MOTION\nFrames: 2" in (out / "motion.bvh").read_text()
@@ -54,6 +60,10 @@ def test_track_real_recording_two_frames(gl_session, tmp_path):
     assert main(argv) == 0
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert [r["frame"] for r in rows] == [200, 205]
+    assert [r["time_s"] for r in rows] == [4.0, 4.1]  # the AVIs record 50 fps
+    with open(out / "motion.bvh") as f:
+        assert Bvh(f.read()).frame_time == pytest.approx(5 / 50)  # step 5 at 50 fps
+    assert main(argv[:-2] + ["--fps", "25", "--out", str(tmp_path / "other")]) == 2
     for r in rows:
         for name, c in r["cameras"].items():
             assert c["precision"] > 0.9, (name, c)  # the model lies inside the person

@@ -41,7 +41,11 @@ def add_parser(sub):
     add_fit_args(p)
     p.add_argument("--smooth", type=odd_window, default=0, metavar="W",
                    help="also write smoothed.jsonl: centred moving average over W frames (odd)")
-    p.add_argument("--fps", type=frame_rate, default=25.0, help="frame rate for BVH and videos")
+    p.add_argument("--fps", type=frame_rate, default=None,
+                   help="frame rate of image folders and mask sequences (videos record theirs; "
+                   "a different --fps is an error); default 25. The BVH frame time is the "
+                   "--frames step over it, and every result row, CSV row and overlay video is "
+                   "timed from it")
     p.add_argument("--meshes", choices=("obj", "ply", "glb"), help="also write a mesh per frame")
     p.add_argument("--no-overlay", action="store_true", help="skip the overlay videos and sheets")
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
