@@ -22,6 +22,7 @@ the meaningful figure and precision is low everywhere with few cameras; compare 
 each other rather than against a fixed threshold.
 """
 
+import cv2
 import numpy as np
 
 from .hull import splat, visual_hull
@@ -33,8 +34,6 @@ SCALES = tuple(np.round(np.arange(0.80, 1.1001, 0.02), 2))  # scales searched ab
 
 def _scaled(mask, scale, centre):
     """``mask`` (h, w) float scaled by ``scale`` about ``centre`` (u, v), nearest pixel."""
-    import cv2
-
     if scale == 1.0:
         return mask
     cu, cv = centre
@@ -43,11 +42,17 @@ def _scaled(mask, scale, centre):
     return cv2.warpAffine(mask, M, (w, h), flags=cv2.INTER_NEAREST)
 
 
-def _correlation(a, b, r):
-    """``out[dy + r, dx + r] = sum_x a(x) b(x - d)`` for shifts ``|dx|, |dy| <= r`` (FFT)."""
+def _spectrum(a, r):
+    """The zero-padded FFT of an image (h, w) for :func:`_correlation` with shifts up to r."""
     h, w = a.shape
+    return np.fft.rfft2(a, (h + r, w + r))
+
+
+def _correlation(fa, b, r):
+    """``out[dy + r, dx + r] = sum_x a(x) b(x - d)`` for shifts ``|dx|, |dy| <= r`` (FFT), with
+    ``fa = _spectrum(a, r)`` (computed once per silhouette, for every scale of ``b``)."""
+    h, w = b.shape
     H, W = h + r, w + r
-    fa = np.fft.rfft2(a, (H, W))
     fb = np.fft.rfft2(b, (H, W))
     full = np.fft.irfft2(fa * np.conj(fb), (H, W))  # circular: index d mod (H, W)
     rows = np.r_[H - r : H, 0 : r + 1]
@@ -99,10 +104,10 @@ def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES):
             drawn += proj.sum()
             vs, us = np.nonzero(sil)
             centre = (us.mean(), vs.mean())
-            a = sil.astype(np.float64)
+            fa = _spectrum(sil.astype(np.float64), max_shift)
             for s in scales:
                 b = _scaled(proj.astype(np.float32), s, centre).astype(np.float64)
-                corr = _correlation(a, b, max_shift)
+                corr = _correlation(fa, b, max_shift)
                 totals[s] = corr if totals[s] is None else totals[s] + corr
                 area[s] += b.sum()
         if not used:

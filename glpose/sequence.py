@@ -605,6 +605,40 @@ def spread_frames(indices, n):
     return [indices[i] for i in picks]
 
 
+def _check_outputs(paths, overwrite):
+    """The up-front check of a command's output files (None entries are not asked for)."""
+    paths = [Path(p) for p in paths if p is not None]
+    refuse_existing(paths, overwrite)
+    for path in paths:
+        check_writable(path, overwrite)
+
+
+def _selected_indices(settings, rig):
+    """The frame indices ``settings`` selects (every source checked, nothing decoded)."""
+    source = FrameSource(settings, rig)
+    source.close()
+    return source.indices
+
+
+def _spread_masks(settings, rig, prepare, indices, n, what):
+    """``n`` frames spread over ``indices`` (:func:`spread_frames`) and their silhouettes
+    prepared by ``prepare`` (:class:`glpose.pipeline.MaskPreparation`), for ``what`` (named in
+    the errors): refused for ``--segment mog2`` (its background model needs every frame) and
+    for ``n`` outside 1 to :data:`MAX_SHAPE_FRAMES`."""
+    if settings.masks is None and settings.segment == "mog2":
+        raise InputError(f"{what} reads a few frames spread over the sequence, which --segment "
+                         "mog2 cannot segment; use --segment background or chroma, or --masks")
+    n = int(n)
+    if not 1 <= n <= MAX_SHAPE_FRAMES:
+        raise InputError(f"{what} uses 1 to {MAX_SHAPE_FRAMES} frames, asked for {n}")
+    chosen = spread_frames(indices, n)
+    source = FrameSource(dataclasses.replace(settings, frames=chosen), rig)
+    try:
+        return chosen, [prepare(masks) for _, _, masks, _ in source.frames(lambda k: True)]
+    finally:
+        source.close()
+
+
 def estimate_shape(settings, rig, up, start, indices, progress=None):
     """The subject's shape (:class:`glpose.shapefit.ShapeEstimator`) from ``settings.fit_shape``
     of the selected frame ``indices`` (:func:`spread_frames`), their silhouettes prepared as
@@ -622,20 +656,9 @@ def estimate_shape(settings, rig, up, start, indices, progress=None):
         For ``--segment mog2`` (its background model needs every frame, not a few spread
         over the sequence) or more than :data:`MAX_SHAPE_FRAMES` frames.
     """
-    if settings.masks is None and settings.segment == "mog2":
-        raise InputError("shape estimation reads a few frames spread over the sequence, which "
-                         "--segment mog2 cannot segment; use --segment background or chroma, "
-                         "or --masks")
-    n = int(settings.fit_shape)
-    if not 1 <= n <= MAX_SHAPE_FRAMES:
-        raise InputError(f"shape estimation uses 1 to {MAX_SHAPE_FRAMES} frames, asked for {n}")
-    chosen = spread_frames(indices, n)
     prepare = MaskPreparation(rig, up, None if settings.no_crop else start)
-    source = FrameSource(dataclasses.replace(settings, frames=chosen), rig)
-    try:
-        frames = [prepare(masks) for _, _, masks, _ in source.frames(lambda k: True)]
-    finally:
-        source.close()
+    chosen, frames = _spread_masks(settings, rig, prepare, indices, settings.fit_shape,
+                                   "shape estimation")
     model = BodyModel(start, up=up, max_level=settings.level)
     with ShapeEstimator(model, prepare.rig, frames, scale=settings.scale, level=settings.level,
                         fitness=settings.fitness, seed=settings.seed, progress=progress,
@@ -653,21 +676,17 @@ def shape_from_sequence(settings, out, report=None, overwrite=False, progress=No
     :meth:`glpose.shape.SubjectShape.load` reads it) and, if given, the estimate's record
     (:meth:`glpose.shapefit.ShapeFit.summary`) to ``report``. Every input and both outputs are
     checked before any work. Returns the :class:`~glpose.shapefit.ShapeFit`."""
-    outputs = [Path(out)] + ([Path(report)] if report is not None else [])
-    refuse_existing(outputs, overwrite)
-    for path in outputs:
-        check_writable(path, overwrite)
+    _check_outputs([out, report], overwrite)
     rig = load_rig_checked(settings.calib, settings.units, settings.size)
     up = world_up(settings.up, rig)
     start = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
-    source = FrameSource(settings, rig)
-    source.close()
-    if len(source.indices) > MAX_SHAPE_FRAMES:
-        raise InputError(f"--frames selects {len(source.indices)} frames; a shape estimate uses "
+    indices = _selected_indices(settings, rig)
+    if len(indices) > MAX_SHAPE_FRAMES:
+        raise InputError(f"--frames selects {len(indices)} frames; a shape estimate uses "
                          f"at most {MAX_SHAPE_FRAMES}: pick frames with different poses, e.g. "
-                         f"--frames 0::{-(-len(source.indices) // MAX_SHAPE_FRAMES)} over these")
-    settings = dataclasses.replace(settings, fit_shape=len(source.indices))
-    fit = estimate_shape(settings, rig, up, start, source.indices, progress)
+                         f"--frames 0::{-(-len(indices) // MAX_SHAPE_FRAMES)} over these")
+    settings = dataclasses.replace(settings, fit_shape=len(indices))
+    fit = estimate_shape(settings, rig, up, start, indices, progress)
     fit.shape.save(out, overwrite=overwrite)
     if report is not None:
         write_json(report, fit.summary(), overwrite=overwrite)
@@ -680,26 +699,11 @@ def check_calibration(settings, out=None, n_frames=CHECK_FRAMES, overwrite=False
     (JSON) if given. Returns the report."""
     from .calibcheck import check_rig
 
-    if out is not None:
-        refuse_existing([Path(out)], overwrite)
-        check_writable(out, overwrite)
+    _check_outputs([out], overwrite)
     rig = load_rig_checked(settings.calib, settings.units, settings.size)
-    up = world_up(settings.up, rig)
-    source = FrameSource(settings, rig)
-    source.close()
-    if settings.masks is None and settings.segment == "mog2":
-        raise InputError("the check reads a few frames spread over the sequence, which "
-                         "--segment mog2 cannot segment; use --segment background or chroma, "
-                         "or --masks")
-    if not 1 <= int(n_frames) <= MAX_SHAPE_FRAMES:
-        raise InputError(f"the check carves 1 to {MAX_SHAPE_FRAMES} frames, asked for {n_frames}")
-    chosen = spread_frames(source.indices, int(n_frames))
-    prepare = MaskPreparation(rig, up)
-    source = FrameSource(dataclasses.replace(settings, frames=chosen), rig)
-    try:
-        frames = [prepare(masks) for _, _, masks, _ in source.frames(lambda k: True)]
-    finally:
-        source.close()
+    prepare = MaskPreparation(rig, world_up(settings.up, rig))
+    chosen, frames = _spread_masks(settings, rig, prepare, _selected_indices(settings, rig),
+                                   n_frames, "the calibration check")
     report = {"frames": chosen, "cameras": check_rig(prepare.rig, frames)}
     if out is not None:
         write_json(out, report, overwrite=overwrite)

@@ -20,7 +20,7 @@ through :meth:`glpose.body.BodyModel.reshaped`, so a shape step needs no new GPU
 """
 
 import time
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -222,8 +222,7 @@ class ShapeEstimator:
         there (:meth:`held_poses`). ``frames`` (bool (F,) or indices) picks the frames the
         poses belong to (default all)."""
         shapes = np.atleast_2d(shapes)
-        index = np.arange(len(self.frames)) if frames is None else np.arange(
-            len(self.frames))[frames]
+        index = np.arange(len(self.frames))[slice(None) if frames is None else frames]
         out = np.empty((len(shapes), len(index)))
         views = [self.model.reshaped(shape_from_vector(x, self.model.shape)) for x in shapes]
         held = [poses if targets is None else self.held_poses(v, poses, targets) for v in views]
@@ -247,28 +246,33 @@ class ShapeEstimator:
         view = self.model.reshaped(shape)
         targets = view.joint_positions(poses)[:, [JOINT_INDEX[j] for j in HELD_JOINTS]]
         x0 = np.clip(shape_vector(shape), *bounds)
+        def mean_cost(X):
+            return self.frame_costs(X, poses, targets, frames).mean(axis=1)
+
+        # the overall size first (the first poses were fitted without it), then the proportions
         size = PSO(np.array([SCALE_BOUNDS]).T, self.particles,
                    ExponentialInertia(SHAPE_CHANGES, w_start=0.5), rng,
                    np.r_[1.0, rng.uniform(*SCALE_BOUNDS, self.particles - 1)][:, None])
-        while not size.done:  # the overall size first: the first poses were fitted without it
-            X = np.clip(x0 * size.ask(), *bounds)
-            size.tell(self.frame_costs(X, poses, targets, frames).mean(axis=1))
-            if self.progress is not None:
-                self.progress(f"size round {round_index}", size.iterations, size.gbest_cost,
-                              size.schedule.w, self.evaluations)
+        self._minimise(size, lambda F: mean_cost(np.clip(x0 * F, *bounds)),
+                       f"size round {round_index}")
         x0 = np.clip(x0 * size.gbest_pos[0], *bounds)
         spread = SHAPE_SIGMA * (bounds[1] - bounds[0])
         n = SHAPE_PARTICLES
         init = np.vstack([x0, x0 + rng.normal(0.0, 1.0, (n - 1, len(x0))) * spread])
         swarm = PSO(bounds, n, ExponentialInertia(SHAPE_CHANGES, w_start=0.5), rng, init)
-        while not swarm.done:
-            swarm.tell(self.frame_costs(swarm.ask(), poses, targets, frames).mean(axis=1))
-            if self.progress is not None:
-                self.progress(f"shape round {round_index}", swarm.iterations,
-                              swarm.gbest_cost, swarm.schedule.w, self.evaluations)
+        self._minimise(swarm, mean_cost, f"shape round {round_index}")
         best = shape_from_vector(swarm.gbest_pos, self.model.shape)
         held = self.held_poses(self.model.reshaped(best), poses, targets)
         return best, held, float(swarm.gbest_cost)
+
+    def _minimise(self, swarm, cost, name):
+        """Run ``swarm`` (:class:`glpose.pso.PSO`) on ``cost(X (P, d)) -> (P,)`` to its end,
+        reporting each iteration to the progress callback as stage ``name``."""
+        while not swarm.done:
+            swarm.tell(cost(swarm.ask()))
+            if self.progress is not None:
+                self.progress(name, swarm.iterations, swarm.gbest_cost, swarm.schedule.w,
+                              self.evaluations)
 
     # --- the alternation -------------------------------------------------------------
     def run(self, start=None, rounds=ROUNDS):
@@ -302,7 +306,7 @@ def outlier_free(costs, ratio=OUTLIER_RATIO):
 def _record(round_index, step, costs, shape, used=None):
     costs = np.atleast_1d(np.asarray(costs, dtype=np.float64))
     out = {"round": round_index, "step": step, "cost": float(costs.mean()),
-           "shape": {f.name: float(getattr(shape, f.name)) for f in fields(shape)}}
+           "shape": shape.to_dict()}
     if step == "poses":
         out["frame_costs"] = [float(c) for c in costs]
     if used is not None:

@@ -52,7 +52,7 @@ def add_parser(sub):
                    f"at most {MAX_SHAPE_FRAMES})")
     a.add_argument("--out", type=Path, metavar="REPORT.json", help="also write the report")
     a.add_argument("--overwrite", action="store_true", help="replace REPORT if it exists")
-    a.set_defaults(func=run_check, shape=None)
+    a.set_defaults(func=run_check)
 
 
 def run_convert(args):

@@ -88,9 +88,9 @@ def source_settings(args):
         segment=args.segment, backdrop=args.backdrop,
         background=parse_video_args(args.background, "--background") if args.background
         else None,
-        frames=args.frames, no_crop=getattr(args, "no_crop", True), shape=args.shape,
-        **{k: getattr(args, k) for k in ("method", "fitness", "particles", "seed", "scale",
-                                         "level") if hasattr(args, k)})
+        frames=args.frames, no_crop=getattr(args, "no_crop", True),
+        **{k: getattr(args, k) for k in ("shape", "method", "fitness", "particles", "seed",
+                                         "scale", "level") if hasattr(args, k)})
 
 
 def settings_from_args(args):
