@@ -1,4 +1,16 @@
-"""Motion-capture exports of a fitted pose sequence: BVH, joint CSV and mesh sequences.
+"""Motion-capture exports of a fitted pose sequence: BVH, TRC, C3D, joint CSV and meshes.
+
+Export axes
+-----------
+Poses are fitted in the calibration's world frame, whose up is any direction (``+z`` for
+the studio rig, ``-z`` for Utrecht). The motion files are written in an *export frame*
+(:func:`export_rotation`): ``"y"`` turns the world by the smallest rotation that takes its
+up onto ``+Y`` (Blender's BVH importer, OpenSim and glTF expect Y-up; for a z-up world it
+is ``(x, y, z) -> (x, z, -y)``, the inverse of Blender's Y-up-to-Z-up conversion),
+``"z"`` onto ``+Z`` (Vicon/Visual3D's convention), ``"keep"`` leaves the world frame as it
+is. Positions and the root orientation are turned together, so joint angles below the root
+do not change. A half turn about ``x`` is used when up is exactly opposite the target
+axis, as in :func:`glpose.skeleton.base_rotation`.
 
 BVH layout
 ----------
@@ -33,9 +45,10 @@ expect); ``"m"`` and ``"mm"`` are accepted too.
 import os
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from .body import DEFAULT_LEVEL, export_mesh
-from .fileio import write_text_atomic
+from .fileio import write_bytes_atomic, write_text_atomic
 from .shape import SubjectShape
 from .skeleton import (
     JOINT_NAMES,
@@ -52,6 +65,46 @@ DEFAULT_FRAME_TIME = 1.0 / 25.0  # seconds per frame (25 fps video)
 MESH_FORMATS = ("obj", "ply", "glb")
 _GIMBAL_EPS = 1e-9  # |cos| of the middle Euler angle below which the twist is set to 0
 _CHILDREN = [[c for c in range(N_JOINTS) if PARENTS[c] == j] for j in range(N_JOINTS)]
+
+
+EXPORT_UPS = ("y", "z", "keep")
+_AXES = {"y": np.array([0.0, 1.0, 0.0]), "z": np.array([0.0, 0.0, 1.0])}
+# Pose2Sim's marker names (its HALPE_26 / COCO skeletons) where a glpose joint has one;
+# the three clavicle joints share one location and give one marker, the chest point
+# between the shoulders that Pose2Sim calls Neck.
+TRC_MARKERS = (("Hip", "root"), ("Neck", "clavicle_neck"), ("HeadBase", "head_base"),
+               ("Head", "head_top"), ("LShoulder", "l_shoulder"), ("LElbow", "l_elbow"),
+               ("LWrist", "l_wrist"), ("RShoulder", "r_shoulder"), ("RElbow", "r_elbow"),
+               ("RWrist", "r_wrist"))
+
+
+def export_rotation(up, export_up="y"):
+    """Rotation (3, 3) from the world frame into the export frame (module docstring).
+
+    Parameters
+    ----------
+    up : (3,) array_like
+        World up direction of the fitted poses (any length > 0).
+    export_up : {"y", "z", "keep"}
+        The export frame's up axis; ``"keep"`` returns the identity.
+
+    Returns
+    -------
+    R : (3, 3) float64
+        ``x_export = R @ x_world``; ``R @ up`` is the export up axis.
+    """
+    if export_up not in EXPORT_UPS:
+        raise ValueError(f"unknown export up {export_up!r}; valid: {', '.join(EXPORT_UPS)}")
+    if export_up == "keep":
+        return np.eye(3)
+    u = np.asarray(up, dtype=np.float64)
+    u = u / np.linalg.norm(u)
+    a = _AXES[export_up]
+    axis, c = np.cross(u, a), float(u @ a)
+    if np.linalg.norm(axis) < 1e-12:
+        return np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])  # half turn about x
+    return Rotation.from_rotvec(axis / np.linalg.norm(axis) * np.arccos(np.clip(c, -1, 1))
+                                ).as_matrix()
 
 
 def _check_poses(poses, path=None):
@@ -100,7 +153,7 @@ def bvh_rest_rotations():
     return T[:, :3, :3]
 
 
-def bvh_channels(poses, shape, up=(0.0, 0.0, 1.0)):
+def bvh_channels(poses, shape, up=(0.0, 0.0, 1.0), axes=None):
     """BVH joint offsets and per-frame channel values (module docstring), metres/degrees.
 
     Parameters
@@ -110,6 +163,8 @@ def bvh_channels(poses, shape, up=(0.0, 0.0, 1.0)):
     shape : glpose.shape.SubjectShape
     up : (3,) array_like
         World up direction (see :func:`glpose.skeleton.base_rotation`).
+    axes : (3, 3) array_like, optional
+        Rotation from the world into the file's frame (:func:`export_rotation`); default none.
 
     Returns
     -------
@@ -118,13 +173,18 @@ def bvh_channels(poses, shape, up=(0.0, 0.0, 1.0)):
     end_sites : (12, 3) float64
         ``End Site`` offset of each leaf joint, metres; zeros for inner joints.
     root_position : (F, 3) float64
-        Root location, metres, world frame.
+        Root location, metres, world (or export) frame.
     angles : (F, 12, 3) float64
         ``(Xrotation, Zrotation, Yrotation)`` of every joint, degrees.
     """
     poses = _check_poses(poses)
     C = bvh_rest_rotations()
     W, X = forward_kinematics(poses, shape, up=up)
+    if axes is not None:  # the whole motion turned into the export frame
+        A = np.asarray(axes, dtype=np.float64)
+        W = W.copy()
+        W[..., :3, :3] = A @ W[..., :3, :3]
+        X = X @ A.T
     B = W[..., :3, :3] @ np.swapaxes(C, -1, -2)  # F x 12 x 3 x 3: B_j = W_j C_j^-1
     Q = B.copy()
     Q[:, 1:] = np.swapaxes(B[:, PARENTS[1:]], -1, -2) @ B[:, 1:]  # B_parent^-1 B_j
@@ -164,7 +224,7 @@ def _hierarchy(j, depth, offsets, end_sites, lines, order):
 
 
 def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_TIME,
-              units="cm", overwrite=False):  # fmt: skip
+              units="cm", overwrite=False, axes=None):  # fmt: skip
     """Write a pose sequence as a BVH motion-capture file (layout: module docstring).
 
     Parameters
@@ -183,6 +243,9 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
         Length unit of offsets and root positions in the file.
     overwrite : bool
         Replace an existing file; otherwise :class:`FileExistsError`.
+    axes : (3, 3) array_like, optional
+        Rotation from the world into the file's frame (:func:`export_rotation`); default
+        none: the MOTION is in the world frame given by ``up``.
 
     Returns
     -------
@@ -193,7 +256,8 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
     frame_time = float(frame_time)
     if not np.isfinite(frame_time) or frame_time <= 0:
         raise ValueError(f"frame_time must be a positive number of seconds, got {frame_time}")
-    offsets, end_sites, root_position, angles = bvh_channels(_check_poses(poses, path), shape, up)
+    offsets, end_sites, root_position, angles = bvh_channels(_check_poses(poses, path), shape, up,
+                                                          axes)
     scale = UNIT_SCALE[units]
     lines = ["HIERARCHY"]
     order = []  # joints in file (depth-first) order: the order of the MOTION columns
@@ -208,7 +272,37 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
 
 
 # --- joint positions ------------------------------------------------------------------
-def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False, times=None):
+def _check_joints(joint_positions, path):
+    X = np.asarray(joint_positions, dtype=np.float64)
+    if X.ndim == 2:
+        X = X[None]
+    if X.ndim != 3 or X.shape[1:] != (N_JOINTS, 3) or len(X) == 0:
+        raise ValueError(f"joint_positions must have shape (F, {N_JOINTS}, 3) with F >= 1, got "
+                         f"{X.shape}")
+    if not np.isfinite(X).all():
+        raise ValueError(f"{os.fspath(path)}: refusing to write non-finite joint positions "
+                         "(NaN or Infinity)")
+    return X
+
+
+def _check_column(values, n, what):
+    values = list(values)
+    if len(values) != n:
+        raise ValueError(f"{what} must be {n} values, got {len(values)}")
+    return values
+
+
+def _cell(v):
+    """A CSV cell: empty for a missing value, bools as 0/1, numbers with 6 decimals."""
+    if v is None or (isinstance(v, float) and not np.isfinite(v)):
+        return ""
+    if isinstance(v, (bool, np.bool_)):
+        return str(int(v))
+    return f"{float(v):.6f}"
+
+
+def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False, times=None,
+                     columns=None):  # fmt: skip
     """Write joint positions as CSV: ``frame[,time_s],root_x,root_y,root_z,...`` (metres).
 
     Parameters
@@ -216,26 +310,22 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False,
     path : str or os.PathLike
         Output ``.csv`` file; written atomically.
     joint_positions : (F, 12, 3) or (12, 3) array_like, float
-        World joint positions, metres, in :data:`glpose.skeleton.JOINT_NAMES` order.
+        Joint positions, metres, in :data:`glpose.skeleton.JOINT_NAMES` order.
     frame_indices : (F,) array_like of int, optional
         Frame number of each row (default ``0 .. F-1``).
     overwrite : bool
         Replace an existing file; otherwise :class:`FileExistsError`.
     times : (F,) array_like of float, optional
         Seconds from the start of the recording of each row: adds a ``time_s`` column.
+    columns : dict of str to sequence, optional
+        More columns after the joints, ``{name: F values}`` (numbers, bools as 0/1, None
+        as an empty cell), e.g. the per-part confidence.
 
     Returns
     -------
     path : str
     """
-    X = np.asarray(joint_positions, dtype=np.float64)
-    if X.ndim == 2:
-        X = X[None]
-    if X.ndim != 3 or X.shape[1:] != (N_JOINTS, 3):
-        raise ValueError(f"joint_positions must have shape (F, {N_JOINTS}, 3), got {X.shape}")
-    if not np.isfinite(X).all():
-        raise ValueError(f"{os.fspath(path)}: refusing to write non-finite joint positions "
-                         "(NaN or Infinity)")
+    X = _check_joints(joint_positions, path)
     if frame_indices is None:
         frames = np.arange(len(X))
     else:
@@ -247,13 +337,131 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False,
     stamps = [] if times is None else [f"{float(t):.6f}," for t in times]
     if times is not None and len(stamps) != len(X):
         raise ValueError(f"times must be {len(X)} numbers, got {len(stamps)}")
+    columns = {k: _check_column(v, len(X), f"column {k!r}") for k, v in (columns or {}).items()}
     header = ["frame"] + (["time_s"] if stamps else []) + [
-        f"{name}_{axis}" for name in JOINT_NAMES for axis in "xyz"]
+        f"{name}_{axis}" for name in JOINT_NAMES for axis in "xyz"] + list(columns)
     rows = [",".join(header)]
-    rows += [f"{int(i)}," + (stamps[k] if stamps else "") + ",".join(f"{v:.6f}" for v in x.ravel())
-             for k, (i, x) in enumerate(zip(frames, X))]
+    for k, (i, x) in enumerate(zip(frames, X)):
+        cells = [f"{v:.6f}" for v in x.ravel()] + [_cell(c[k]) for c in columns.values()]
+        rows.append(f"{int(i)}," + (stamps[k] if stamps else "") + ",".join(cells))
     path = os.fspath(path)
     write_text_atomic(path, "\n".join(rows) + "\n", overwrite)
+    return path
+
+
+def _markers(X):
+    """The :data:`TRC_MARKERS` positions (F, M, 3) of joint positions (F, 12, 3)."""
+    return X[:, [JOINT_NAMES.index(j) for _, j in TRC_MARKERS]]
+
+
+def _check_rate(rate):
+    rate = float(rate)
+    if not np.isfinite(rate) or rate <= 0:
+        raise ValueError(f"the data rate must be a positive number of frames per second, got "
+                         f"{rate}")
+    return rate
+
+
+def write_trc(path, joint_positions, times, rate, units="mm", overwrite=False):
+    """Write joint positions as an OpenSim / Pose2Sim marker file (``.trc``).
+
+    The layout is the one OpenSim's ``TRCFileAdapter`` reads and writes: a
+    ``PathFileType 4 (X/Y/Z)`` line, the eight keys ``DataRate CameraRate NumFrames
+    NumMarkers Units OrigDataRate OrigDataStartFrame OrigNumFrames`` and their values, the
+    ``Frame# Time`` and marker-name line, the ``X1 Y1 Z1 ...`` line, a blank line, then one
+    tab-separated row per frame (``Frame#`` counts from 1). The markers are
+    :data:`TRC_MARKERS` (Pose2Sim's names where it has one). OpenSim refuses rows with
+    more columns than ``2 + 3 * NumMarkers``, so the file holds positions only; the
+    per-part confidence is in ``joints.csv`` and ``results.jsonl``.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Output ``.trc`` file; written atomically.
+    joint_positions : (F, 12, 3) array_like
+        Joint positions, metres, in the file's frame (:func:`export_rotation`).
+    times : (F,) array_like
+        Seconds of each frame from the start of the recording.
+    rate : float
+        Frames per second of the rows (the ``DataRate``: video rate over the frame step).
+    units : {"mm", "m", "cm"}
+        Length unit of the file (Pose2Sim writes ``m``, OpenSim's examples ``mm``).
+    overwrite : bool
+
+    Returns
+    -------
+    path : str
+    """
+    if units not in UNIT_SCALE:
+        raise ValueError(f"unknown TRC units {units!r}; valid: {', '.join(UNIT_SCALE)}")
+    X = _markers(_check_joints(joint_positions, path)) * UNIT_SCALE[units]
+    times = _check_column(times, len(X), "times")
+    rate = _check_rate(rate)
+    names = [m for m, _ in TRC_MARKERS]
+    path = os.fspath(path)
+    n, m = len(X), len(names)
+    lines = [f"PathFileType\t4\t(X/Y/Z)\t{os.path.basename(path)}",
+             "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\t"
+             "OrigDataStartFrame\tOrigNumFrames",
+             f"{rate:g}\t{rate:g}\t{n}\t{m}\t{units}\t{rate:g}\t1\t{n}",
+             "Frame#\tTime\t" + "\t\t\t".join(names) + "\t\t",
+             "\t\t" + "\t".join(f"{a}{k + 1}" for k in range(m) for a in "XYZ"),
+             ""]
+    lines += [f"{f + 1}\t{float(t):.6f}\t" + "\t".join(f"{v:.6f}" for v in
+                                                       np.round(x.ravel(), 6) + 0.0)
+              for f, (t, x) in enumerate(zip(times, X))]
+    write_text_atomic(path, "\n".join(lines) + "\n", overwrite)
+    return path
+
+
+def write_c3d(path, joint_positions, rate, first_frame=1, export_up="y", overwrite=False):
+    """Write joint positions as a C3D file through the ``c3d`` package (millimetres).
+
+    One point per :data:`TRC_MARKERS` entry, labelled with its name; residual 0 (a valid,
+    reconstructed point) in every frame. ``POINT:X_SCREEN``/``Y_SCREEN`` declare the axes
+    (``+X``/``+Y`` for a Y-up file, ``+X``/``+Z`` for Z-up), so C3D viewers show it upright.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Output ``.c3d`` file; written atomically.
+    joint_positions : (F, 12, 3) array_like
+        Joint positions, metres, in the file's frame.
+    rate : float
+        Frames per second (``POINT:RATE``).
+    first_frame : int
+        Number of the first frame (C3D counts from 1).
+    export_up : {"y", "z", "keep"}
+        The up axis of the file's frame, for the screen-axis parameters (``keep``: Z).
+    overwrite : bool
+
+    Returns
+    -------
+    path : str
+    """
+    import io
+    import warnings
+
+    import c3d
+
+    X = _markers(_check_joints(joint_positions, path)) * UNIT_SCALE["mm"]
+    writer = c3d.Writer(point_rate=_check_rate(rate), point_units="mm  ")
+    writer.set_point_labels([m for m, _ in TRC_MARKERS])
+    writer.set_start_frame(max(1, int(first_frame)))
+    writer.set_screen_axis("+X", "+Y" if export_up == "y" else "+Z")
+    points = np.zeros((X.shape[1], 5), np.float32)  # x, y, z, residual, camera mask
+    frames = []
+    for x in X:
+        p = points.copy()
+        p[:, :3] = x
+        frames.append((p, np.zeros((0, 0), np.float32)))
+    writer.add_frames(frames)
+    buffer = io.BytesIO()
+    with warnings.catch_warnings():  # c3d notes that the file has no analog channels
+        warnings.filterwarnings("ignore", "No analog data", UserWarning)
+        writer.write(buffer)
+    path = os.fspath(path)
+    write_bytes_atomic(path, buffer.getvalue(), overwrite)
     return path
 
 

@@ -122,17 +122,49 @@ class Tracker:
         return fit, counts, self.frames_done > 1
 
 
-def smooth_poses(poses, window=5):
-    """Centred moving average of DOF vectors (F, 20) over ``window`` frames (odd); the window
-    shrinks at the ends. Angles are unwrapped first so ±180° does not average to 0."""
+SMOOTH_ORDER = 4  # Butterworth order (Pose2Sim's default; run twice by filtfilt)
+
+
+def smooth_poses(poses, cutoff_hz, rate_hz, order=SMOOTH_ORDER):
+    """Zero-phase low-pass Butterworth filter of DOF vectors (F, 20) over time.
+
+    ``scipy.signal.butter`` designs the filter (second-order sections) and
+    ``scipy.signal.sosfiltfilt`` runs it forwards and backwards, so nothing lags (the
+    response is the square of the filter's: -6 dB at the cutoff, order ``2 * order``).
+    Angles are unwrapped first so that ±180° does not average to 0, and wrapped back to
+    [-π, π) after. Short sequences get a shorter edge padding (``padlen = F - 1``); a
+    single frame is returned as it is. Filtering the DOF rather than joint positions keeps
+    every bone its length, so all motion outputs stay one skeleton.
+
+    Parameters
+    ----------
+    poses : (F, 20) array_like
+        Radians / metres, eq. 8 order, frames equally spaced in time.
+    cutoff_hz : float
+        Cutoff frequency, Hz; below the Nyquist frequency ``rate_hz / 2``.
+    rate_hz : float
+        Frames per second of ``poses`` (the video rate over the ``--frames`` step).
+    order : int
+
+    Returns
+    -------
+    (F, 20) float64
+    """
+    from scipy.signal import butter, sosfiltfilt
+
     poses = np.asarray(poses, float)
-    if window < 1 or window % 2 == 0:
-        raise ValueError(f"the smoothing window must be a positive odd number, got {window}")
+    cutoff_hz, rate_hz = float(cutoff_hz), float(rate_hz)
+    if not (np.isfinite(rate_hz) and rate_hz > 0):
+        raise ValueError(f"the frame rate must be a positive number, got {rate_hz}")
+    if not (np.isfinite(cutoff_hz) and 0 < cutoff_hz < rate_hz / 2):
+        raise ValueError(f"the smoothing cutoff must lie between 0 and the Nyquist frequency "
+                         f"{rate_hz / 2:g} Hz (half of {rate_hz:g} frames/s), got {cutoff_hz:g}")
+    if len(poses) < 2:
+        return poses.copy()
     x = poses.copy()
     x[:, 3:] = np.unwrap(x[:, 3:], axis=0)
-    half = window // 2
-    out = np.empty_like(x)
-    for i in range(len(x)):
-        out[i] = x[max(0, i - half) : i + half + 1].mean(axis=0)
+    sos = butter(order, cutoff_hz / (rate_hz / 2), output="sos")
+    pad = 3 * (2 * len(sos) + 1)  # sosfiltfilt's default edge padding
+    out = sosfiltfilt(sos, x, axis=0, padlen=min(pad, len(x) - 1))
     out[:, 3:] = (out[:, 3:] + np.pi) % (2 * np.pi) - np.pi
     return out

@@ -9,19 +9,26 @@ bvh = pytest.importorskip("bvh", reason="the test-only BVH reader `bvh` (PyPI) i
 
 from glpose.body import BodyModel  # noqa: E402
 from glpose.export import (  # noqa: E402
+    TRC_MARKERS,
     euler_xzy_degrees,
+    export_rotation,
     write_bvh,
+    write_c3d,
     write_joints_csv,
     write_mesh_sequence,
+    write_trc,
 )
+from glpose.resources import asset_path  # noqa: E402
 from glpose.shape import SubjectShape  # noqa: E402
 from glpose.skeleton import (  # noqa: E402
     DOF_INDEX,
     JOINT_NAMES,
     PARENTS,
+    Pose,
     dof_bounds,
     forward_kinematics,
 )
+from glpose.tracking import smooth_poses  # noqa: E402
 
 ODD_SHAPE = SubjectShape(torso_length=0.55, shoulder_width=0.41, shoulder_drop=0.045,
                          neck_length=0.08, head_height=0.23, upper_arm_length=0.33,
@@ -212,3 +219,114 @@ def test_mesh_sequence(tmp_path):
     write_mesh_sequence(folder, model, poses, level=1, overwrite=True)
     with pytest.raises(ValueError, match="format"):
         write_mesh_sequence(folder, model, poses, level=1, fmt="stl")
+
+
+# --- export axes, TRC, C3D, smoothing --------------------------------------------------
+@pytest.mark.parametrize("up", [(0.0, 0.0, 1.0), (0.0, 0.0, -1.0), (0.3, -0.5, 0.8)])
+@pytest.mark.parametrize("target", ["y", "z"])
+def test_export_rotation_takes_up_to_the_axis(up, target):
+    R = export_rotation(up, target)
+    u = np.asarray(up) / np.linalg.norm(up)
+    assert np.allclose(R @ R.T, np.eye(3)) and np.linalg.det(R) == pytest.approx(1.0)
+    assert np.allclose(R @ u, {"y": [0, 1, 0], "z": [0, 0, 1]}[target])
+    assert np.allclose(export_rotation(up, "keep"), np.eye(3))
+
+
+def test_export_rotation_z_up_to_y_up_is_blenders_inverse():
+    """Blender imports a Y-up file into Z-up with (x, y, z) -> (x, -z, y); the export must be
+    its inverse so a round trip lands where the calibration had the person."""
+    R = export_rotation((0, 0, 1), "y")
+    blender_import = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], float)
+    assert np.allclose(blender_import @ R, np.eye(3))
+
+
+def test_bvh_in_the_y_up_export_frame_stands_upright(tmp_path):
+    """A Utrecht-like world (up = -z) written Y-up: read back by the bvh package and an FK
+    written here, every joint is the world joint turned by the export rotation, and the
+    head is above the waist along +Y."""
+    up = (0.0, 0.0, -1.0)
+    model = BodyModel(ODD_SHAPE, up=up)
+    poses = random_poses(4, seed=5, root_low=(-0.5, -0.5, -1.5), root_high=(0.5, 0.5, -0.2))
+    seated = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    poses[:, 3:] = seated[3:]  # upright: the head above the waist
+    R = export_rotation(up, "y")
+    path = write_bvh(tmp_path / "m.bvh", poses, ODD_SHAPE, up=up, axes=R, units="m")
+    X, names, _ = bvh_positions(open(path).read(), 1.0)
+    want = model.joint_positions(poses) @ R.T
+    for j, name in enumerate(JOINT_NAMES):
+        assert np.allclose(X[:, names.index(name)], want[:, j], atol=1e-4), name
+    head, root = X[:, names.index("head_top")], X[:, names.index("root")]
+    assert (head[:, 1] - root[:, 1] > 0.4).all()  # poses stay near upright: head above
+
+
+def _opensim():
+    return pytest.importorskip("opensim", reason="OpenSim's Python package (the test "
+                               "extra's TRC reader, Linux x86_64) is not installed")
+
+
+def test_trc_reads_back_in_opensim(tmp_path):
+    """OpenSim's own TRCFileAdapter (strict about header keys, X1.. labels and row length)
+    reads the file: rate, units, times, marker names and every position."""
+    osim = _opensim()
+    model = BodyModel(ODD_SHAPE)
+    poses = random_poses(6, seed=2)
+    X = model.joint_positions(poses)
+    times = 4.0 + 0.1 * np.arange(6)
+    path = write_trc(tmp_path / "m.trc", X, times, 10.0, units="mm")
+    table = osim.TimeSeriesTableVec3(path)
+    assert table.getTableMetaDataAsString("DataRate") == "10"
+    assert table.getTableMetaDataAsString("Units") == "mm"
+    assert list(table.getColumnLabels()) == [m for m, _ in TRC_MARKERS]
+    assert np.allclose(list(table.getIndependentColumn()), times)
+    for f in range(6):
+        row = table.getRowAtIndex(f)
+        for k, (_, joint) in enumerate(TRC_MARKERS):
+            got = [row[k].get(i) for i in range(3)]
+            assert np.allclose(got, 1000 * X[f, JOINT_NAMES.index(joint)], atol=1e-5)
+
+
+def test_c3d_reads_back_in_ezc3d(tmp_path):
+    """ezc3d (the C++ reader, not the `c3d` package that wrote it) reads labels, rate, units,
+    the first frame, the screen axes and every point."""
+    ezc3d = pytest.importorskip("ezc3d", reason="the test extra's C3D reader is not installed")
+    model = BodyModel(ODD_SHAPE)
+    poses = random_poses(5, seed=3)
+    X = model.joint_positions(poses)
+    path = write_c3d(tmp_path / "m.c3d", X, 10.0, first_frame=201, export_up="y")
+    c = ezc3d.c3d(path)
+    point = c["parameters"]["POINT"]
+    assert point["LABELS"]["value"] == [m for m, _ in TRC_MARKERS]
+    assert point["RATE"]["value"][0] == pytest.approx(10.0)
+    assert point["UNITS"]["value"][0].strip() == "mm"
+    assert point["Y_SCREEN"]["value"][0] == "+Y"
+    assert c["header"]["points"]["first_frame"] == 200  # ezc3d counts from 0
+    pts = c["data"]["points"]  # (4, markers, frames), homogeneous
+    for k, (_, joint) in enumerate(TRC_MARKERS):
+        assert np.allclose(pts[:3, k].T, 1000 * X[:, JOINT_NAMES.index(joint)], atol=0.05)
+    assert (c["data"]["meta_points"]["residuals"] == 0).all()  # valid, not "missing"
+
+
+def test_joint_csv_confidence_columns(tmp_path):
+    X = BodyModel().joint_positions(random_poses(2, seed=1))
+    path = write_joints_csv(tmp_path / "j.csv", X, [3, 4], columns={
+        "poor": [True, False], "head_precision": [0.5, None]})
+    rows = list(csv.DictReader(open(path)))
+    assert rows[0]["poor"] == "1" and rows[1]["poor"] == "0"
+    assert float(rows[0]["head_precision"]) == 0.5 and rows[1]["head_precision"] == ""
+    with pytest.raises(ValueError, match="column 'poor'"):
+        write_joints_csv(tmp_path / "k.csv", X, columns={"poor": [True]})
+
+
+def test_smoothing_is_zero_phase_low_pass():
+    """A slow sine passes without lag, a fast one is removed, angles wrap across ±180°."""
+    rate, t = 50.0, np.arange(200) / 50.0
+    poses = np.zeros((200, 20))
+    slow = np.sin(2 * np.pi * 0.5 * t)
+    poses[:, 0] = slow + 0.2 * np.sin(2 * np.pi * 20.0 * t)
+    poses[:, 4] = np.pi - 0.01 + 0.02 * (np.arange(200) % 2)  # flips across ±π every frame
+    out = smooth_poses(poses, 6.0, rate)
+    assert np.abs(out[20:-20, 0] - slow[20:-20]).max() < 0.01  # no lag, no 20 Hz left
+    assert np.all(np.abs(out[:, 4]) > np.pi - 0.011)  # stays near ±π, not 0
+    assert np.allclose(smooth_poses(poses[:3], 6.0, rate).shape, (3, 20))  # short: padded less
+    with pytest.raises(ValueError, match="Nyquist"):
+        smooth_poses(poses, 30.0, rate)

@@ -15,7 +15,7 @@ from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds
 from glpose.resources import asset_path
 from glpose.skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, Pose, dof_bounds
 from glpose.synthetic import damage_mask
-from glpose.tracking import Tracker, smooth_poses, tracking_bounds
+from glpose.tracking import Tracker, tracking_bounds
 
 pytestmark = pytest.mark.gl
 
@@ -109,16 +109,10 @@ def test_tracking_follows_a_smooth_motion(gl_session, model, rig, truth):
                for e in [f.evaluations for f, _, re in out[1:] if not re])
 
 
-def test_tracking_box_and_smoothing():
+def test_tracking_box():
     b = np.array([[-1.0] * 20, [1.0] * 20])
     box = tracking_bounds(np.full(20, 0.98), b)
     assert (box[1] <= 1.0).all() and (box[0] < box[1]).all()
-    poses = np.zeros((7, 20))
-    poses[:, 4] = np.radians([179, -179, 179, -179, 179, -179, 179])  # wraps around ±180
-    smooth = smooth_poses(poses, 3)
-    assert np.all(np.abs(np.degrees(smooth[:, 4])) > 178)
-    with pytest.raises(ValueError, match="odd"):
-        smooth_poses(poses, 4)
 
 
 def test_fit_command_writes_result_and_dumps(gl_session, model, rig, truth, tmp_path, capsys):

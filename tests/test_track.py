@@ -1,5 +1,6 @@
 """``glpose track`` on a synthetic mask sequence and on a few frames of the real recording."""
 
+import csv
 import json
 from pathlib import Path
 
@@ -33,7 +34,7 @@ def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
                                                for i, c in enumerate(rig)})
     out = tmp_path / "out"
     argv = ["track", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
-            str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--smooth", "3",
+            str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--smooth", "2",
             "--fps", "50", "--out", str(out)]
     assert main(argv) == 0
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
@@ -43,12 +44,27 @@ def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
         assert Bvh(f.read()).frame_time == pytest.approx(10 / 50)  # the --frames step / fps
     header, first, second = (out / "joints.csv").read_text().splitlines()
     assert header.startswith("frame,time_s,root_x") and second.startswith("10,0.200000,")
+    table = {k: [float(r[k]) for r in csv.DictReader(open(out / "joints.csv"))]
+             for k in ("head_top_y", "root_y", "head_top_z", "root_z", "quality_score",
+                       "torso_precision")}
+    assert min(np.subtract(table["head_top_y"], table["root_y"])) > 0.5  # Y-up by default
+    assert max(np.abs(np.subtract(table["head_top_z"], table["root_z"]))) < 0.3
+    assert table["quality_score"] == pytest.approx([r["quality"]["score"] for r in rows])
+    assert table["torso_precision"] == pytest.approx(
+        [r["quality"]["parts"]["torso"] for r in rows])
+    assert "time_s" in json.loads((out / "smoothed.jsonl").read_text().splitlines()[1])
+    trc = (out / "motion.trc").read_text().splitlines()
+    assert trc[2].split("\t")[:5] == ["5", "5", "2", "10", "mm"]  # 50 fps / step 10
+    assert (out / "motion.c3d").stat().st_size > 0  # read back in tests/test_export.py
     assert all(min(c["iou"] for c in r["cameras"].values()) > 0.7 for r in rows)
     assert rows[1]["evaluations"] < rows[0]["evaluations"]  # tracked, not re-fitted
     assert "MOTION\nFrames: 2" in (out / "motion.bvh").read_text()
     assert len((out / "joints.csv").read_text().splitlines()) == 3
     assert len((out / "smoothed.jsonl").read_text().splitlines()) == 2
     assert main(argv) == 2  # refuses to overwrite
+    too_fast = argv[:argv.index("--smooth") + 1] + ["3"] + argv[argv.index("--smooth") + 2:-1]
+    assert main(too_fast + [str(tmp_path / "fast")]) == 2  # 3 Hz > Nyquist of 5 frames/s
+    assert not (tmp_path / "fast").exists()
 
 
 @pytest.mark.skipif(not UTRECHT.is_dir(), reason=f"the real recording is not at {UTRECHT}")

@@ -81,12 +81,6 @@ def non_negative_int(text):
     return _integer(text, lambda v: v >= 0, "an integer >= 0")
 
 
-def odd_window(text):
-    """argparse type: a smoothing window, 0 (off) or a positive odd number of frames."""
-    return _integer(text, lambda v: v == 0 or (v > 0 and v % 2 == 1),
-                    "0 or a positive odd integer")
-
-
 def finite_float(text):
     """argparse type: a finite number (no nan, no inf)."""
     try:
