@@ -18,6 +18,7 @@ import sys
 
 from . import __version__
 from .commands import COMMANDS
+from .config import apply_config, resolved_config
 from .errors import GlposeError, Terminated
 
 EXIT_USER_ERROR = 2  # bad input, refused or failed output: one message, no traceback
@@ -74,9 +75,30 @@ def _terminate(signum, frame):
     raise Terminated()
 
 
+def _configured(parser, argv):
+    """Parse ``argv``; for a command with ``--config FILE``, the file's options become that
+    command's defaults first (:func:`glpose.config.apply_config`) and the resolved options
+    are kept as ``args.resolved_config`` for the command to write beside its outputs."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    k = next((k for k, token in enumerate(argv) if token in commands.choices), None)
+    sub = commands.choices[argv[k]] if k is not None else None
+    configurable = sub is not None and any(a.dest == "config" for a in sub._actions)
+    if configurable:
+        pre = argparse.ArgumentParser(add_help=False)
+        pre.add_argument("--config")
+        known, _ = pre.parse_known_args([t for t in argv[k + 1:] if t not in ("-h", "--help")])
+        if known.config:
+            apply_config(sub, known.config, argv[k + 1:])
+    args = parser.parse_args(argv)
+    if configurable:
+        args.resolved_config = resolved_config(sub, args)
+    return args
+
+
 def main(argv=None):
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = _configured(parser, argv)
     logging.basicConfig(level=logging.DEBUG if args.debug else logging.WARNING,
                         format="glpose: %(message)s")
     try:

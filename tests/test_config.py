@@ -1,0 +1,98 @@
+"""``--config FILE.toml`` for ``fit`` and ``track``: options from a file, the command line
+winning, clear errors, and the resolved configuration that repeats a run exactly."""
+
+import json
+import tomllib
+
+import numpy as np
+import pytest
+
+from glpose.body import BodyModel
+from glpose.calibration import load_rig
+from glpose.cli import main
+from glpose.evaluator import Evaluator
+from glpose.resources import asset_path
+from glpose.segment import save_masks
+from glpose.skeleton import DOF_NAMES, Pose
+
+STUDIO = str(asset_path("rigs", "studio.toml"))
+
+
+@pytest.fixture
+def sequence(gl_session, tmp_path):
+    """Two frames of masks of the ground-truth pose, the second with the elbow moved."""
+    rig = load_rig(STUDIO)
+    model = BodyModel(up=rig.up, max_level=2)
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    frames = np.repeat(truth[None], 2, axis=0)
+    frames[1, DOF_NAMES.index("alpha7")] += np.radians(5)
+    with Evaluator(model, rig, ctx=gl_session) as ev:
+        masks = ev.render_masks(frames)
+    for k in range(2):
+        save_masks(tmp_path / "data" / "masks", k, {c.name: masks[k, i, : c.height, : c.width]
+                                                     for i, c in enumerate(rig)})
+    return tmp_path / "data"
+
+
+def _rows(folder):
+    return [json.loads(line) for line in (folder / "results.jsonl").read_text().splitlines()]
+
+
+@pytest.mark.gl
+def test_track_config_file_resolved_and_repeated(sequence, tmp_path):
+    config = sequence / "track.toml"  # relative paths: from the file's folder
+    config.write_text(f'calib = "{STUDIO}"\nmasks = "masks"\nscale = 0.25\nparticles = 8\n'
+                      'seed = 3\nno-overlay = true\nexport-up = "z"\nfps = 10\n')
+    out = tmp_path / "run"
+    assert main(["track", "--config", str(config), "--seed", "4", "--quiet",
+                 "--out", str(out)]) == 0
+    resolved = tomllib.loads((out / "config.toml").read_text())
+    assert resolved["masks"] == str((sequence / "masks").resolve())
+    assert resolved["particles"] == 8 and resolved["scale"] == 0.25
+    assert resolved["seed"] == 4  # the command line wins over the file
+    assert resolved["export-up"] == "z" and resolved["no-overlay"] is True
+    assert resolved["out"] == str(out.resolve())
+    rows = _rows(out)
+    assert all(r["seed"] == 4 for r in rows)
+    again = tmp_path / "again"  # the resolved file repeats the run
+    assert main(["track", "--config", str(out / "config.toml"), "--quiet",
+                 "--out", str(again)]) == 0
+    assert [r["pose_vector"] for r in _rows(again)] == [r["pose_vector"] for r in rows]
+    assert (again / "motion.bvh").read_text() == (out / "motion.bvh").read_text()
+
+
+@pytest.mark.parametrize("text, message", [
+    ("particles = 8\nbogus = 1\n", "unknown option 'bogus'"),
+    ("particles = 'many'\n", "particles: must be a positive integer"),
+    ("particles = [8]\n", "particles must be a single value"),
+    ("up = [0, 1]\n", "up must have 3 values"),
+    ("no-crop = 1\n", "no-crop must be true or false"),
+    ("method = 'fast'\n", "method must be one of"),
+    ("particles = = 8\n", "not valid TOML"),
+])
+def test_bad_config_names_the_file_and_key(tmp_path, capsys, text, message):
+    config = tmp_path / "bad.toml"
+    config.write_text(text)
+    with pytest.raises(SystemExit) as exit_:
+        main(["track", "--config", str(config), "--calib", STUDIO, "--masks", str(tmp_path),
+              "--out", str(tmp_path / "out")])
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err
+    assert str(config) in err and message in err, err
+    assert not (tmp_path / "out").exists()
+
+
+def test_config_supplies_required_options_and_sources(tmp_path, capsys):
+    """A file may give what the command line would have to (--calib, --out, the source);
+    the command line still picks another source of the same group."""
+    config = tmp_path / "c.toml"
+    config.write_text(f'calib = "{STUDIO}"\nvideos = {{cam1 = "a.avi"}}\nout = "o"\n')
+    with pytest.raises(SystemExit):
+        main(["track", "--config", str(config), "--help"])
+    assert "--config FILE.toml" in capsys.readouterr().out
+    from glpose.cli import _configured, build_parser
+
+    args = _configured(build_parser(), ["track", "--config", str(config)])
+    assert args.videos == [f"cam1={tmp_path / 'a.avi'}"] and args.out == tmp_path / "o"
+    args = _configured(build_parser(), ["track", "--config", str(config), "--masks", "m"])
+    assert args.videos is None and str(args.masks) == "m"
