@@ -1,5 +1,6 @@
 """``glpose track`` on a synthetic mask sequence and on a few frames of the real recording."""
 
+import base64
 import csv
 import json
 from pathlib import Path
@@ -8,6 +9,7 @@ import cv2
 import numpy as np
 import pytest
 from bvh import Bvh
+from test_gltf import evaluate, load, names_index
 
 from glpose.body import BodyModel
 from glpose.calibration import load_rig
@@ -15,7 +17,7 @@ from glpose.cli import main
 from glpose.evaluator import Evaluator
 from glpose.resources import asset_path
 from glpose.segment import save_masks
-from glpose.skeleton import DOF_NAMES, Pose
+from glpose.skeleton import DOF_NAMES, JOINT_NAMES, Pose
 
 pytestmark = pytest.mark.gl
 UTRECHT = Path(__file__).resolve().parents[2] / "shared" / "data" / "utrecht"
@@ -56,6 +58,15 @@ def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
     trc = (out / "motion.trc").read_text().splitlines()
     assert trc[2].split("\t")[:5] == ["5", "5", "2", "10", "mm"]  # 50 fps / step 10
     assert (out / "motion.c3d").stat().st_size > 0  # read back in tests/test_export.py
+    _, times, world, _ = evaluate(out / "motion.glb")  # pygltflib + composing node TRS here
+    assert times == pytest.approx([0.0, 0.2], abs=1e-6)
+    index = names_index(load(out / "motion.glb")[0])
+    gltf_joints = np.stack([world[:, index[n], :3, 3] for n in JOINT_NAMES], axis=1)
+    csv_joints = np.array([[[float(r[f"{n}_{a}"]) for a in "xyz"] for n in JOINT_NAMES]
+                           for r in csv.DictReader(open(out / "joints.csv"))])
+    assert np.abs(gltf_joints - csv_joints).max() < 1e-5  # both Y-up, the same smoothed motion
+    glb = base64.b64encode((out / "motion.glb").read_bytes()).decode()
+    assert glb in (out / "viewer.html").read_text()  # self-contained: the motion is inside
     assert all(min(c["iou"] for c in r["cameras"].values()) > 0.7 for r in rows)
     assert rows[1]["evaluations"] < rows[0]["evaluations"]  # tracked, not re-fitted
     assert "MOTION\nFrames: 2" in (out / "motion.bvh").read_text()
