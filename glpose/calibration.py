@@ -2,11 +2,14 @@
 
 Formats read by :func:`load_rig` (auto-detected from the path):
 
-- **TOML**, the layout shared by anipose, Pose2Sim, Caliscope and FreeMoCap: one table per camera
+- **TOML**, the layout shared by anipose, Pose2Sim and FreeMoCap: one table per camera
   (``[cam_0]`` ...) with ``name``, ``size = [w, h]``, ``matrix`` (3x3), ``distortions``,
   ``rotation`` (Rodrigues vector or 3x3 matrix, world->camera) and ``translation``. An optional
-  ``[metadata]`` table may hold ``glpose_units`` and ``up = [x, y, z]``. glpose writes this
-  format (:func:`save_toml`) with translations in metres.
+  ``[metadata]`` table may hold ``glpose_units`` and ``up = [x, y, z]``; FreeMoCap's
+  ``[metadata.board] square_length_mm`` means millimetres. Caliscope's ``camera_array.toml``
+  has the same keys in ``[cameras.<cam_id>]`` tables (cameras named ``cam_<cam_id>``; those
+  with ``ignore = true`` are left out). glpose writes this format (:func:`save_toml`, with
+  tomli-w) with translations in metres.
 - **OpenCV FileStorage** (XML/YAML), one file per camera with ``CameraMatrix``,
   ``DistortionCoeffs``, ``Rotation`` (Rodrigues 3x1 or 3x3) and ``Translation``: either
   ``DIR/<cam>/config.xml`` (the Utrecht layout; name = folder) or ``DIR/<cam>.xml|yml|yaml``.
@@ -19,7 +22,6 @@ Every loader takes ``units``, the length unit of the file's translations (one of
 :class:`~glpose.errors.InputError` naming the file and camera.
 """
 
-import json
 import logging
 import re
 import tomllib
@@ -27,6 +29,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+import tomli_w
 from scipy.spatial.transform import Rotation
 
 from .camera import Camera, decompose_projection
@@ -55,9 +58,12 @@ class Rig:
         World up direction (normalised here), or None when unknown.
     source : str, optional
         Where the rig was read from (for messages).
+    ignored : iterable of str, optional
+        Names of the cameras the file lists but marks to leave out (Caliscope's
+        ``ignore = true``), for messages; they are not in the rig.
     """
 
-    def __init__(self, cameras, up=None, source=""):
+    def __init__(self, cameras, up=None, source="", ignored=()):
         self.cameras = list(cameras)
         if not self.cameras:
             raise ValueError("a rig needs at least one camera, found none")
@@ -75,6 +81,7 @@ class Rig:
             up = up / np.linalg.norm(up)
         self.up = up
         self.source = str(source)
+        self.ignored = [str(name) for name in ignored]
 
     @property
     def names(self):
@@ -98,7 +105,8 @@ class Rig:
 
     def scaled(self, factor):
         """The rig with every camera :meth:`~glpose.camera.Camera.scaled` by ``factor``."""
-        return Rig([cam.scaled(factor) for cam in self.cameras], self.up, self.source)
+        return Rig([cam.scaled(factor) for cam in self.cameras], self.up, self.source,
+                   self.ignored)
 
     def __repr__(self):
         return f"Rig({self.names}, source={self.source!r})"
@@ -158,29 +166,97 @@ def _camera(path, name, K, dist, R, t, size, scale):
         raise InputError(str(exc), path) from None
 
 
-def _rig(cameras, up, source):
+def _rig(cameras, up, source, ignored=()):
     try:
-        return Rig(cameras, up, str(source))
+        return Rig(cameras, up, str(source), ignored)
     except ValueError as exc:
         raise InputError(str(exc), source) from None
 
 
 # --- TOML -----------------------------------------------------------------------------------
 
+_TOML_KEYS = ("size", "matrix", "distortions", "rotation", "translation")
+_TOML_HEADER = (
+    "# glpose camera rig, OpenCV conventions: rotation = world->camera Rodrigues vector\n"
+    "# (radians), translation = world->camera (metres), size = [width, height] (pixels).\n"
+    "\n"
+)
+
+
+def _toml_tables(data):
+    """(where, name, table) for every camera table of a parsed TOML rig, in file order.
+
+    Top-level ``[cam_N]`` tables (anipose, Pose2Sim, FreeMoCap, glpose; any table with a
+    ``matrix``) are named by their ``name`` key, else the table key. Caliscope's
+    ``camera_array.toml`` nests them as ``[cameras.<cam_id>]`` without a name: those are
+    named ``cam_<cam_id>``, as Caliscope names them in its own anipose export and videos.
+    """
+    for key, table in data.items():
+        if key == "metadata" or not isinstance(table, dict):
+            continue
+        nested = key == "cameras" and "matrix" not in table
+        if nested and all(isinstance(t, dict) for t in table.values()):  # none: no cameras
+            for cam_id, sub in table.items():
+                yield f"cameras.{cam_id}", str(sub.get("name", f"cam_{cam_id}")), sub
+        elif "matrix" in table or key.lower().startswith("cam"):
+            yield key, str(table.get("name", key)), table
+        # else: another tool's settings table, e.g. Caliscope's [charuco]
+
+
+def _flag(table, key, where, path):
+    """The boolean ``key`` of a camera table (False when absent), or InputError."""
+    value = table.get(key, False)
+    if not isinstance(value, bool):
+        raise InputError(f"camera table [{where}]: {key} must be true or false, found {value!r}",
+                         path)
+    return value
+
+
+def _toml_units(meta, units, path):
+    """The unit of a TOML rig's translations: ``units`` if given, else what the file says.
+
+    The file says it with glpose's ``[metadata] glpose_units``, or with FreeMoCap's
+    ``[metadata.board] square_length_mm`` (FreeMoCap scales its world by the charuco square
+    in millimetres, so its translations are millimetres); otherwise metres.
+    """
+    if units is not None:
+        return units
+    if "glpose_units" in meta:
+        return meta["glpose_units"]
+    board = meta.get("board")
+    if isinstance(board, dict) and "square_length_mm" in board:
+        logging.getLogger("glpose").info(
+            "%s: [metadata.board] square_length_mm: reading the translations as millimetres",
+            path)
+        return "mm"
+    return "m"
+
 
 def load_toml(path, units=None):
     """Read a TOML rig (anipose / Pose2Sim / Caliscope / FreeMoCap / glpose layout).
+
+    Cameras are ``[cam_N]`` tables, or Caliscope's ``[cameras.<cam_id>]`` (named
+    ``cam_<cam_id>``); a camera table with ``ignore = true`` (Caliscope) is left out and
+    listed in :attr:`Rig.ignored`.
 
     Parameters
     ----------
     path : str or os.PathLike
     units : str, optional
-        Unit of the translations; None means ``[metadata] glpose_units`` if present, else metres.
+        Unit of the translations; None means what the file says (``[metadata]
+        glpose_units``, or millimetres for FreeMoCap's ``[metadata.board]
+        square_length_mm``), else metres.
 
     Returns
     -------
     Rig
         With ``up`` from ``[metadata] up`` when present.
+
+    Raises
+    ------
+    InputError
+        Naming the file and camera table: invalid TOML, a camera lacking one of
+        ``size, matrix, distortions, rotation, translation``, a fisheye camera, bad numbers.
     """
     path = Path(path)
     if not path.is_file():
@@ -193,21 +269,22 @@ def load_toml(path, units=None):
         raise InputError("not valid TOML: nested too deeply", path) from None
     meta = data.get("metadata", {})
     meta = meta if isinstance(meta, dict) else {}
-    scale = metres_per_unit(meta.get("glpose_units", "m") if units is None else units, path)
-    keys = ("size", "matrix", "distortions", "rotation", "translation")
-    cameras = []
-    for key, table in data.items():
-        if key == "metadata" or not isinstance(table, dict):
+    scale = metres_per_unit(_toml_units(meta, units, path), path)
+    cameras, ignored = [], []
+    for where, name, table in _toml_tables(data):
+        if _flag(table, "ignore", where, path):
+            ignored.append(name)
             continue
-        if "matrix" not in table and not key.lower().startswith("cam"):
-            continue  # another tool's settings table, e.g. Caliscope's [charuco]
-        name = str(table.get("name", key))
-        missing = [k for k in keys if k not in table]
+        missing = [k for k in _TOML_KEYS if k not in table]
         if missing:
+            unposed = "rotation" in missing or "translation" in missing
+            hint = ("; a camera without a pose was not placed by the extrinsic calibration: "
+                    "calibrate it, or set ignore = true to leave it out") if unposed else ""
             raise InputError(
-                f"camera table [{key}] ({name!r}) lacks {missing}; expected {list(keys)}", path
+                f"camera table [{where}] ({name!r}) lacks {missing}; expected "
+                f"{list(_TOML_KEYS)}{hint}", path
             )
-        if table.get("fisheye", False):
+        if _flag(table, "fisheye", where, path):
             raise InputError(f"camera {name!r}: fisheye calibrations are not supported", path)
         cameras.append(
             _camera(
@@ -221,59 +298,50 @@ def load_toml(path, units=None):
                 scale,
             )
         )
+    if ignored:
+        logging.getLogger("glpose").info("%s: left out the cameras marked ignore = true: %s",
+                                         path, ", ".join(ignored))
     if not cameras:
+        found = f"every camera is marked ignore = true ({', '.join(ignored)})" if ignored else (
+            "no camera tables found")
         raise InputError(
-            "no camera tables found; expected one [cam_N] table per camera with "
-            f"{', '.join(keys)}",
+            f"{found}; expected one [cam_N] (or Caliscope [cameras.N]) table per camera with "
+            f"{', '.join(_TOML_KEYS)}",
             path,
         )
     up = meta.get("up")
     up = None if up is None else _numbers(up, (3,), "[metadata] up", path, None)
-    return _rig(cameras, up, path)
-
-
-def _toml_value(value):
-    if isinstance(value, str):
-        return json.dumps(value)  # JSON string escapes are valid TOML basic-string escapes
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    arr = np.asarray(value)
-    if arr.ndim == 0:
-        return repr(float(arr))  # shortest repr that round-trips exactly
-    return "[" + ", ".join(_toml_value(v) for v in arr) + "]"
+    return _rig(cameras, up, path, ignored)
 
 
 def save_toml(rig, path, overwrite=False):
     """Write ``rig`` as TOML (translations in metres, ``[metadata] glpose_units = "m"``).
 
-    The file is written to a temporary file in the same folder and moved into place, so a
-    crash never leaves a half-written rig.
+    One ``[cam_N]`` table per camera (``name``, ``size``, ``matrix``, ``distortions``,
+    ``rotation`` as a Rodrigues vector, ``translation``) and a ``[metadata]`` table, written by
+    tomli-w (floats as Python's shortest round-tripping repr, so a reload gives the same
+    numbers) after a comment header. The file is written to a temporary file in the same
+    folder and moved into place, so a crash never leaves a half-written rig.
 
     Raises
     ------
     FileExistsError
         If ``path`` exists and ``overwrite`` is False.
     """
-    lines = [
-        "# glpose camera rig, OpenCV conventions: rotation = world->camera Rodrigues vector",
-        "# (radians), translation = world->camera (metres), size = [width, height] (pixels).",
-        "",
-    ]
+    doc = {}
     for i, cam in enumerate(rig):
-        lines += [
-            f"[cam_{i}]",
-            f"name = {_toml_value(cam.name)}",
-            f"size = [{cam.width}, {cam.height}]",
-            f"matrix = {_toml_value(cam.K)}",
-            f"distortions = {_toml_value(cam.dist)}",
-            f"rotation = {_toml_value(cam.rotation_vector)}",
-            f"translation = {_toml_value(cam.t)}",
-            "",
-        ]
-    lines += ["[metadata]", 'glpose_units = "m"']
+        doc[f"cam_{i}"] = {
+            "name": cam.name,
+            "size": [int(cam.width), int(cam.height)],
+            "matrix": cam.K.tolist(),
+            "distortions": cam.dist.tolist(),
+            "rotation": cam.rotation_vector.tolist(),
+            "translation": cam.t.tolist(),
+        }
+    doc["metadata"] = {"glpose_units": "m"}
     if rig.up is not None:
-        lines.append(f"up = {_toml_value(rig.up)}")
-    write_text_atomic(path, "\n".join(lines) + "\n", overwrite)
+        doc["metadata"]["up"] = np.asarray(rig.up, dtype=np.float64).tolist()
+    write_text_atomic(path, _TOML_HEADER + tomli_w.dumps(doc), overwrite)
 
 
 # --- OpenCV FileStorage ---------------------------------------------------------------------
@@ -593,39 +661,60 @@ def load_rig(path, units=None, size=None):
 
 
 MAX_RIG_SPAN = 100.0  # metres: cameras further apart than this are not a room-sized capture
+MAX_MM_SPAN = 100_000.0  # metres: up to this, an oversized rig is most likely millimetres
+CM_OR_MM_SPAN = 1_000.0  # metres: below this, read as mm it is 0.1-1 m, as cm 1-10 m
 
 
-def unit_problem(rig):
+def unit_problem(rig, units=None):
     """A sentence saying the rig's lengths are probably in the wrong unit, or None.
 
     People are filmed from metres away: when the camera centres lie more than
     :data:`MAX_RIG_SPAN` apart (or a lone camera that far from the origin), the file's
-    translations were most likely millimetres or centimetres read as metres.
+    translations were most likely millimetres read as metres (anipose and FreeMoCap scale
+    the world by the charuco square's size, which people give in millimetres). Up to
+    :data:`MAX_MM_SPAN` the sentence says so and names ``--units mm`` (and ``--units cm``
+    below :data:`CM_OR_MM_SPAN`, where centimetres are as likely); beyond, no unit fits.
+
+    Parameters
+    ----------
+    rig : Rig
+        Translations already converted to metres with ``units``.
+    units : str, optional
+        The unit the rig was read with (None: the file's own), so as not to suggest it again.
     """
     centres = np.array([cam.center for cam in rig])
-    span = (np.linalg.norm(centres[:, None] - centres[None], axis=-1).max() if len(rig) > 1
-            else float(np.linalg.norm(centres[0])))
+    if len(rig) > 1:
+        span = np.linalg.norm(centres[:, None] - centres[None], axis=-1).max()
+        where = f"the cameras are {span:,.0f} m apart"
+    else:
+        span = float(np.linalg.norm(centres[0]))
+        where = f"the camera is {span:,.0f} m from the world origin"
     if span <= MAX_RIG_SPAN:
         return None
-    guess = "mm" if span > 1000 else "cm"
-    return (f"the cameras are {span:,.0f} m apart, too far for a capture volume: the "
-            f"calibration is probably not in metres (pass --units {guess})")
-
-
-DEFAULT_UP = (0.0, 0.0, 1.0)  # world up when neither the user nor the rig file gives one
-UP_DISAGREEMENT = 45.0  # degrees: the cameras' mean up this far from +z needs an explicit up
+    where += ", too far for a capture volume"
+    given = None if units is None else str(units).strip().lower()
+    if span <= MAX_MM_SPAN and given != "mm":
+        also = " (or --units cm if it is in centimetres)" if span < CM_OR_MM_SPAN else ""
+        return f"{where}: the calibration looks like millimetres, pass --units mm{also}"
+    read = "metres" if given is None else f"--units {units}"
+    return f"{where}: the calibration's lengths are not in {read}; check its unit (--units)"
 
 
 def load_rig_checked(path, units=None, size=None, strict=True):
     """:func:`load_rig`, then the unit check (:func:`unit_problem`): an error with ``strict``
-    (fitting such a rig fails with a misleading message), else a logged warning."""
+    (fitting such a rig fails with a misleading message), else a warning logged to the
+    ``glpose`` logger, naming the file."""
     rig = load_rig(path, units=units, size=size)
-    problem = unit_problem(rig)
+    problem = unit_problem(rig, units)
     if problem and strict:
         raise InputError(problem, path)
     if problem:
         logging.getLogger("glpose").warning("%s: %s", path, problem)
     return rig
+
+
+DEFAULT_UP = (0.0, 0.0, 1.0)  # world up when neither the user nor the rig file gives one
+UP_DISAGREEMENT = 45.0  # degrees: the cameras' mean up this far from +z needs an explicit up
 
 
 def world_up(up=None, rig=None):
@@ -691,6 +780,8 @@ def describe_rig(rig):
     lines = [f"{len(rig)} cameras from {rig.source or '(memory)'}"]
     for row in [header] + rows:
         lines.append("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
+    if rig.ignored:
+        lines.append(f"left out (ignore = true in the file): {', '.join(rig.ignored)}")
     if rig.up is not None:
         lines.append(f"world up: {vec(rig.up)}")
     else:

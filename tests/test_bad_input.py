@@ -9,11 +9,13 @@ overwritten, nothing written elsewhere: every input and output of a case lives i
 import hashlib
 import json
 import os
+import tomllib
 from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
+import tomli_w
 
 from glpose.calibration import load_rig
 from glpose.cli import main
@@ -70,15 +72,13 @@ def rig_with_name(tmp, name):
 
 def rig_in_mm(tmp):
     """The studio rig with its translations written in millimetres and no unit metadata."""
-    lines = []
-    for line in studio_text().splitlines():
-        if line.startswith("translation = "):
-            values = json.loads(line.split("=", 1)[1])
-            line = f"translation = {[1000 * v for v in values]}"
-        if not line.startswith("glpose_units"):
-            lines.append(line)
+    data = tomllib.loads(studio_text())
+    for table in data.values():
+        if "translation" in table:
+            table["translation"] = [1000 * v for v in table["translation"]]
+    data["metadata"].pop("glpose_units", None)
     path = tmp / "rig_mm.toml"
-    path.write_text("\n".join(lines) + "\n")
+    path.write_text(tomli_w.dumps(data))
     return path
 
 
@@ -185,7 +185,9 @@ def _easymocap(tmp, masks):
 
 def _huge_rig(tmp, masks):
     path = tmp / "rig.toml"
-    path.write_text(studio_text().replace("size = [640, 480]", "size = [100000000, 480]", 1))
+    data = tomllib.loads(studio_text())
+    data["cam_0"]["size"] = [100000000, 480]
+    path.write_text(tomli_w.dumps(data))
     return _render(tmp, path)
 
 

@@ -1,5 +1,7 @@
 """Rig loaders and writer: TOML, OpenCV FileStorage, EasyMocap, Svoboda, and the shipped rigs."""
 
+import re
+import tomllib
 from pathlib import Path
 
 import cv2
@@ -13,8 +15,10 @@ from glpose.calibration import (
     describe_rig,
     detect_format,
     load_rig,
+    load_rig_checked,
     load_toml,
     save_toml,
+    unit_problem,
 )
 from glpose.camera import Camera
 from glpose.errors import InputError
@@ -162,6 +166,288 @@ def test_rig_lookup_and_describe():
     assert "cam1" in text and "641x479" in text and f"{c[0]:.3f}" in text and "world up" in text
     with pytest.raises(ValueError, match="unique"):
         Rig([rig[0], rig[0]])
+
+
+def test_toml_writer_round_trips_exactly_and_escapes_names(tmp_path):
+    rig = make_rig(seed=3, skew=0.3)
+    odd = 'Kamera "Süd" \U0001f3a5'  # quotes, non-ASCII, a character outside the BMP
+    rig = Rig([Camera(odd, c.K, c.dist, c.R, c.t, c.size) if i == 0 else c
+               for i, c in enumerate(rig)], up=rig.up)
+    path = tmp_path / "rig.toml"
+    save_toml(rig, path)
+    text = path.read_text(encoding="utf-8")
+    assert text.startswith("# glpose camera rig, OpenCV conventions")
+    data = tomllib.loads(text)  # the standard library's parser, not glpose's loader
+    assert list(data) == ["cam_0", "cam_1", "cam_2", "metadata"]
+    assert data["cam_0"]["name"] == odd and data["metadata"]["glpose_units"] == "m"
+    back = load_toml(path)
+    assert back.names == rig.names
+    for a, b in zip(rig, back):
+        np.testing.assert_array_equal(a.K, b.K)
+        np.testing.assert_array_equal(a.dist, b.dist)
+        np.testing.assert_array_equal(a.t, b.t)
+        np.testing.assert_allclose(a.R, b.R, atol=1e-15, rtol=0)  # through a Rodrigues vector
+        assert a.size == b.size
+
+
+# Caliscope's camera_array.toml, as mprib/caliscope writes it (src/caliscope/persistence.py
+# save_camera_array before 2026-02, port = N; src/caliscope/cameras/camera_array.py to_toml
+# since, cam_id = N): one [cameras.<id>] table per camera, rotation a Rodrigues vector (a 3x3
+# matrix in older files), translation world->camera in metres, an ignored camera without
+# calibration. Numbers from its tests/reference/base_data and tests/sessions/post_optimization.
+CALISCOPE = """
+[cameras.0]
+port = 0
+rotation_count = 0
+exposure = -7.0
+ignore = true
+size = [1280, 720]
+verified_resolutions = [[640, 480], [1280, 720]]
+
+[cameras.1]
+port = 1
+rotation_count = 0
+error = 0.371
+exposure = -9
+grid_count = 59
+ignore = false
+size = [1280, 720]
+matrix = [[707.7725380251087, 0.0, 630.6308487130314], [0.0, 708.187442792615, 373.44234818656673], [0.0, 0.0, 1.0]]
+distortions = [0.19638278150771601, -0.3318919592446194, -0.0031676274251545623, -0.0015050307508214676, 0.2300194530965769]
+translation = [0.36584121836550093, 0.42506578316829713, 0.8792906982181679]
+rotation = [0.37663907020176496, 2.221571756653206, -1.8829501231820573]
+verified_resolutions = [[640, 480], [1280, 720], [1920, 1080]]
+
+[cameras.2]
+port = 2
+rotation_count = 0
+error = 0.452
+exposure = -9
+grid_count = 62
+ignore = false
+size = [1280, 720]
+matrix = [[639.5379835198916, 0.0, 646.1192472772418], [0.0, 635.4188041980192, 386.7544452963196], [0.0, 0.0, 1.0]]
+distortions = [0.18631186394676608, -0.2820289601963493, 0.0012292000346047695, -0.0015547871010786183, 0.1503964049524072]
+translation = [-0.6323898976656088, 0.28078454822456, 1.2220775343031682]
+rotation = [0.49271759576674357, -2.1044542027880855, 1.854601712345459]
+verified_resolutions = [[640, 480], [1280, 720], [1920, 1080]]
+
+[cameras.3]
+port = 3
+rotation_count = 0
+error = 0.541
+exposure = -7
+grid_count = 39
+ignore = false
+size = [1280, 720]
+matrix = [[903.550124089999, 0.0, 618.3086297620227], [0.0, 907.8788668762852, 394.213230569746], [0.0, 0.0, 1.0]]
+distortions = [-0.3320992998866297, 0.04641968621160267, -0.004295771569519648, 0.004113240100199701, 0.0665682301495769]
+verified_resolutions = [[640, 480], [1280, 720]]
+translation = [0.17125994082321383, -0.03234536459937444, 1.208386461814154]
+rotation = [[-0.7070716153979968, 0.5639880775931625, -0.42657611165094056], [0.2085224389078015, -0.4101235314731174, -0.8878722213268985], [-0.6756982486068828, -0.716739936981879, 0.17238253845677978]]
+fisheye = false
+"""  # noqa: E501
+
+
+def assert_projects_like_opencv(rig, tables, to_metres=1.0):
+    """Every camera of ``rig`` maps world points as cv2.projectPoints does with the numbers
+    of its parsed TOML table (``tables``: {camera name: table}, lengths in the file's unit)."""
+    assert sorted(rig.names) == sorted(tables)
+    for name, table in tables.items():
+        K = np.array(table["matrix"], dtype=np.float64)
+        dist = np.array(table["distortions"], dtype=np.float64)
+        rot = np.array(table["rotation"], dtype=np.float64)
+        R = cv2.Rodrigues(rot)[0] if rot.shape == (3,) else rot
+        t = np.array(table["translation"], dtype=np.float64)
+        centre, ahead = -R.T @ t, R[2]
+        depth = 2.0 / to_metres  # 2 m in front, in the file's unit
+        offsets = np.random.default_rng(7).uniform(-0.4, 0.4, (20, 3)) / to_metres
+        points = centre + depth * ahead + offsets  # the file's unit
+        expected = cv2.projectPoints(points, cv2.Rodrigues(R)[0], t, K, dist)[0][:, 0]
+        got = rig[name].project(points * to_metres)
+        assert np.all(np.abs(expected - [640, 360]) < 600), name  # in view, not extrapolated
+        np.testing.assert_allclose(got, expected, atol=1e-6, rtol=0, err_msg=name)
+        assert rig[name].size == tuple(table["size"])
+
+
+@pytest.mark.parametrize("key", ["port", "cam_id"])
+def test_caliscope_camera_array(tmp_path, caplog, key):
+    path = tmp_path / "camera_array.toml"
+    path.write_text(CALISCOPE.replace("port = ", f"{key} = "))
+    with caplog.at_level("INFO", logger="glpose"):
+        rig = load_rig(path)
+    assert rig.names == ["cam_1", "cam_2", "cam_3"] and rig.ignored == ["cam_0"]
+    assert "cam_0" in caplog.text and "ignore = true" in caplog.text
+    assert "left out (ignore = true in the file): cam_0" in describe_rig(rig)
+    tables = tomllib.loads(CALISCOPE)["cameras"]
+    assert_projects_like_opencv(rig, {f"cam_{k}": v for k, v in tables.items() if k != "0"})
+
+
+def test_caliscope_old_config_layout(tmp_path):
+    """Caliscope's older config.toml: the same tables at the top level as [cam_N]."""
+    path = tmp_path / "config.toml"
+    path.write_text('fps_recording = 15\n' + CALISCOPE.replace("[cameras.", "[cam_"))
+    rig = load_rig(path)
+    assert rig.names == ["cam_1", "cam_2", "cam_3"] and rig.ignored == ["cam_0"]
+    tables = tomllib.loads(CALISCOPE)["cameras"]
+    assert_projects_like_opencv(rig, {f"cam_{k}": v for k, v in tables.items() if k != "0"})
+
+
+_UNPOSED = CALISCOPE.replace(
+    "translation = [-0.6323898976656088, 0.28078454822456, 1.2220775343031682]\n", "").replace(
+    "rotation = [0.49271759576674357, -2.1044542027880855, 1.854601712345459]\n", "")
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (_UNPOSED, r"\[cameras.2\] \('cam_2'\) lacks \['rotation', 'translation'\].*ignore = true"),
+        (CALISCOPE.replace("fisheye = false", "fisheye = true"), "'cam_3': fisheye"),
+        (CALISCOPE.replace("ignore = false", 'ignore = "no"', 1), r"\[cameras.1\]: ignore must"),
+        (CALISCOPE.replace("ignore = false", "ignore = true"), "every camera is marked ignore"),
+        ("[cameras]\n", "no camera tables found"),  # Caliscope's array before any camera
+    ],
+)
+def test_caliscope_refusals(tmp_path, text, message):
+    path = tmp_path / "camera_array.toml"
+    path.write_text(text)
+    with pytest.raises(InputError, match=message) as info:
+        load_rig(path)
+    assert str(path) in str(info.value)
+
+
+# FreeMoCap's <recording>_camera_calibration.toml from its anipose-based calibration, copied
+# from the sample session's calibration that freemocap/freemocap shipped (freemocap/
+# freemocap_test_data/freemocap_test_data_camera_calibration.toml): [cam_N] tables, portrait
+# 720x1280 videos, translations in millimetres (the charuco square, 58 mm, sets the scale)
+# though the file names no unit.
+FREEMOCAP = """
+[cam_0]
+name = "sesh_2022-09-19_16_16_50_in_class_jsm_synced_Cam1"
+size = [ 720, 1280,]
+matrix = [ [ 912.7185631602041, 0.0, 359.5,], [ 0.0, 912.7185631602041, 639.5,], [ 0.0, 0.0, 1.0,],]
+distortions = [ -0.33386554284114106, 0.0, 0.0, 0.0, 0.0,]
+rotation = [ 0.040990486346589555, 0.018563829451591754, 0.0697635819789331,]
+translation = [ 0.0, 0.0, 0.0,]
+
+[cam_1]
+name = "sesh_2022-09-19_16_16_50_in_class_jsm_synced_Cam2"
+size = [ 720, 1280,]
+matrix = [ [ 858.8874886553381, 0.0, 359.5,], [ 0.0, 858.8874886553381, 639.5,], [ 0.0, 0.0, 1.0,],]
+distortions = [ -0.3151468594834493, 0.0, 0.0, 0.0, 0.0,]
+rotation = [ 0.0984427376743765, 1.233779541414881, 0.6356801625857683,]
+translation = [ -2512.748578975975, -645.7397803840619, 738.92329282478,]
+
+[cam_2]
+name = "sesh_2022-09-19_16_16_50_in_class_jsm_synced_Cam3"
+size = [ 720, 1280,]
+matrix = [ [ 878.9324172936297, 0.0, 359.5,], [ 0.0, 878.9324172936297, 639.5,], [ 0.0, 0.0, 1.0,],]
+distortions = [ -0.33839764386253623, 0.0, 0.0, 0.0, 0.0,]
+rotation = [ 0.11519234325206558, 0.5918393201599832, 0.5151146159989288,]
+translation = [ -1406.6502854665096, -356.21891925430106, -138.63237853023026,]
+
+[metadata]
+charuco_square_size = 58.0
+charuco_board_object = "CharucoBoardDefinition(number_of_squares_width=7, number_of_squares_height=5)"
+path_to_recorded_videos = "C:\\\\Users\\\\freemocap_data\\\\recording_sessions\\\\freemocap_test_data\\\\synchronized_videos"
+date_time_calibrated = "2025-03-11T14:19:33"
+"""  # noqa: E501
+
+
+def freemocap_tables(text):
+    return {t["name"]: t for k, t in tomllib.loads(text).items() if k != "metadata"}
+
+
+def test_freemocap_calibration_in_millimetres(tmp_path, caplog):
+    path = tmp_path / "freemocap_test_data_camera_calibration.toml"
+    path.write_text(FREEMOCAP)
+    with pytest.raises(InputError, match="looks like millimetres, pass --units mm") as info:
+        load_rig_checked(path)
+    assert str(path) in str(info.value) and "2,6" in str(info.value)  # ~2,6xx "m" apart
+    with caplog.at_level("WARNING", logger="glpose"):
+        rig = load_rig_checked(path, strict=False)  # calib show / convert: a warning only
+    assert len(rig) == 3
+    [record] = [r for r in caplog.records if r.name == "glpose"]
+    assert record.levelname == "WARNING" and str(path) in record.getMessage()
+    assert "looks like millimetres, pass --units mm" in record.getMessage()
+    caplog.clear()
+    with caplog.at_level("WARNING", logger="glpose"):
+        rig = load_rig_checked(path, units="mm")
+    assert not caplog.records
+    assert_projects_like_opencv(rig, freemocap_tables(FREEMOCAP), to_metres=1e-3)
+    np.testing.assert_allclose(rig[1].t, [-2.512748578975975, -0.6457397803840619,
+                                          0.73892329282478], rtol=1e-15)
+
+
+# FreeMoCap's newer writer (freemocap/core/tasks/calibration/shared/calibration_result.py,
+# CalibrationResult.dump_anipose_toml): tables keyed by camera id with its extra keys, and a
+# [metadata.board] table whose square_length_mm says the lengths are millimetres.
+FREEMOCAP_NEW = """
+[0]
+name = "0"
+id = "0"
+index = 0
+size = [ 720, 1280,]
+matrix = [ [ 912.7185631602041, 0.0, 359.5,], [ 0.0, 912.7185631602041, 639.5,], [ 0.0, 0.0, 1.0,],]
+distortions = [ -0.33386554284114106, 0.0, 0.0, 0.0, 0.0,]
+rotation = [ 0.040990486346589555, 0.018563829451591754, 0.0697635819789331,]
+translation = [ 0.0, 0.0, 0.0,]
+world_orientation = [ [ 1.0, 0.0, 0.0,], [ 0.0, 1.0, 0.0,], [ 0.0, 0.0, 1.0,],]
+world_position = [ 0.0, 0.0, 0.0,]
+
+[1]
+name = "1"
+id = "1"
+index = 1
+size = [ 720, 1280,]
+matrix = [ [ 858.8874886553381, 0.0, 359.5,], [ 0.0, 858.8874886553381, 639.5,], [ 0.0, 0.0, 1.0,],]
+distortions = [ -0.3151468594834493, 0.0, 0.0, 0.0, 0.0,]
+rotation = [ 0.0984427376743765, 1.233779541414881, 0.6356801625857683,]
+translation = [ -2512.748578975975, -645.7397803840619, 738.92329282478,]
+world_orientation = [ [ 0.182549, 0.501074, -0.845932,], [ -0.39799, 0.824407, 0.402439,], [ 0.899044, 0.263208, 0.349917,],]
+world_position = [ 1407.341, -765.068, 2170.473,]
+
+[metadata]
+solver_method = "anipose"
+reprojection_error_px = 0.61
+n_observations_used = 1200
+
+[metadata.board]
+squares_x = 7
+squares_y = 5
+square_length_mm = 58.0
+marker_length_mm = 46.4
+aruco_dictionary_enum = 2
+"""  # noqa: E501
+
+
+def test_freemocap_board_in_mm_sets_the_units(tmp_path):
+    path = tmp_path / "recording_camera_calibration.toml"
+    path.write_text(FREEMOCAP_NEW)
+    rig = load_rig_checked(path)  # no unit error: the file says millimetres
+    assert rig.names == ["0", "1"]
+    assert_projects_like_opencv(rig, freemocap_tables(FREEMOCAP_NEW), to_metres=1e-3)
+    with pytest.raises(InputError, match="looks like millimetres"):
+        load_rig_checked(path, units="m")  # an explicit unit still wins
+
+
+@pytest.mark.parametrize(
+    "span, units, message",
+    [
+        (50.0, None, None),
+        (300.0, None, "300 m apart.*looks like millimetres, pass --units mm \\(or --units cm"),
+        (2600.0, None, "2,600 m apart.*looks like millimetres, pass --units mm$"),
+        (2600.0, "mm", "not in --units mm; check its unit"),
+        (5e6, None, "not in metres; check its unit"),
+    ],
+)
+def test_unit_problem_wording(span, units, message):
+    cams = [Camera(f"c{i}", np.diag([500.0, 500.0, 1.0]) + [[0, 0, 320], [0, 0, 240], [0, 0, 0]],
+                   None, np.eye(3), [x, 0.0, 0.0], (640, 480)) for i, x in enumerate((0, span))]
+    problem = unit_problem(Rig(cams), units)
+    assert (problem is None) if message is None else re.search(message, problem), problem
+    lone = unit_problem(Rig(cams[1:]), units)
+    assert (lone is None) if message is None else "camera is" in lone and "origin" in lone
 
 
 # --- OpenCV FileStorage ----------------------------------------------------------------------

@@ -96,3 +96,21 @@ def test_config_supplies_required_options_and_sources(tmp_path, capsys):
     assert args.videos == [f"cam1={tmp_path / 'a.avi'}"] and args.out == tmp_path / "o"
     args = _configured(build_parser(), ["track", "--config", str(config), "--masks", "m"])
     assert args.videos is None and str(args.masks) == "m"
+
+
+@pytest.mark.gl
+def test_fit_config_writes_its_resolved_configuration(sequence, tmp_path):
+    frame = tmp_path / "frame"  # fit reads DIR/<camera>.png: the first frame of each camera
+    frame.mkdir()
+    for cam in load_rig(STUDIO):
+        (frame / f"{cam.name}.png").write_bytes(
+            (sequence / "masks" / cam.name / "000000.png").read_bytes())
+    config = tmp_path / "fit.toml"
+    config.write_text(f'calib = "{STUDIO}"\nmasks = "frame"\nmethod = "hierarchical"\n'
+                      'scale = 0.25\n')
+    out = tmp_path / "result.json"
+    assert main(["fit", "--config", str(config), "--quiet", "--out", str(out)]) == 0
+    resolved = tomllib.loads((tmp_path / "result.config.toml").read_text())
+    assert resolved["method"] == "hierarchical" and resolved["masks"] == str(frame.resolve())
+    assert json.loads(out.read_text())["method"] == "hierarchical"
+    assert main(["fit", "--config", str(config), "--quiet", "--out", str(out)]) == 2  # exists
