@@ -71,6 +71,14 @@ def printable(text):
     return _CONTROL.sub(lambda m: ascii(m.group())[1:-1], text)
 
 
+def _log_above_progress():
+    """Warnings printed above an open progress bar, not onto its line (tqdm's logging
+    redirect, for commands that show one)."""
+    from tqdm.contrib.logging import logging_redirect_tqdm
+
+    return logging_redirect_tqdm()  # the root logger, where basicConfig put the handler
+
+
 def _terminate(signum, frame):
     raise Terminated()
 
@@ -106,7 +114,8 @@ def main(argv=None):
     except ValueError:  # not the main thread: leave SIGTERM alone
         previous = None
     try:
-        return args.func(args) or 0
+        with _log_above_progress():
+            return args.func(args) or 0
     except Terminated:
         print(f"glpose {args.command}: terminated", file=sys.stderr)
         return EXIT_TERMINATED

@@ -37,11 +37,19 @@ import cv2
 import numpy as np
 
 from . import __version__
-from .body import DEFAULT_LEVEL, BodyModel
+from .body import DEFAULT_LEVEL, PARTS, BodyModel
 from .calibration import load_rig_checked, world_up
+from .config import CONFIG_FILE, config_text
 from .errors import InputError
 from .evaluator import Evaluator
-from .export import write_bvh, write_joints_csv, write_mesh_sequence
+from .export import (
+    export_rotation,
+    write_bvh,
+    write_c3d,
+    write_joints_csv,
+    write_mesh_sequence,
+    write_trc,
+)
 from .fileio import (
     check_writable,
     commit,
@@ -53,8 +61,10 @@ from .fileio import (
     write_png,
     write_text_atomic,
 )
+from .gltf import write_motion_glb
 from .overlap import contact_sheet, outline_image
 from .pipeline import MaskPreparation, result_dict
+from .plot import quality_plot
 from .segment import (
     Segmenter,
     load_mask_sequence,
@@ -66,8 +76,9 @@ from .segment import (
 from .shape import SubjectShape
 from .shapefit import ROUNDS, ShapeEstimator
 from .skeleton import PARENTS, Pose
-from .tracking import Tracker, smooth_poses
+from .tracking import SMOOTH_ORDER, Tracker, smooth_poses
 from .video import MultiCameraFrames, layout_paths
+from .viewer import viewer_cameras, write_viewer
 
 log = logging.getLogger("glpose")
 
@@ -79,6 +90,8 @@ DEFAULT_FPS = 25.0  # frames per second assumed for image folders and masks with
 SHAPE_FILE = "shape.json"  # the shape track --fit-shape estimated (and a resumed run reuses)
 MAX_SHAPE_FRAMES = 12  # frames a shape estimate may use: each keeps an evaluator and its fits
 CHECK_FRAMES = 5  # frames the calibration check carves by default
+MOTION_FILES = ("motion.bvh", "motion.trc", "motion.c3d", "joints.csv", "motion.glb",
+                "viewer.html", "quality.png")  # _write_outputs
 
 
 @dataclasses.dataclass
@@ -112,12 +125,13 @@ class TrackSettings:
     scale: float = 0.5
     level: int = DEFAULT_LEVEL
     save_masks: str = None
-    smooth: int = 0
+    smooth: float = 0.0  # low-pass cutoff of the motion outputs, Hz (0: raw poses)
     fps: float = None
     meshes: str = None
     no_overlay: bool = False
     fit_shape: int = 0  # estimate the subject's shape on this many frames first (0: no)
     shape_rounds: int = ROUNDS
+    export_up: str = "y"  # up axis of the motion files (glpose.export.export_rotation)
 
 
 # Settings a resumed run must share with the interrupted one: those that decide the fitted
@@ -396,7 +410,7 @@ class FrameSource:
 def planned_outputs(out, settings, rig, n_frames, has_images):
     """Every file a run writes into ``out`` (and ``save_masks``), for the up-front check."""
     out = Path(out)
-    paths = [out / RESULTS, out / "motion.bvh", out / "joints.csv"]
+    paths = [out / RESULTS] + [out / name for name in MOTION_FILES]
     if settings.fit_shape:
         paths.append(out / SHAPE_FILE)
     if settings.smooth:
@@ -455,7 +469,7 @@ def frame_step(indices):
     return float(np.median(np.diff(indices))) if len(indices) > 1 else 1.0
 
 
-def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
+def track_sequence(settings, out, overwrite=False, resume=False, progress=None, config=None):
     """Track a sequence and write its outputs into the folder ``out`` (module docstring).
 
     Parameters
@@ -472,6 +486,9 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
     resume : bool
         Continue an interrupted run from its ``results.jsonl.part``.
     progress : glpose.progress.StageProgress, optional
+    config : dict, optional
+        The resolved command-line configuration (:func:`glpose.config.resolved_config`),
+        written as ``config.toml`` with the other outputs.
 
     Returns
     -------
@@ -488,14 +505,19 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None):
     model = BodyModel(shape, up=up, max_level=settings.level)
     source = FrameSource(settings, rig)
     try:
-        return _run(settings, out, overwrite, resume, progress, rig, up, model, source)
+        return _run(settings, out, overwrite, resume, progress, rig, up, model, source, config)
     finally:
         source.close()
 
 
-def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
+def _run(settings, out, overwrite, resume, progress, rig, up, model, source, config):
     n = len(source)
     fps = frame_rate(settings, source)
+    if settings.smooth:  # the cutoff against this sequence's rate, before any work
+        try:
+            smooth_poses(np.zeros((1, 20)), settings.smooth, fps / frame_step(source.indices))
+        except ValueError as exc:
+            raise InputError(f"--smooth: {exc}") from None
     overlays = source.has_images and not settings.no_overlay
     part_path = out / PART
     leftover = os.path.lexists(part_path)
@@ -503,6 +525,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
         raise FileExistsError(f"{part_path}: a partial run is here; pass --resume to continue "
                               "it, or --overwrite to start again")
     planned = planned_outputs(out, settings, rig, n, source.has_images)
+    planned += [out / CONFIG_FILE] if config else []
     reuse_shape = settings.fit_shape and leftover and resume and os.path.isfile(out / SHAPE_FILE)
     refuse_existing([p for p in planned if not (reuse_shape and p.name == SHAPE_FILE)],
                     overwrite)
@@ -546,9 +569,12 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
                               particles=settings.particles)
             tracker.restore(part.rows)
             resumed = len(part.rows)
+            from .progress import open_task  # frames done / n, rate and ETA on one line
+
+            frames_bar = open_task(progress, n, "frame", "track", initial=resumed)
             for k, index, masks, images in source.frames(lambda k: k >= resumed):
                 if progress is not None:
-                    progress.prefix = f"frame {index} ({k + 1}/{n}) "
+                    progress.prefix = f"frame {index}: "
                 if k < resumed:
                     pose = np.array(part.rows[k]["pose_vector"])
                 else:
@@ -567,6 +593,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
                         log.warning("frame %d: the fit looks poor (%s)", index,
                                     "; ".join(fit.quality["reasons"]))
                     pose = fit.pose
+                    frames_bar.update()
                 if overlays:
                     model_masks = full.render_masks(pose)[0]
                     joints = model.joint_positions(pose)
@@ -583,7 +610,11 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source):
         rows = part.rows
         text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)
         written.append(write_text_atomic(out / RESULTS, text, overwrite))
-        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps)
+        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps,
+                                  pinhole)
+        if config:
+            written.append(write_text_atomic(out / CONFIG_FILE, config_text("track", config),
+                                             overwrite))
         written += videos.commit(overwrite)
     except BaseException:
         videos.discard()
@@ -710,19 +741,58 @@ def check_calibration(settings, out=None, n_frames=CHECK_FRAMES, overwrite=False
     return report
 
 
-def _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps):
+def confidence_columns(rows):
+    """Per-frame confidence of a fit, as columns ``{name: values}`` for ``joints.csv``: the
+    ``quality`` of each row (:func:`glpose.fitness.quality_report`): ``quality_score`` (mean
+    camera IoU), ``quality_recall``, ``poor`` (0/1) and ``<part>_precision`` for every body
+    part (empty where the part was hidden in every view and not judged)."""
+    parts = list(PARTS)
+    q = [r.get("quality") or {} for r in rows]
+    columns = {"quality_score": [x.get("score") for x in q],
+               "quality_recall": [x.get("recall") for x in q],
+               "poor": [x.get("poor") for x in q]}
+    for part in parts:
+        columns[f"{part}_precision"] = [(x.get("parts") or {}).get(part) for x in q]
+    return columns
+
+
+def _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps, rig):
+    """The motion files of :data:`MOTION_FILES` (and the optional ones), from the result
+    rows: smoothed when ``settings.smooth`` asks (:func:`glpose.tracking.smooth_poses`; the
+    raw poses stay in ``results.jsonl``) and turned into the ``settings.export_up`` frame
+    (:func:`glpose.export.export_rotation`)."""
     poses = np.array([r["pose_vector"] for r in rows])
     indices = [int(r["frame"]) for r in rows]
-    written = [write_bvh(out / "motion.bvh", poses, model.shape, up=up,
-                         frame_time=frame_step(indices) / fps, overwrite=overwrite),
-               write_joints_csv(out / "joints.csv", model.joint_positions(poses), indices,
-                                overwrite=overwrite, times=[i / fps for i in indices])]
+    times = [i / fps for i in indices]
+    rate = fps / frame_step(indices)
     if settings.smooth:
-        smooth = smooth_poses(poses, settings.smooth)
-        lines = [json_text({"frame": i, "filter": f"centred moving average, {settings.smooth} "
-                            "frames", "dof": Pose(p).to_dict(),
+        poses = smooth_poses(poses, settings.smooth, rate)
+    axes = export_rotation(up, settings.export_up)
+    joints = model.joint_positions(poses) @ axes.T
+    written = [write_bvh(out / "motion.bvh", poses, model.shape, up=up, axes=axes,
+                         frame_time=1.0 / rate, overwrite=overwrite),
+               write_trc(out / "motion.trc", joints, times, rate, overwrite=overwrite),
+               write_c3d(out / "motion.c3d", joints, rate, first_frame=indices[0] + 1,
+                         export_up=settings.export_up, overwrite=overwrite),
+               write_joints_csv(out / "joints.csv", joints, indices, overwrite=overwrite,
+                                times=times, columns=confidence_columns(rows))]
+    to_gltf = export_rotation(up, "y")  # glTF is Y-up whatever --export-up says
+    glb = write_motion_glb(out / "motion.glb", model, poses, times, level=settings.level,
+                           to_gltf=to_gltf, overwrite=overwrite)
+    quality = [{"iou": r["quality"]["score"], "poor": r["quality"]["poor"]}
+               if r.get("quality") else None for r in rows]
+    written += [glb, write_viewer(out / "viewer.html", glb, viewer_cameras(rig, to_gltf),
+                                  quality, title=f"glpose track: {out.name}",
+                                  overwrite=overwrite),
+                write_png(out / "quality.png", cv2.cvtColor(quality_plot(rows), cv2.COLOR_BGR2RGB),
+                          overwrite=overwrite)]
+    if settings.smooth:
+        lines = [json_text({"frame": i, "time_s": t,
+                            "filter": f"zero-phase Butterworth low-pass, order {SMOOTH_ORDER}, "
+                            f"cutoff {settings.smooth:g} Hz at {rate:g} frames/s",
+                            "dof": Pose(p).to_dict(),
                             "joints": model.joint_positions(p).tolist()}, "smoothed.jsonl")
-                 for i, p in zip(indices, smooth)]
+                 for i, t, p in zip(indices, times, poses)]
         written.append(write_text_atomic(out / "smoothed.jsonl", "\n".join(lines) + "\n",
                                          overwrite))
     if settings.meshes:

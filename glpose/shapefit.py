@@ -29,6 +29,7 @@ from .fitness import get_fitness
 from .fitting import COMBINED_STEP, REFINEMENT, Fitter, hold_joints
 from .hull import SilhouetteTest
 from .pipeline import search_bounds
+from .progress import open_task
 from .pso import PSO, ExponentialInertia
 from .shape import SubjectShape
 from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINT_NAMES, dof_bounds
@@ -130,7 +131,9 @@ class ShapeEstimator:
     seed : int
     progress : callable, optional
         ``progress(stage_name, iteration, gbest, w, evaluations)``, as for
-        :class:`glpose.fitting.Fitter`.
+        :class:`glpose.fitting.Fitter`. Where it has a ``task`` method
+        (:class:`glpose.progress.StageProgress`), :meth:`run` also counts its
+        :meth:`steps` on a bar with an ETA.
     particles : int
     """
 
@@ -156,6 +159,7 @@ class ShapeEstimator:
             raise
         self.hulls = [SilhouetteTest(rig, masks) for masks in self.frames]
         self.evaluations = 0
+        self._steps = open_task(None, 0)  # the bar of :meth:`run`'s steps (none outside it)
 
     def release(self):
         for ev in reversed(self.evaluators):  # the first may own the context
@@ -202,6 +206,7 @@ class ShapeEstimator:
                 candidates.append(fitter.run_stages(POSE_REFINE, previous[f]))
             best = min(candidates, key=lambda c: c.cost)
             self.evaluations += fitter.evaluations
+            self._steps.update()
             poses.append(best.pose)
             costs.append(best.cost)
         return np.array(poses), np.array(costs)
@@ -255,12 +260,14 @@ class ShapeEstimator:
                    np.r_[1.0, rng.uniform(*SCALE_BOUNDS, self.particles - 1)][:, None])
         self._minimise(size, lambda F: mean_cost(np.clip(x0 * F, *bounds)),
                        f"size round {round_index}")
+        self._steps.update()
         x0 = np.clip(x0 * size.gbest_pos[0], *bounds)
         spread = SHAPE_SIGMA * (bounds[1] - bounds[0])
         n = SHAPE_PARTICLES
         init = np.vstack([x0, x0 + rng.normal(0.0, 1.0, (n - 1, len(x0))) * spread])
         swarm = PSO(bounds, n, ExponentialInertia(SHAPE_CHANGES, w_start=0.5), rng, init)
         self._minimise(swarm, mean_cost, f"shape round {round_index}")
+        self._steps.update()
         best = shape_from_vector(swarm.gbest_pos, self.model.shape)
         held = self.held_poses(self.model.reshaped(best), poses, targets)
         return best, held, float(swarm.gbest_cost)
@@ -275,10 +282,23 @@ class ShapeEstimator:
                               self.evaluations)
 
     # --- the alternation -------------------------------------------------------------
+    def steps(self, rounds=ROUNDS):
+        """The steps :meth:`run` counts on the progress bar: one per frame's pose fit in each
+        of the ``rounds + 1`` pose steps, and the two PSOs of each shape step (the overall
+        size, then the proportions)."""
+        return len(self.frames) * (rounds + 1) + 2 * rounds
+
     def run(self, start=None, rounds=ROUNDS):
         """Alternate the two steps ``rounds`` times from ``start`` (default the model's shape;
         its waist-to-chest ratio is the model's), then fit the poses once more with the final
         shape. Returns a :class:`ShapeFit`."""
+        self._steps = open_task(self.progress, self.steps(rounds), "step", "shape")
+        try:
+            return self._run(start, rounds)
+        finally:
+            self._steps = open_task(None, 0)
+
+    def _run(self, start, rounds):
         t0, evals0 = time.perf_counter(), self.evaluations
         shape = shape_from_vector(shape_vector(start or self.model.shape), self.model.shape)
         poses, costs = self.fit_poses(shape, round_index=0)

@@ -8,10 +8,12 @@ import signal
 import subprocess
 import sys
 import time
+import tomllib
 from pathlib import Path
 
 import numpy as np
 import pytest
+import tomli_w
 
 from glpose.calibration import load_rig
 from glpose.cli import main
@@ -219,7 +221,9 @@ def test_resume_refuses_changed_inputs_and_settings(sequence, tmp_path, monkeypa
     part = tmp_path / "out" / "results.jsonl.part"
     kept = lines(part)
     rig = tmp_path / "rig.toml"
-    rig.write_text(rig.read_text().replace("600.0, 0.0, 319.5", "610.0, 0.0, 319.5", 1))
+    data = tomllib.loads(rig.read_text())
+    data["cam_0"]["matrix"][0][0] += 10.0  # the first camera's focal length
+    rig.write_text(tomli_w.dumps(data))
     capsys.readouterr()
     assert main(argv + ["--resume"]) == 2  # same path, other calibration
     assert "other settings or inputs (inputs=" in capsys.readouterr().err

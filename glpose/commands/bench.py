@@ -27,6 +27,7 @@ from ..evaluator import Evaluator
 from ..fileio import refuse_existing, write_json
 from ..glcontext import context_info, create_context
 from ..overlap import prepare_mask
+from ..progress import StageProgress
 from ..resources import asset_path
 from ..skeleton import neutral_seated_pose
 from ._common import non_negative_int, positive_float, scale_float
@@ -60,25 +61,11 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
-class Progress:
-    """``[#####.....] done/total label`` on one updating stderr line."""
-
-    def __init__(self, total, quiet=False, width=24):
-        self.total, self.done, self.quiet, self.width = total, 0, quiet, width
-
-    def step(self, label, n=1):
-        self.done += n
-        if self.quiet:
-            return
-        filled = int(self.width * self.done / max(self.total, 1))
-        sys.stderr.write(f"\r[{'#' * filled}{'.' * (self.width - filled)}] "
-                         f"{self.done}/{self.total} {label:<40}")
-        sys.stderr.flush()
-
-    def close(self):
-        if not self.quiet:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
+def step_done(bar, label):
+    """Count one measurement done on the bench's bar (:meth:`glpose.progress.StageProgress.task`:
+    steps done / total, rate, ETA), ``label`` naming it."""
+    bar.set_postfix_str(label, refresh=False)
+    bar.update()
 
 
 def resident_mib():
@@ -213,7 +200,8 @@ def run(args):
     ctx = create_context()
     gl = context_info(ctx)
     steps = len(SCALES) * len(PARTICLES) + len(SPLIT_PARTICLES) + (not args.no_pyrender)
-    progress = Progress(steps + (args.soak > 0), args.quiet)
+    progress = StageProgress(args.quiet)
+    bar = progress.task(steps + (args.soak > 0), "step", "bench")
     rows, splits = [], {}
     try:
         with Evaluator(model, rig, ctx=ctx) as ev:
@@ -226,16 +214,16 @@ def run(args):
                     rate, ms = measure(ev, poses[:P], seconds)
                     rows.append({"scale": scale, "size": list(ev.tile_size), "particles": P,
                                  "glpose_evals_per_s": rate, "ms_per_batch": ms})
-                    progress.step(f"glpose scale {scale:g} P={P}")
+                    step_done(bar, f"glpose scale {scale:g} P={P}")
                 if scale == 1.0:
                     for P in SPLIT_PARTICLES:
                         splits[P] = split(ev, poses[:P], 3 if args.quick or P > 40 else 10)
-                        progress.step(f"time split P={P}")
+                        step_done(bar, f"time split P={P}")
         baseline = {}
         if not args.no_pyrender:
             baseline = pyrender_baseline(rig_path, observed, SCALES, seconds, DEFAULT_LEVEL)
-            progress.step("pyrender baseline")
-        soak = run_soak(model, rig, ctx, observed, args, progress) if args.soak else None
+            step_done(bar, "pyrender baseline")
+        soak = run_soak(model, rig, ctx, observed, args, bar) if args.soak else None
     finally:
         progress.close()
         ctx.release()
@@ -253,8 +241,9 @@ def run(args):
     return 0
 
 
-def run_soak(model, rig, ctx, observed, args, progress):
-    """N batches of P = 10; VmRSS after warm-up, at the middle and at the end."""
+def run_soak(model, rig, ctx, observed, args, bar):
+    """N batches of P = 10; VmRSS after warm-up, at the middle and at the end (shown on the
+    bench's ``bar`` every 100 batches)."""
     poses = bench_poses(10, seed=2)
     marks = {}
     with Evaluator(model, rig, scale=args.soak_scale, ctx=ctx) as ev:
@@ -267,12 +256,13 @@ def run_soak(model, rig, ctx, observed, args, progress):
             ev.evaluate(poses)
             if i + 1 == args.soak // 2:
                 marks["middle"] = resident_mib()
-            if not args.quiet and (i + 1) % 100 == 0:
-                sys.stderr.write(f"\rsoak {i + 1}/{args.soak} batches, VmRSS "
-                                 f"{resident_mib():.1f} MiB   ")
+            if (i + 1) % 100 == 0 and not args.quiet:
+                mib = resident_mib()
+                bar.set_postfix_str(f"soak {i + 1}/{args.soak} batches, VmRSS "
+                                    + (f"{mib:.1f} MiB" if mib is not None else "unknown"))
         marks["end"] = resident_mib()
         elapsed = time.perf_counter() - t0
-    progress.step(f"soak {args.soak} batches")
+    step_done(bar, f"soak {args.soak} batches")
     return {"batches": args.soak, "particles": 10, "scale": args.soak_scale,
             "seconds": elapsed, "vmrss_mib": marks}
 

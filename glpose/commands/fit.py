@@ -8,8 +8,16 @@ from pathlib import Path
 import cv2
 
 from ..body import DEFAULT_LEVEL, MAX_LEVEL, BodyModel
+from ..config import add_config_arg, config_text
 from ..evaluator import Evaluator
-from ..fileio import check_writable, json_text, refuse_existing, write_json, write_png
+from ..fileio import (
+    check_writable,
+    json_text,
+    refuse_existing,
+    write_json,
+    write_png,
+    write_text_atomic,
+)
 from ..fitness import FITNESSES
 from ..fitting import SCHEDULES
 from ..overlap import dump_paths, dump_pose
@@ -73,6 +81,7 @@ def add_parser(sub):
     p.add_argument("--dump", type=Path, metavar="DIR",
                    help="also write overlap images of the final pose and a convergence plot")
     p.add_argument("--overwrite", action="store_true", help="replace existing outputs")
+    add_config_arg(p)
     p.set_defaults(func=run)
 
 
@@ -100,7 +109,7 @@ def fit_with_args(ev, model, rig, masks, args):
     """Set the observed masks, fit them with the command-line options, return the fit and
     its pixel counts (shared by ``fit`` and ``demo``)."""
     ev.set_observed(masks)
-    progress = StageProgress(args.quiet)
+    progress = StageProgress(args.quiet, schedule=args.method)  # a bar over its stages
     fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
                                      args.particles, args.seed, progress,
                                      batched=not args.sequential)
@@ -121,7 +130,10 @@ def write_result(path, result, overwrite):
 
 def run(args):
     rig = load_rig_arg(args)
+    config = getattr(args, "resolved_config", None)
+    config_path = args.out.with_name(args.out.stem + ".config.toml")
     outputs = [args.out] + (dump_files(args.dump, rig.names) if args.dump else [])
+    outputs += [config_path] if config else []
     refuse_existing(outputs, args.overwrite)
     check_writable(args.out, args.overwrite)
     up = world_up(args, rig)
@@ -135,6 +147,8 @@ def run(args):
         result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
                              args.fitness, args.seed, args.scale)
         write_result(args.out, result, args.overwrite)
+        if config:
+            write_text_atomic(config_path, config_text("fit", config), args.overwrite)
         if args.dump:
             write_dumps(ev, fit, masks, args.dump, args.overwrite)
     warn_if_poor(fit.quality)

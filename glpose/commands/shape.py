@@ -33,8 +33,11 @@ def add_parser(sub):
 
 def run(args):
     settings = TrackSettings(**source_settings(args), shape_rounds=args.rounds)
-    fit = shape_from_sequence(settings, args.out, args.report, args.overwrite,
-                              StageProgress(args.quiet))
+    progress = StageProgress(args.quiet)  # a bar over the estimate's steps (its ETA)
+    try:
+        fit = shape_from_sequence(settings, args.out, args.report, args.overwrite, progress)
+    finally:
+        progress.close()  # an error's message starts on a line of its own
     lengths = ", ".join(f"{k} {v:.3f}" for k, v in fit.shape.to_dict().items()
                         if k.endswith(("length", "width", "height")))
     print(f"wrote {args.out}: {len(fit.poses)} frames, mean cost {fit.cost:.4f}, "

@@ -4,6 +4,8 @@ import os
 import sys
 from pathlib import Path
 
+from ..config import add_config_arg
+from ..export import EXPORT_UPS
 from ..progress import StageProgress
 from ..segment import METHODS
 from ..sequence import PART, TrackSettings, track_sequence
@@ -13,7 +15,7 @@ from ._common import (
     add_shape_arg,
     add_up_arg,
     frame_rate,
-    odd_window,
+    positive_float,
     positive_int,
 )
 from .fit import add_fit_args
@@ -39,8 +41,14 @@ def add_parser(sub):
                    f"(default {SHAPE_FRAMES}) and track with it; written to DIR/shape.json")
     add_up_arg(p)
     add_fit_args(p)
-    p.add_argument("--smooth", type=odd_window, default=0, metavar="W",
-                   help="also write smoothed.jsonl: centred moving average over W frames (odd)")
+    p.add_argument("--smooth", type=positive_float, default=0.0, metavar="HZ",
+                   help="low-pass every motion output (BVH, TRC, C3D, CSV, glTF) with a "
+                   "zero-phase Butterworth filter of this cutoff in Hz (e.g. 6), and write "
+                   "smoothed.jsonl; results.jsonl keeps the raw poses")
+    p.add_argument("--export-up", choices=EXPORT_UPS, default="y",
+                   help="up axis of the motion files: y (default; Blender, OpenSim, glTF), z "
+                   "(Vicon, Visual3D) or keep (the calibration's world frame); results.jsonl "
+                   "stays in the world frame")
     p.add_argument("--fps", type=frame_rate, default=None,
                    help="frame rate of image folders and mask sequences (videos record theirs; "
                    "a different --fps is an error); default 25. The BVH frame time is the "
@@ -52,6 +60,7 @@ def add_parser(sub):
     p.add_argument("--overwrite", action="store_true", help="replace existing outputs")
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted run from DIR/results.jsonl.part (same options)")
+    add_config_arg(p)
     p.set_defaults(func=run)
 
 
@@ -97,6 +106,7 @@ def settings_from_args(args):
     """The :class:`glpose.sequence.TrackSettings` of the command line's options."""
     return TrackSettings(**source_settings(args), save_masks=args.save_masks,
                          smooth=args.smooth, fps=args.fps, meshes=args.meshes,
+                         export_up=args.export_up,
                          no_overlay=args.no_overlay, fit_shape=args.fit_shape)
 
 
@@ -104,7 +114,8 @@ def run(args):
     progress = StageProgress(args.quiet)
     try:
         rows, written = track_sequence(settings_from_args(args), args.out, args.overwrite,
-                                       args.resume, progress)
+                                       args.resume, progress,
+                                       config=getattr(args, "resolved_config", None))
     except BaseException:
         progress.close()
         part = args.out / PART
