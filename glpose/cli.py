@@ -18,7 +18,7 @@ import sys
 
 from . import __version__
 from .commands import COMMANDS
-from .config import apply_config, resolved_config
+from .config import apply_config, check_exclusive, resolved_config
 from .errors import GlposeError, Terminated
 
 EXIT_USER_ERROR = 2  # bad input, refused or failed output: one message, no traceback
@@ -92,14 +92,16 @@ def _configured(parser, argv):
     k = next((k for k, token in enumerate(argv) if token in commands.choices), None)
     sub = commands.choices[argv[k]] if k is not None else None
     configurable = sub is not None and any(a.dest == "config" for a in sub._actions)
-    if configurable:
+    rest = argv[k + 1:] if configurable else []
+    if configurable and not {"-h", "--help"} & set(rest):  # help never needs the file
         pre = argparse.ArgumentParser(add_help=False)
         pre.add_argument("--config")
-        known, _ = pre.parse_known_args([t for t in argv[k + 1:] if t not in ("-h", "--help")])
+        known, _ = pre.parse_known_args(rest)
         if known.config:
-            apply_config(sub, known.config, argv[k + 1:])
+            apply_config(sub, known.config, rest)
     args = parser.parse_args(argv)
     if configurable:
+        check_exclusive(sub, args)
         args.resolved_config = resolved_config(sub, args)
     return args
 

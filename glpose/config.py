@@ -60,7 +60,7 @@ def _convert(action, key, value, folder, fail):
         value = [f"{k}={v}" for k, v in value.items()]
     if action.nargs == "?" and isinstance(value, bool):  # e.g. fit-shape = true
         return action.const if value else action.default
-    if value == action.default and not isinstance(value, bool):
+    if type(value) is type(action.default) and value == action.default:
         return value  # the default itself (smooth = 0.0: off), as a resolved file records it
     many = action.nargs in ("+", "*") or isinstance(action.nargs, int)
     if many != isinstance(value, list):
@@ -72,7 +72,7 @@ def _convert(action, key, value, folder, fail):
         fail(f"{key} must not be empty")
     out = []
     for item in items:
-        if isinstance(item, (dict, list)) or (isinstance(item, bool) and action.type is not None):
+        if isinstance(item, (dict, list, bool)):
             fail(f"{key}: {item!r} is not a value this option takes")
         text = str(item)
         if _is_path(action):
@@ -110,6 +110,13 @@ def apply_config(parser, path, argv=()):
     actions = _actions(parser)
     given = {a.dest for a in parser._actions for opt in a.option_strings
              for arg in argv if arg == opt or arg.startswith(opt + "=")}
+    sources = [k for k in data if any(k.replace("-", "_") in {a.dest for a in g._group_actions}
+                                      for g in parser._mutually_exclusive_groups)]
+    for group in parser._mutually_exclusive_groups:
+        members = {a.dest for a in group._group_actions}
+        chosen = [k for k in sources if k.replace("-", "_") in members]
+        if len(chosen) > 1:
+            fail(f"{', '.join(chosen)} exclude each other; give one")
     for key, value in data.items():
         dest = key.replace("-", "_")
         if dest not in actions:
@@ -124,6 +131,16 @@ def apply_config(parser, path, argv=()):
         for group in parser._mutually_exclusive_groups:
             if action in group._group_actions:
                 group.required = False
+
+
+def check_exclusive(parser, args):
+    """``parser.error`` when a file and the command line together set two options of one
+    mutually exclusive group (argparse checks only the command line's)."""
+    for group in parser._mutually_exclusive_groups:
+        chosen = [a.option_strings[0] for a in group._group_actions
+                  if getattr(args, a.dest, None) not in (None, False)]
+        if len(chosen) > 1:
+            parser.error(f"{' and '.join(chosen)} exclude each other (one comes from --config)")
 
 
 def _toml(value):

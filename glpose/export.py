@@ -414,12 +414,23 @@ def write_trc(path, joint_positions, times, rate, units="mm", overwrite=False):
     return path
 
 
-def write_c3d(path, joint_positions, rate, first_frame=1, export_up="y", overwrite=False):
+def c3d_screen_axes(up):
+    """``POINT:X_SCREEN`` and ``Y_SCREEN`` for a file whose up is ``up`` (3,): ``Y_SCREEN`` is
+    the signed coordinate axis closest to up (``"-Z"`` for a z-down world), ``X_SCREEN`` the
+    first other axis, positive."""
+    u = np.asarray(up, dtype=np.float64)
+    k = int(np.argmax(np.abs(u)))
+    y = ("+" if u[k] > 0 else "-") + "XYZ"[k]
+    return "+" + "XYZ"[0 if k else 1], y
+
+
+def write_c3d(path, joint_positions, rate, first_frame=1, up=(0.0, 1.0, 0.0), overwrite=False):
     """Write joint positions as a C3D file through the ``c3d`` package (millimetres).
 
     One point per :data:`TRC_MARKERS` entry, labelled with its name; residual 0 (a valid,
     reconstructed point) in every frame. ``POINT:X_SCREEN``/``Y_SCREEN`` declare the axes
-    (``+X``/``+Y`` for a Y-up file, ``+X``/``+Z`` for Z-up), so C3D viewers show it upright.
+    (:func:`c3d_screen_axes`: ``+X``/``+Y`` for a Y-up file, ``+X``/``+Z`` for Z-up), so C3D
+    viewers show it upright.
 
     Parameters
     ----------
@@ -430,9 +441,10 @@ def write_c3d(path, joint_positions, rate, first_frame=1, export_up="y", overwri
     rate : float
         Frames per second (``POINT:RATE``).
     first_frame : int
-        Number of the first frame (C3D counts from 1).
-    export_up : {"y", "z", "keep"}
-        The up axis of the file's frame, for the screen-axis parameters (``keep``: Z).
+        Number of the first frame at ``rate`` (C3D counts from 1), so that
+        ``(first_frame - 1) / rate`` is the first frame's time.
+    up : (3,) array_like
+        The up direction in the file's frame, for the screen-axis parameters.
     overwrite : bool
 
     Returns
@@ -448,7 +460,7 @@ def write_c3d(path, joint_positions, rate, first_frame=1, export_up="y", overwri
     writer = c3d.Writer(point_rate=_check_rate(rate), point_units="mm  ")
     writer.set_point_labels([m for m, _ in TRC_MARKERS])
     writer.set_start_frame(max(1, int(first_frame)))
-    writer.set_screen_axis("+X", "+Y" if export_up == "y" else "+Z")
+    writer.set_screen_axis(*c3d_screen_axes(up))
     points = np.zeros((X.shape[1], 5), np.float32)  # x, y, z, residual, camera mask
     frames = []
     for x in X:

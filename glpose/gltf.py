@@ -50,6 +50,7 @@ from scipy.spatial.transform import Rotation
 from . import __version__
 from .body import DEFAULT_LEVEL
 from .errors import InputError
+from .export import export_rotation
 from .fileio import json_text, write_bytes_atomic
 from .skeleton import JOINT_NAMES, N_DOF, N_JOINTS, PARENTS, forward_kinematics
 
@@ -78,16 +79,9 @@ def gltf_rotation(up=(0.0, 0.0, 1.0)):
         ``[[1, 0, 0], [0, 0, 1], [0, -1, 0]]``.
     """
     up = np.asarray(up, dtype=np.float64)
-    n = np.linalg.norm(up) if up.shape == (3,) else 0.0
-    if up.shape != (3,) or not np.isfinite(up).all() or n == 0:
+    if up.shape != (3,) or not np.isfinite(up).all() or not np.linalg.norm(up) > 0:
         raise ValueError(f"world up must be a finite non-zero 3-vector, got {up!r}")
-    up = up / n
-    y = np.array([0.0, 1.0, 0.0])
-    axis = np.cross(up, y)
-    s, c = np.linalg.norm(axis), float(up @ y)
-    if s < 1e-12:
-        return np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    return Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
+    return export_rotation(up, "y")  # the rotation of every Y-up motion file
 
 
 def _check_rotation(to_gltf):

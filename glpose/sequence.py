@@ -4,9 +4,9 @@
 the outputs into one folder. How it keeps a user's files safe:
 
 * **Every check before any work.** Options, inputs (calibration, shape, frame sources, clean
-  plates) and every output path (results, BVH, CSV, smoothed poses, overlay videos and sheet,
-  meshes, saved masks) are checked before the first frame is fitted; an existing output is
-  refused unless ``overwrite``.
+  plates) and every output path (results, the motion files of :data:`MOTION_FILES`, smoothed
+  poses, the configuration, overlay videos and sheet, meshes, saved masks) are checked before
+  the first frame is fitted; an existing output is refused unless ``overwrite``.
 * **Finished frames survive an interruption.** Each fitted frame is appended to
   ``results.jsonl.part`` (flushed and synced) as soon as it is done. The file is created
   exclusively and opened without following links. Its first line records the settings that
@@ -21,7 +21,10 @@ the outputs into one folder. How it keeps a user's files safe:
   truncated behind the user's back. A run that stops before its first frame is finished
   removes its ``.part`` (there is nothing to resume).
 * **Atomic outputs.** Videos are written under hidden temporary names and renamed when the run
-  ends; the other files are written atomically (:mod:`glpose.fileio`). An interrupted or failed
+  ends; the other final files are made in a hidden staging folder inside the output folder
+  and renamed into place only once all of them are made (:class:`_staged`), so an
+  interruption while they are written leaves none under a final name and ``resume`` finishes
+  the run. An interrupted or failed
   run removes its temporary files and leaves no half-written output under a final name.
 """
 
@@ -30,7 +33,9 @@ import hashlib
 import json
 import logging
 import os
+import shutil
 import stat
+import tempfile
 from pathlib import Path
 
 import cv2
@@ -608,13 +613,13 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
         if progress is not None:
             progress.close()
         rows = part.rows
-        text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)
-        written.append(write_text_atomic(out / RESULTS, text, overwrite))
-        written += _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps,
-                                  pinhole)
-        if config:
-            written.append(write_text_atomic(out / CONFIG_FILE, config_text("track", config),
-                                             overwrite))
+        with _staged(out, overwrite) as stage:  # nothing under a final name until all are made
+            text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)
+            write_text_atomic(stage / RESULTS, text)
+            _write_outputs(stage, settings, model, up, rows, sheets, fps, pinhole, out.name)
+            if config:
+                write_text_atomic(stage / CONFIG_FILE, config_text("track", config))
+        written += stage.committed
         written += videos.commit(overwrite)
     except BaseException:
         videos.discard()
@@ -756,11 +761,41 @@ def confidence_columns(rows):
     return columns
 
 
-def _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps, rig):
-    """The motion files of :data:`MOTION_FILES` (and the optional ones), from the result
-    rows: smoothed when ``settings.smooth`` asks (:func:`glpose.tracking.smooth_poses`; the
-    raw poses stay in ``results.jsonl``) and turned into the ``settings.export_up`` frame
-    (:func:`glpose.export.export_rotation`)."""
+class _staged:
+    """A hidden staging folder inside ``out`` for the final outputs: they are written there
+    and, once every one is made, renamed into ``out`` (refusing an existing file unless
+    ``overwrite``); on failure the folder is removed. So an interruption while the exports
+    are made leaves no output under a final name, and ``--resume`` can finish the run.
+    ``committed`` lists the final paths."""
+
+    def __init__(self, out, overwrite):
+        self.out, self.overwrite, self.committed = Path(out), overwrite, []
+
+    def __enter__(self):
+        self.path = Path(tempfile.mkdtemp(prefix=".glpose-outputs.", dir=self.out))
+        return self
+
+    def __truediv__(self, name):
+        return self.path / name
+
+    def __exit__(self, kind, error, trace):
+        try:
+            if kind is None:
+                for tmp in sorted(q for q in self.path.rglob("*") if q.is_file()):
+                    target = self.out / tmp.relative_to(self.path)
+                    os.makedirs(target.parent, exist_ok=True)
+                    self.committed.append(commit(tmp, target, self.overwrite))
+        finally:
+            shutil.rmtree(self.path, ignore_errors=True)
+
+
+def _write_outputs(out, settings, model, up, rows, sheets, fps, rig, name):
+    """The motion files of :data:`MOTION_FILES` (and the optional ones) in the new folder
+    ``out``, from the result rows: smoothed when ``settings.smooth`` asks
+    (:func:`glpose.tracking.smooth_poses`; the raw poses stay in ``results.jsonl``) and turned
+    into the ``settings.export_up`` frame (:func:`glpose.export.export_rotation`). ``name``
+    titles the viewer."""
+    overwrite = False  # a fresh staging folder (_staged commits into the output folder)
     poses = np.array([r["pose_vector"] for r in rows])
     indices = [int(r["frame"]) for r in rows]
     times = [i / fps for i in indices]
@@ -772,8 +807,8 @@ def _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps, rig):
     written = [write_bvh(out / "motion.bvh", poses, model.shape, up=up, axes=axes,
                          frame_time=1.0 / rate, overwrite=overwrite),
                write_trc(out / "motion.trc", joints, times, rate, overwrite=overwrite),
-               write_c3d(out / "motion.c3d", joints, rate, first_frame=indices[0] + 1,
-                         export_up=settings.export_up, overwrite=overwrite),
+               write_c3d(out / "motion.c3d", joints, rate, up=axes @ np.asarray(up, float),
+                         first_frame=round(indices[0] * rate / fps) + 1, overwrite=overwrite),
                write_joints_csv(out / "joints.csv", joints, indices, overwrite=overwrite,
                                 times=times, columns=confidence_columns(rows))]
     to_gltf = export_rotation(up, "y")  # glTF is Y-up whatever --export-up says
@@ -782,7 +817,7 @@ def _write_outputs(out, settings, model, up, rows, sheets, overwrite, fps, rig):
     quality = [{"iou": r["quality"]["score"], "poor": r["quality"]["poor"]}
                if r.get("quality") else None for r in rows]
     written += [glb, write_viewer(out / "viewer.html", glb, viewer_cameras(rig, to_gltf),
-                                  quality, title=f"glpose track: {out.name}",
+                                  quality, title=f"glpose track: {name}",
                                   overwrite=overwrite),
                 write_png(out / "quality.png", cv2.cvtColor(quality_plot(rows), cv2.COLOR_BGR2RGB),
                           overwrite=overwrite)]

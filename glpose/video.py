@@ -312,8 +312,9 @@ def parse_frames(text):
                          f"{text!r}")
     if len(values) == 1:  # "N": that frame alone ("-1": the last)
         return slice(values[0], values[0] + 1 if values[0] != -1 else None)
-    if len(values) == 3 and values[2] == 0:
-        raise InputError(f"--frames step must not be 0, found {text!r}")
+    if len(values) == 3 and values[2] is not None and values[2] <= 0:
+        raise InputError(f"--frames step must be a positive number of frames (time runs "
+                         f"forwards in every output), found {text!r}")
     return slice(*values)
 
 

@@ -382,6 +382,8 @@ CASES = {
     "meshes-folder-is-a-file": (_meshes_blocked, 2, "meshes: exists and is not a folder"),
     "easymocap-names-list": (_easymocap_names, 2, "intri.yml: the 'names' list must hold"),
     "smooth-negative": (lambda t, m: _track_masks(t, m, "--smooth", "-4"), 2, "--smooth"),
+    "frames-backwards": (lambda t, m: _track_masks(t, m, "--frames", "1:0:-1"), 2,
+                         "--frames step must be a positive number"),
     # MED 15: a frame whose mask is missing is not dropped
     "sequence-missing-mask": (_missing_mask, 2, "top/000001.png: frame 1 has no mask"),
     # LOW: messages that name the file

@@ -69,6 +69,9 @@ def test_track_config_file_resolved_and_repeated(sequence, tmp_path):
     ("no-crop = 1\n", "no-crop must be true or false"),
     ("method = 'fast'\n", "method must be one of"),
     ("particles = = 8\n", "not valid TOML"),
+    ("particles = 10.0\n", "particles: must be a positive integer"),  # the default, as a float
+    ("backdrop = true\n", "backdrop: True is not a value"),
+    ('masks = "m"\nvideo-dir = "v"\n', "masks, video-dir exclude each other"),
 ])
 def test_bad_config_names_the_file_and_key(tmp_path, capsys, text, message):
     config = tmp_path / "bad.toml"
@@ -87,10 +90,15 @@ def test_config_supplies_required_options_and_sources(tmp_path, capsys):
     the command line still picks another source of the same group."""
     config = tmp_path / "c.toml"
     config.write_text(f'calib = "{STUDIO}"\nvideos = {{cam1 = "a.avi"}}\nout = "o"\n')
-    with pytest.raises(SystemExit):
-        main(["track", "--config", str(config), "--help"])
-    assert "--config FILE.toml" in capsys.readouterr().out
     from glpose.cli import _configured, build_parser
+
+    (tmp_path / "broken.toml").write_text("bogus = 1\n")
+    with pytest.raises(SystemExit) as exit_:  # help does not read (or choke on) the file
+        main(["track", "--config", str(tmp_path / "broken.toml"), "--help"])
+    assert exit_.value.code == 0 and "--config FILE.toml" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as exit_:  # an abbreviated option of the file's group
+        _configured(build_parser(), ["track", "--config", str(config), "--video-d", "d"])
+    assert exit_.value.code == 2 and "exclude each other" in capsys.readouterr().err
 
     args = _configured(build_parser(), ["track", "--config", str(config)])
     assert args.videos == [f"cam1={tmp_path / 'a.avi'}"] and args.out == tmp_path / "o"

@@ -292,7 +292,7 @@ def test_c3d_reads_back_in_ezc3d(tmp_path):
     model = BodyModel(ODD_SHAPE)
     poses = random_poses(5, seed=3)
     X = model.joint_positions(poses)
-    path = write_c3d(tmp_path / "m.c3d", X, 10.0, first_frame=201, export_up="y")
+    path = write_c3d(tmp_path / "m.c3d", X, 10.0, first_frame=201, up=(0, 1, 0))
     c = ezc3d.c3d(path)
     point = c["parameters"]["POINT"]
     assert point["LABELS"]["value"] == [m for m, _ in TRC_MARKERS]
@@ -304,6 +304,9 @@ def test_c3d_reads_back_in_ezc3d(tmp_path):
     for k, (_, joint) in enumerate(TRC_MARKERS):
         assert np.allclose(pts[:3, k].T, 1000 * X[:, JOINT_NAMES.index(joint)], atol=0.05)
     assert (c["data"]["meta_points"]["residuals"] == 0).all()  # valid, not "missing"
+    path = write_c3d(tmp_path / "down.c3d", X, 10.0, up=(0, 0, -1))  # --export-up keep, z down
+    assert [ezc3d.c3d(path)["parameters"]["POINT"][k]["value"][0]
+            for k in ("X_SCREEN", "Y_SCREEN")] == ["+X", "-Z"]
 
 
 def test_joint_csv_confidence_columns(tmp_path):
@@ -323,10 +326,10 @@ def test_smoothing_is_zero_phase_low_pass():
     poses = np.zeros((200, 20))
     slow = np.sin(2 * np.pi * 0.5 * t)
     poses[:, 0] = slow + 0.2 * np.sin(2 * np.pi * 20.0 * t)
-    poses[:, 4] = np.pi - 0.01 + 0.02 * (np.arange(200) % 2)  # flips across ±π every frame
+    poses[:, 4] = np.radians(np.where(np.arange(200) % 2, 179.0, -179.0))  # across ±180°
     out = smooth_poses(poses, 6.0, rate)
     assert np.abs(out[20:-20, 0] - slow[20:-20]).max() < 0.01  # no lag, no 20 Hz left
-    assert np.all(np.abs(out[:, 4]) > np.pi - 0.011)  # stays near ±π, not 0
+    assert np.all(np.abs(np.degrees(out[:, 4])) > 178.9)  # stays near ±180°, not 0
     assert np.allclose(smooth_poses(poses[:3], 6.0, rate).shape, (3, 20))  # short: padded less
     with pytest.raises(ValueError, match="Nyquist"):
         smooth_poses(poses, 30.0, rate)

@@ -255,3 +255,27 @@ def test_a_damaged_part_line_is_an_error_not_a_silent_cut(sequence, tmp_path, mo
     part.write_text(text[0] + "\n" + text[1][:-40])  # cut short before its newline: dropped
     assert main(argv + ["--resume"]) == 0
     assert [r["frame"] for r in rows(tmp_path / "out" / "results.jsonl")] == [0, 1, 2]
+
+
+def test_an_interruption_while_the_exports_are_written_resumes(sequence, tmp_path, monkeypatch):
+    """Ctrl-C after the last frame, while the motion files are made: nothing appears under a
+    final name and no staging folder stays behind, so the same command with --resume (no
+    --overwrite) finishes the run."""
+    from glpose import sequence as seq
+
+    masks, _ = sequence
+    out = tmp_path / "out"
+    argv = [str(a) for a in ("track", "--calib", STUDIO, "--masks", masks, "--frames", "0:2",
+                             "--scale", "0.25", "--particles", "5", "--quiet", "--out", out)]
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    real = seq.write_motion_glb
+    monkeypatch.setattr(seq, "write_motion_glb", interrupted)
+    assert main(argv) == 130
+    assert sorted(p.name for p in out.iterdir()) == ["results.jsonl.part"]  # BVH etc. unmade
+    monkeypatch.setattr(seq, "write_motion_glb", real)
+    assert main(argv + ["--resume"]) == 0
+    assert [r["frame"] for r in rows(out / "results.jsonl")] == [0, 1]
+    assert (out / "motion.glb").is_file() and not list(out.glob(".glpose-outputs.*"))

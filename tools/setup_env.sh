@@ -19,7 +19,13 @@ say() { echo "setup_env: $*" >&2; }
 APT_UPDATED=""
 apt_install() {
     local sudo=""
-    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    if [ "$(id -u)" -ne 0 ]; then
+        if ! command -v sudo >/dev/null; then
+            say "not root and no sudo: install $* yourself (apt-get install $*)"
+            return 0
+        fi
+        sudo="sudo"
+    fi
     if [ -z "$APT_UPDATED" ]; then
         $sudo apt-get update -qq
         APT_UPDATED=1
@@ -30,7 +36,9 @@ apt_install() {
 
 # 1. Headless OpenGL: Mesa's EGL.
 LDCONFIG="$(command -v ldconfig || echo /sbin/ldconfig)"  # /sbin is not on every user's PATH
-if ! "$LDCONFIG" -p 2>/dev/null | grep -q 'libEGL_mesa\.so'; then
+# grep -c reads all of ldconfig's output: grep -q would stop early, and under pipefail the
+# SIGPIPE that ldconfig then gets would read as "not found"
+if ! "$LDCONFIG" -p 2>/dev/null | grep -c 'libEGL_mesa\.so' >/dev/null; then
     if command -v apt-get >/dev/null; then
         say "installing Mesa's EGL (libegl1 libegl-mesa0 libgl1-mesa-dri) with apt-get"
         apt_install libegl1 libegl-mesa0 libgl1-mesa-dri
