@@ -69,14 +69,19 @@ class SilhouetteTest:
     def lookup(self, points):
         """(N, C) bools ``hit`` (inside camera c's dilated silhouette) and ``seen`` (in front
         of camera c and inside its image) for world points (N, 3)."""
-        hit = np.zeros((len(points), len(self.cameras)), bool)
-        seen = np.zeros_like(hit)
-        for c, (camera, mask) in enumerate(zip(self.cameras, self.masks)):
-            depth = camera.world_to_camera(points)[:, 2]
-            u, v = np.round(camera.project(points)).astype(np.int64).T
-            h, w = mask.shape
-            seen[:, c] = (depth > 0) & (u >= 0) & (u < w) & (v >= 0) & (v < h)
-            hit[seen[:, c], c] = mask[v[seen[:, c]], u[seen[:, c]]]
+        pairs = [self.lookup_camera(c, points) for c in range(len(self.cameras))]
+        return (np.stack([h for h, _ in pairs], axis=1).reshape(len(points), -1),
+                np.stack([s for _, s in pairs], axis=1).reshape(len(points), -1))
+
+    def lookup_camera(self, c, points):
+        """:meth:`lookup` for camera ``c`` alone: (N,) bools ``hit`` and ``seen``."""
+        camera, mask = self.cameras[c], self.masks[c]
+        depth = camera.world_to_camera(points)[:, 2]
+        u, v = np.round(camera.project(points)).astype(np.int64).T
+        h, w = mask.shape
+        seen = (depth > 0) & (u >= 0) & (u < w) & (v >= 0) & (v < h)
+        hit = np.zeros(len(points), bool)
+        hit[seen] = mask[v[seen], u[seen]]
         return hit, seen
 
     def hits(self, points):
@@ -95,12 +100,24 @@ class SilhouetteTest:
 
 
 def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
-    """Voxel centres (N, 3) of the silhouettes' visual hull around ``centre`` (metres)."""
+    """Voxel centres (N, 3) of the silhouettes' visual hull around ``centre`` (metres).
+
+    A voxel is kept when it is inside the (dilated) silhouette of every camera that sees it
+    and at least ``max(2, C - 1)`` cameras see it. The cameras are applied one after another
+    to the voxels still alive: one that a camera sees outside its silhouette can never be
+    kept, so it is not projected into the others (the same hull as testing every voxel in
+    every camera, a few times faster)."""
     centre = triangulate_centroids(rig, masks) if centre is None else np.asarray(centre)
     axis = np.arange(-half_extent, half_extent + 1e-9, voxel)
     grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3) + centre
-    hit, seen = SilhouetteTest(rig, masks).lookup(grid)
-    keep = (hit | ~seen).all(axis=1) & (seen.sum(axis=1) >= max(2, len(masks) - 1))
+    test = SilhouetteTest(rig, masks)
+    alive = np.arange(len(grid))
+    seen_count = np.zeros(len(grid), np.int64)
+    for c in range(len(test.cameras)):
+        hit, seen = test.lookup_camera(c, grid[alive])
+        seen_count[alive] += seen
+        alive = alive[hit | ~seen]
+    keep = alive[seen_count[alive] >= max(2, len(masks) - 1)]
     return grid[keep]
 
 

@@ -184,6 +184,27 @@ def test_silhouette_test_passes_the_true_bones_and_rejects_points_off_the_body(
     assert hull.consistent(far[None]).shape == (1,)
 
 
+def test_visual_hull_carved_camera_by_camera_equals_the_all_camera_test(gl_session, model,
+                                                                        rig, truth):
+    """Dropping voxels a camera rejects before projecting into the next must keep exactly the
+    voxels of the plain rule (inside every seeing camera's silhouette, seen by C - 1), also
+    with a camera that sees only part of the person."""
+    from glpose.hull import HALF_EXTENT, VOXEL, visual_hull
+
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    cut = [m.copy() for m in masks]
+    cut[1][:, : cut[1].shape[1] // 2] = False  # one camera's silhouette half gone
+    for case in (masks, cut):
+        centre = triangulate_centroids(rig, case)
+        axis = np.arange(-HALF_EXTENT, HALF_EXTENT + 1e-9, VOXEL)
+        grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3)
+        grid += centre
+        hit, seen = SilhouetteTest(rig, case).lookup(grid)
+        plain = grid[(hit | ~seen).all(axis=1) & (seen.sum(axis=1) >= len(rig) - 1)]
+        assert len(plain) > 100
+        np.testing.assert_array_equal(visual_hull(rig, case, centre), plain)
+
+
 def test_hull_screen_starts_the_arm_swarm_inside_the_silhouettes(gl_session, model, rig, truth):
     masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
     stage = dataclasses.replace(next(s for s in HIERARCHICAL if s.name == "left upper arm"),
