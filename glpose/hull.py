@@ -24,6 +24,8 @@ DILATE_PX = 3  # pixels: tolerance of the carving to silhouette noise
 HEIGHT_SLACK = 0.15  # metres: root height band half-width (covers ~40 deg of forward lean)
 CENTROID_RADIUS = 0.35  # metres: max horizontal distance of the root from the centroid
 MARGIN = 0.05  # metres: added around the horizontal footprint
+SPLAT_DILATE_MAX_PX = 8  # splat: disks up to this radius by one dilation per radius (measured
+# 5-10x faster than drawing each at the 1-3 px of a hull voxel; slower for large disks)
 
 
 def _pixels_to_rays(camera, uv):
@@ -190,11 +192,23 @@ def splat(camera, points, radius, shape, max_px=50):
     (N, 3), metres: each of ``radius`` metres at its depth (at least 1, at most ``max_px``
     pixels); points behind the camera or outside the image are skipped."""
     h, w = shape
-    roi = np.zeros((h, w), np.uint8)
+    roi = np.zeros((h, w), bool)
     uv = np.round(camera.project(points)).astype(np.int64)
     depth = camera.world_to_camera(points)[:, 2]
     px = np.clip(np.ceil(camera.K[0, 0] * radius / np.maximum(depth, 1e-3)), 1, max_px)
     ok = (depth > 0) & (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
-    for (u, v), r in zip(uv[ok], px[ok].astype(int)):
-        cv2.circle(roi, (int(u), int(v)), int(r), 1, -1)
-    return roi > 0
+    uv, px = uv[ok], px[ok].astype(int)
+    for r in np.unique(px):
+        u, v = uv[px == r].T
+        if r > SPLAT_DILATE_MAX_PX:  # few large disks: drawn one by one
+            one = np.zeros((h, w), np.uint8)
+            for x, y in zip(u, v):
+                cv2.circle(one, (int(x), int(y)), int(r), 1, -1)
+            roi |= one > 0
+            continue
+        centres = np.zeros((h, w), np.uint8)  # many small disks: the centres dilated by one
+        centres[v, u] = 1
+        disk = np.zeros((2 * r + 1, 2 * r + 1), np.uint8)
+        cv2.circle(disk, (int(r), int(r)), int(r), 1, -1)  # the disk cv2.circle would fill
+        roi |= cv2.dilate(centres, disk, borderType=cv2.BORDER_CONSTANT, borderValue=0) > 0
+    return roi

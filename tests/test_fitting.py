@@ -205,6 +205,30 @@ def test_visual_hull_carved_camera_by_camera_equals_the_all_camera_test(gl_sessi
         np.testing.assert_array_equal(visual_hull(rig, case, centre), plain)
 
 
+def test_splat_equals_drawing_every_disk(rig):
+    """hull.splat groups disks by radius (one dilation each for small ones): the pixels must be
+    those of drawing every disk with cv2.circle, at every radius, near and far points, points
+    behind the camera and outside the image included."""
+    import cv2
+
+    from glpose.hull import splat
+
+    rng = np.random.default_rng(4)
+    points = np.concatenate([rng.normal([0, 0, 1.0], 0.4, (300, 3)),
+                             rng.normal([0, 0, 1.0], 4.0, (60, 3))])
+    for camera in rig:
+        for radius in (0.01, 0.03, 0.08, 0.3):
+            want = np.zeros((camera.height, camera.width), np.uint8)
+            uv = np.round(camera.project(points)).astype(int)
+            depth = camera.world_to_camera(points)[:, 2]
+            for (u, v), z in zip(uv, depth):
+                if z > 0 and 0 <= u < camera.width and 0 <= v < camera.height:
+                    r = int(np.clip(np.ceil(camera.K[0, 0] * radius / max(z, 1e-3)), 1, 50))
+                    cv2.circle(want, (int(u), int(v)), r, 1, -1)
+            got = splat(camera, points, radius, (camera.height, camera.width))
+            np.testing.assert_array_equal(got, want > 0)
+
+
 def test_hull_screen_starts_the_arm_swarm_inside_the_silhouettes(gl_session, model, rig, truth):
     masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
     stage = dataclasses.replace(next(s for s in HIERARCHICAL if s.name == "left upper arm"),
