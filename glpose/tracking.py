@@ -1,13 +1,20 @@
 """Tracking over a sequence (paper §VII: "some form of tracking, possibly with PSO").
 
 The first frame is fitted with the ``combined`` schedule. Every next frame starts from the
-previous pose: the same hierarchical stages run in a search box around it (root ±6 cm, angles
-±15° by default, clipped to the anatomical bounds), each swarm initialised around the previous
-values with a lower starting inertia (w = 0.7) and a coarser inertia sampling (N = 8), then a
-short 20-D refinement (N = 10, w = 0.5). When the fitted frame's mean IoU over the cameras
-falls below ``reinit_ratio`` times the IoU of the last frame fitted from scratch, the frame is
-fitted again from scratch with ``combined`` (a relative test: real silhouettes with legs and
-chairs never reach the IoU of synthetic ones).
+previous pose: one 20-D PSO (``combined``'s last step: w from 0.5, particle 0 at the previous
+pose, the others Gaussian around it, N = 20) in a search box around it (root ±6 cm, angles
+±15° by default, clipped to the anatomical bounds). When the fitted frame's mean IoU over the
+cameras falls below ``reinit_ratio`` times the IoU of the last frame fitted from scratch, the
+frame is fitted again from scratch with ``combined`` (a relative test: real silhouettes with
+legs and chairs never reach the IoU of synthetic ones).
+
+Measured side by side (scripted runs of this Tracker with its stages swapped) against the
+earlier schedule, the seven hierarchical stages again around the previous pose (N = 8,
+w = 0.7) and then the 20-D step with N = 10: on the synthetic motion of
+``benchmarks/tracking.py`` (16 frames) mean MPJPE 10.3 against 23.3 mm at 25 fps and 22.5
+against 25.3 mm with the motion five times faster, at 270 and 453 against 1,018 and 1,120
+evaluations per frame; on Utrecht frames 200:260:5 mean IoU 0.511 against 0.501 at 132
+against 726 evaluations per frame, no re-fit in either.
 """
 
 import dataclasses
@@ -15,19 +22,16 @@ import time
 
 import numpy as np
 
-from .fitting import COMBINED_STEP, HIERARCHICAL, Fitter
+from .fitting import COMBINED_STEP, Fitter
 from .pipeline import fit_silhouettes, search_bounds
 from .skeleton import DOF_NAMES
 
 TRACK_BOX_ROOT = 0.06  # metres: half-size of the root search box around the previous frame
 TRACK_BOX_ANGLE = np.radians(15.0)  # radians: half-size of the angle search box
-# Local stages around the previous pose: no hull screens (their uniform candidates would
-# throw away the previous pose; a frame that needs them is re-fitted from scratch instead).
-TRACK_STAGES = tuple(
-    dataclasses.replace(s, n_changes=8, w_start=0.7, init_sigma=0.15, restarts=1, mirror=False,
-                        screen=0, preselect=0)
-    for s in HIERARCHICAL) + (
-    dataclasses.replace(COMBINED_STEP, n_changes=10),)
+# The local fit around the previous pose (module docstring): no hull screens (their uniform
+# candidates would throw away the previous pose; a frame that needs them is re-fitted from
+# scratch instead).
+TRACK_STAGES = (dataclasses.replace(COMBINED_STEP, n_changes=20),)
 REINIT_RATIO = 0.85  # re-fit from scratch below this share of the reference mean IoU
 
 
