@@ -1,38 +1,26 @@
-"""``glpose fit``: estimate the pose from one silhouette per camera."""
+"""``glpose fit``: estimate the pose from one silhouette per camera (the pipeline is
+:func:`glpose.fitframe.fit_masks`)."""
 
 import logging
-import os
 import sys
 from pathlib import Path
 
-import cv2
-
-from ..body import DEFAULT_LEVEL, MAX_LEVEL, BodyModel
-from ..config import add_config_arg, config_text
-from ..evaluator import Evaluator
-from ..fileio import (
-    check_writable,
-    json_text,
-    refuse_existing,
-    write_json,
-    write_png,
-    write_text_atomic,
-)
+from ..body import DEFAULT_LEVEL, MAX_LEVEL
+from ..config import add_config_arg
+from ..fileio import json_text
+from ..fitframe import FitSettings, fit_masks
+from ..fitframe import dump_files as dump_files  # re-exported: demo imports it from here
+from ..fitframe import write_dumps as write_dumps  # re-exported: demo imports it from here
 from ..fitness import FITNESSES
 from ..fitting import SCHEDULES
-from ..overlap import dump_paths, dump_pose
-from ..pipeline import MaskPreparation, fit_silhouettes, load_masks, result_dict
-from ..plot import convergence_plot
+from ..pipeline import fit_silhouettes
 from ..progress import StageProgress
 from ._common import (
     add_rig_args,
     add_shape_arg,
     add_up_arg,
-    load_rig_arg,
-    load_shape_arg,
     non_negative_int,
     positive_int,
-    world_up,
 )
 
 SCALES = (1.0, 0.5, 0.25)
@@ -85,18 +73,6 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
-def dump_files(folder, names):
-    """The files :func:`write_dumps` writes, for the check before any work."""
-    return dump_paths(folder, names) + [os.path.join(folder, "convergence.png")]
-
-
-def write_dumps(evaluator, fit, masks, folder, overwrite):
-    files = dump_pose(evaluator, fit.pose, folder, observed=masks, overwrite=overwrite)
-    plot = write_png(os.path.join(folder, "convergence.png"),
-                     cv2.cvtColor(convergence_plot(fit.stages), cv2.COLOR_BGR2RGB), overwrite)
-    return files + [plot]
-
-
 def warn_if_poor(quality, where=""):
     """One warning line on stderr when a fit's quality figure says it is poor."""
     if quality and quality["poor"]:
@@ -117,43 +93,29 @@ def fit_with_args(ev, model, rig, masks, args):
     return fit, counts
 
 
-def write_result(path, result, overwrite):
-    """Write the result JSON; when the write fails (a full disk, a folder gone), the result
-    is printed on stdout before the error, so the fit is not lost."""
-    try:
-        return write_json(path, result, overwrite=overwrite)
-    except OSError:
-        print(json_text(result, path, indent=2))
-        print(f"glpose fit: the result above could not be written to {path}", file=sys.stderr)
-        raise
+def settings_from_args(args):
+    """The :class:`glpose.fitframe.FitSettings` of the command line's options."""
+    return FitSettings(calib=args.calib, masks=args.masks, units=args.units,
+                       size=tuple(args.size) if args.size else None,
+                       up=tuple(args.up) if args.up else None, shape=args.shape,
+                       crop=args.crop, method=args.method, fitness=args.fitness,
+                       particles=args.particles, seed=args.seed, scale=args.scale,
+                       level=args.level, sequential=args.sequential)
 
 
 def run(args):
-    rig = load_rig_arg(args)
-    config = getattr(args, "resolved_config", None)
-    config_path = args.out.with_name(args.out.stem + ".config.toml")
-    outputs = [args.out] + (dump_files(args.dump, rig.names) if args.dump else [])
-    outputs += [config_path] if config else []
-    refuse_existing(outputs, args.overwrite)
-    check_writable(args.out, args.overwrite)
-    up = world_up(args, rig)
-    shape = load_shape_arg(args)
-    prepare = MaskPreparation(rig, up, shape if args.crop else None)
-    masks = prepare(load_masks(args.masks, rig))
-    rig = prepare.rig
-    model = BodyModel(shape, up=up, max_level=args.level)
-    with Evaluator(model, rig, level=args.level, scale=args.scale) as ev:
-        fit, counts = fit_with_args(ev, model, rig, masks, args)
-        result = result_dict(fit, model, rig, counts, ev.observed_pixels, args.method,
-                             args.fitness, args.seed, args.scale)
-        write_result(args.out, result, args.overwrite)
-        if config:
-            write_text_atomic(config_path, config_text("fit", config), args.overwrite)
-        if args.dump:
-            write_dumps(ev, fit, masks, args.dump, args.overwrite)
-    warn_if_poor(fit.quality)
+    progress = StageProgress(args.quiet, schedule=args.method)  # a bar over its stages
+    try:
+        result, _ = fit_masks(settings_from_args(args), args.out, args.dump, args.overwrite,
+                              progress, config=getattr(args, "resolved_config", None))
+    except OSError as exc:
+        if getattr(exc, "result", None) is not None:  # fitted, not written: show it
+            print(json_text(exc.result, args.out, indent=2))
+            print(f"glpose fit: the result above could not be written to {args.out}",
+                  file=sys.stderr)
+        raise
     ious = ", ".join(f"{n} {c['iou']:.3f}" for n, c in result["cameras"].items())
-    print(f"wrote {args.out}: {args.method}/{args.fitness}, cost {fit.cost:.4f} "
-          f"(paper -E {result['paper_fitness']:.4f}), {fit.evaluations} evaluations, "
-          f"{fit.seconds:.1f} s; IoU {ious}")
+    print(f"wrote {args.out}: {args.method}/{args.fitness}, cost {result['cost']:.4f} "
+          f"(paper -E {result['paper_fitness']:.4f}), {result['evaluations']} evaluations, "
+          f"{result['seconds']:.1f} s; IoU {ious}")
     return 0
