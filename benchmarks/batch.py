@@ -8,7 +8,7 @@ Renders ``--trials`` synthetic mask trials of the studio rig (each its own seede
 into a temporary folder, then tracks them with :func:`glpose.batch.run_batch` once per engine
 and worker count, and prints the wall time, the speed-up over 1 worker and whether the results
 are bitwise the same in every run. ``--variants`` adds local runs (with ``--variant-workers``,
-default 2) with one worker environment variable changed from :func:`glpose.batch.worker_env`'s
+default 2) with worker environment variables changed from :func:`glpose.batch.worker_env`'s
 choice each (llvmpipe's ``LP_NUM_THREADS``, OpenBLAS's ``OMP_NUM_THREADS``). The load average
 before and after, and per run the CPU seconds the machine spent on other work, are printed: the
 machine may be shared.
@@ -93,8 +93,8 @@ def main():
     p.add_argument("--scale", type=float, default=0.25)
     p.add_argument("--particles", type=int, default=10)
     p.add_argument("--engines", nargs="+", choices=("local", "ray"), default=["local", "ray"])
-    p.add_argument("--variants", nargs="*", default=[], metavar="NAME=VALUE",
-                   help="also run local workers with this worker environment variable")
+    p.add_argument("--variants", nargs="*", default=[], metavar="NAME=VALUE[,...]",
+                   help="also run local workers with these worker environment variables")
     p.add_argument("--variant-workers", type=int, nargs="+", default=[2], metavar="N",
                    help="the worker counts --variants run with (default 2)")
     args = p.parse_args()
@@ -113,8 +113,8 @@ def main():
         results, first = {}, None
         for k, (engine, workers, variant) in enumerate(runs):
             env = worker_env(workers)
-            if variant is not None:
-                name, _, value = variant.partition("=")
+            for item in variant.split(",") if variant else ():
+                name, _, value = item.partition("=")
                 env[name] = value
             out = tmp / f"out-{k}"
             t0, busy0, own0 = time.perf_counter(), busy_seconds(), own_seconds()

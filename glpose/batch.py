@@ -56,11 +56,14 @@ COLUMNS = ("name", "status", "frames", "seconds", "quality_score", "poor_frames"
 CLUSTER_HINT = 'pip install ".[cluster]" (or pip install "ray>=2.9")'
 RAY_STOP_S = 30.0  # seconds an interrupted batch waits for its cancelled Ray tasks' clean-up
 # Threads per worker. llvmpipe starts one rasteriser thread per core in every GL context
-# (Mesa's LP_NUM_THREADS) and OpenBLAS one per core (OMP_NUM_THREADS): with several workers
-# both oversubscribe the cores. Each worker gets its share instead, and a share of one core
-# rasterises on the worker's own thread (LP_NUM_THREADS=0), which costs less CPU than one
-# extra thread (benchmarks/batch.py: 4 trials x 8 frames, 2 workers on 2 cores, 89.9 s with 0,
-# 103.1 s with 1, 102.0 s with 2); a variable already set is left alone.
+# (Mesa's LP_NUM_THREADS) and OpenBLAS one per core (OMP_NUM_THREADS), whose threads spin
+# between glpose's small products. Each worker gets its share of the cores for llvmpipe, and a
+# share of one core rasterises on the worker's own thread (LP_NUM_THREADS=0); OpenBLAS gets one
+# thread. benchmarks/batch.py, 4 trials x 8 frames on 2 cores: 2 workers 44.9 s with LP 0 and
+# OMP 1, 52.4 s with LP 2, 62.5 s with OMP 2 (89.9 / 103.1 / 102.0 s for LP 0 / 1 / 2 with
+# OpenBLAS's default in another run); 1 worker 82.6 s with LP 2 and OMP 1, 90.3 s with OMP 2,
+# 94.1 s with LP 0. Runs of one setting vary by about 15 % on this shared virtual machine.
+# A variable the environment sets already is left alone.
 THREAD_ENV = ("LP_NUM_THREADS", "OMP_NUM_THREADS")
 
 
@@ -170,12 +173,12 @@ def _died(job, retries, engine, detail=""):
 
 def worker_env(workers, cores=None):
     """The environment each of ``workers`` workers gets (:data:`THREAD_ENV`): its share of
-    the ``cores`` (default: those this process may use) as OpenBLAS threads, and as llvmpipe
-    threads where the share is more than one core, else 0 (rasterise on the worker's own
-    thread). A variable the environment sets already is left out (the workers inherit it)."""
+    the ``cores`` (default: those this process may use) as llvmpipe threads where the share is
+    more than one core, else 0 (rasterise on the worker's own thread), and one OpenBLAS
+    thread. A variable the environment sets already is left out (the workers inherit it)."""
     cores = cores if cores is not None else len(os.sched_getaffinity(0))
     share = max(1, cores // max(1, workers))
-    env = {"LP_NUM_THREADS": str(share if share > 1 else 0), "OMP_NUM_THREADS": str(share)}
+    env = {"LP_NUM_THREADS": str(share if share > 1 else 0), "OMP_NUM_THREADS": "1"}
     return {k: v for k, v in env.items() if not os.environ.get(k)}
 
 

@@ -173,9 +173,9 @@ def test_worker_threads(monkeypatch):
     monkeypatch.delenv("LP_NUM_THREADS", raising=False)
     monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
     assert batch.worker_env(2, cores=2) == {"LP_NUM_THREADS": "0", "OMP_NUM_THREADS": "1"}
-    assert batch.worker_env(2, cores=8) == {"LP_NUM_THREADS": "4", "OMP_NUM_THREADS": "4"}
+    assert batch.worker_env(2, cores=8) == {"LP_NUM_THREADS": "4", "OMP_NUM_THREADS": "1"}
     monkeypatch.setenv("LP_NUM_THREADS", "3")  # the user's choice: the workers inherit it
-    assert batch.worker_env(1, cores=2) == {"OMP_NUM_THREADS": "2"}
+    assert batch.worker_env(1, cores=2) == {"OMP_NUM_THREADS": "1"}
 
 
 # --- runs -------------------------------------------------------------------------------------
