@@ -271,6 +271,12 @@ class PartFile:
     def close(self):
         self._file.close()
 
+    def finished_on_disk(self):
+        """How many frame rows the file holds complete (an interruption can land after a row
+        reached the disk but before :meth:`append` recorded it in ``rows``)."""
+        fd = self._file.fileno()
+        return max(os.pread(fd, os.fstat(fd).st_size, 0).count(b"\n") - 1, 0)
+
 
 # --- overlay videos ---------------------------------------------------------------------------
 
@@ -623,8 +629,9 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
         written += videos.commit(overwrite)
     except BaseException:
         videos.discard()
+        finished = part.finished_on_disk()
         part.close()
-        if not part.rows:  # no frame finished: nothing to resume, leave no partial run behind
+        if not finished:  # no frame finished: nothing to resume, leave no partial run behind
             discard(part_path)
         raise
     part.close()

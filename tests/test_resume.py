@@ -279,3 +279,30 @@ def test_an_interruption_while_the_exports_are_written_resumes(sequence, tmp_pat
     assert main(argv + ["--resume"]) == 0
     assert [r["frame"] for r in rows(out / "results.jsonl")] == [0, 1]
     assert (out / "motion.glb").is_file() and not list(out.glob(".glpose-outputs.*"))
+
+
+def test_an_interruption_just_after_a_row_reached_the_disk_keeps_it(sequence, tmp_path,
+                                                                     monkeypatch, capsys):
+    """Ctrl-C between a frame's row being made durable (fsync) and the run recording it: the
+    row on disk is the run's first finished frame, so the .part stays (the CI race where the
+    signal came as the first row was synced, and the partial run was deleted)."""
+    from glpose import sequence as seq
+
+    masks, _ = sequence
+    out = tmp_path / "out"
+    argv = [str(a) for a in ("track", "--calib", STUDIO, "--masks", masks, "--frames", "0:2",
+                             "--scale", "0.25", "--particles", "5", "--quiet", "--out", out)]
+    real = seq.PartFile.append
+
+    def append(self, row):
+        self._append(row)
+        raise KeyboardInterrupt  # before rows.append
+
+    monkeypatch.setattr(seq.PartFile, "append", append)
+    capsys.readouterr()
+    assert main(argv) == 130
+    assert "--resume" in capsys.readouterr().err
+    assert len(lines(out / "results.jsonl.part")) == 2
+    monkeypatch.setattr(seq.PartFile, "append", real)
+    assert main(argv + ["--resume"]) == 0
+    assert [r["frame"] for r in rows(out / "results.jsonl")] == [0, 1]
