@@ -22,8 +22,10 @@ number, so a second seed draws a different set of rigs, facings and poses)
 Each pose is fitted exactly as ``glpose fit`` fits it (:func:`glpose.pipeline.fit_silhouettes`,
 default options). Reported: mean and median MPJPE (mm), the share of poses with every joint
 within 50 mm, evaluations and seconds per pose, and every failure (worst joint > 50 mm) with its
-cause (:func:`failure_cause`). Where the fit reports a quality figure (``FitResult.quality``),
-how well its ``poor`` flag separates the failures from the good fits.
+cause (:func:`failure_cause`) and its kind: ``search`` when the true pose costs less than the
+fit (the optimiser missed it), ``cost`` when the fit costs less (the fitness itself prefers the
+wrong pose, and no search can fix it). Where the fit reports a quality figure
+(``FitResult.quality``), how well its ``poor`` flag separates the failures from the good fits.
 """
 
 import argparse
@@ -40,10 +42,11 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from _cpu_raster import silhouette  # noqa: E402
 
-from glpose.body import BodyModel  # noqa: E402
+from glpose.body import PART_NAMES, BodyModel  # noqa: E402
 from glpose.calibration import Rig  # noqa: E402
 from glpose.camera import Camera, look_at  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
+from glpose.fitness import get_fitness  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.pipeline import fit_silhouettes, mpjpe  # noqa: E402
 from glpose.skeleton import DOF_BOUNDS_DEG, DOF_INDEX, JOINT_NAMES, N_DOF, Pose  # noqa: E402
@@ -207,6 +210,8 @@ def main():
         with Evaluator(model, rig, scale=args.scale, ctx=ctx) as ev:
             ev.set_observed(masks)
             fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i)
+            m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], PART_NAMES))
+            truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
         error, per = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth))
         worst = max(per.values())
@@ -220,13 +225,17 @@ def main():
                "hypotheses": fit.hypotheses, "restarts": fit.restarts,
                "evaluations": int(fit.evaluations), "seconds": seconds, "cost": fit.cost,
                "quality": quality,
+               "truth_cost": truth_cost,
                "cause": failure_cause(fit.pose, truth, per) if worst > 50 else None}
+        if row["cause"]:  # which of the two: the search missed, or the fitness misleads
+            row["kind"] = "search" if truth_cost < fit.cost else "cost"
         rows.append(row)
         flag = "" if quality is None else f" quality {quality['score']:.3f}" + (
             " POOR" if quality["poor"] else "")
         print(f"pose {i:3d} {family:<17} {len(rig)} cams: MPJPE {error:6.1f} mm, worst "
               f"{worst:6.1f} mm, {fit.evaluations:5d} evals, {seconds:5.1f} s, cost "
-              f"{fit.cost:.3f}{flag}" + (f"  FAIL {row['cause']}" if row["cause"] else ""),
+              f"{fit.cost:.3f} (truth {truth_cost:.3f}){flag}"
+              + (f"  FAIL {row['cause']}" if row["cause"] else ""),
               flush=True)
     report(rows)
     ctx.release()
@@ -247,7 +256,14 @@ def report(rows):
     for r in rows:
         if r["cause"]:
             print(f"  failure pose {r['pose']} ({r['family']}, {r['cameras']} cameras): "
-                  f"{r['cause']}, MPJPE {r['mpjpe_mm']:.0f} mm")
+                  f"{r['cause']}, MPJPE {r['mpjpe_mm']:.0f} mm, {r['kind']} (cost "
+                  f"{r['cost']:.3f}, truth {r['truth_cost']:.3f})")
+    failed = [r for r in rows if r["cause"]]
+    if failed:
+        search = sum(r["kind"] == "search" for r in failed)
+        print(f"failures the search missed (the true pose costs less than the fit): {search}/"
+              f"{len(failed)}; failures the fitness prefers (the fit costs less than the true "
+              f"pose): {len(failed) - search}/{len(failed)}")
     if rows and rows[0]["quality"] is not None:
         poor = np.array([r["quality"]["poor"] for r in rows])
         bad = ~good
