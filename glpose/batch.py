@@ -9,7 +9,9 @@ What a batch does with each trial
 ---------------------------------
 Outputs go to ``OUT/<name>/`` (those of ``glpose track``). A trial whose ``results.jsonl``
 is there and no ``results.jsonl.part`` is **skipped**; one with a ``.part`` is **resumed**
-(``track --resume``); ``overwrite`` runs every trial again from the start. A trial that fails
+(``track --resume``); one with both (a finished run, then an interrupted one over it) is
+reported as failed with both files left as they are; ``overwrite`` runs every trial again from
+the start. A trial that fails
 (bad input, a refused output) is reported and the others go on. A worker process that dies
 (killed, out of memory) takes its trial with it: the trial is run again, resuming from its
 ``.part`` so no finished frame is lost, up to ``retries`` times. While a worker runs a trial,
@@ -343,9 +345,16 @@ def plan(trial, out, overwrite=False):
                 "seconds": None, **figures([])}
     discard(folder / ATTEMPTS)  # left by a worker that died in an earlier batch
     part = os.path.lexists(folder / PART)
-    if not overwrite and not part and (folder / RESULTS).is_file():
+    finished = os.path.lexists(folder / RESULTS)
+    if not overwrite and finished and not part:
         return {"name": trial.name, "status": "skipped", "error": None, "attempts": 0,
                 "seconds": 0.0, **figures(_kept_rows(folder))}
+    if not overwrite and finished and part:  # a finished run, then an unfinished one over it
+        return {"name": trial.name, "status": "failed", "attempts": 0, "seconds": None,
+                "error": f"{folder}: holds a finished run ({RESULTS}) and an interrupted "
+                f"later one ({PART}); remove {PART} to keep the finished run, or run the "
+                "batch with --overwrite to track the trial again",
+                **figures(_kept_rows(folder))}
     config = dict(trial.config, out=str(folder.resolve())) if trial.config else None
     return Job(trial.name, trial.settings, str(folder), resume=part and not overwrite,
                overwrite=overwrite, config=config)

@@ -355,3 +355,19 @@ def test_an_interrupted_batch_keeps_finished_frames_and_resumes(recordings, tmp_
     assert [t["status"] for t in summary["trials"]] == ["resumed", "resumed", "failed"]
     for name in GOOD:
         assert [r["pose_vector"] for r in _rows(out / name)] == reference[name]
+
+
+def test_a_finished_run_with_a_later_partial_one_is_reported_not_touched(tmp_path):
+    """results.jsonl and a .part in one trial folder (a run over a finished one, interrupted):
+    neither is resumed into the other; the trial is reported with what to do, its files kept."""
+    trial = Trial("s/t", TrackSettings(calib=str(STUDIO), masks=str(tmp_path)))
+    folder = tmp_path / "out" / "s" / "t"
+    folder.mkdir(parents=True)
+    (folder / "results.jsonl").write_text('{"frame": 0}\n')
+    (folder / PART).write_text('{"glpose_track": {}}\n')
+    record = batch.plan(trial, tmp_path / "out")
+    assert record["status"] == "failed" and "remove results.jsonl.part" in record["error"]
+    assert record["frames"] == 1  # the finished run's rows
+    assert (folder / PART).read_text() == '{"glpose_track": {}}\n'
+    job = batch.plan(trial, tmp_path / "out", overwrite=True)
+    assert isinstance(job, batch.Job) and job.overwrite and not job.resume
