@@ -1,7 +1,7 @@
 """Fitting accuracy on random rigs, facings, subjects' poses, rendered by an independent rasteriser.
 
     python benchmarks/random_rigs.py [--poses 50] [--seed 0] [--method combined]
-        [--scale 0.5] [--noise 1.5] [--json FILE] [--only I,J,...]
+        [--scale 0.5] [--noise 1.5] [--particles 10] [--json FILE] [--only I,J,...]
 
 Nothing here is tuned to glpose's studio: for every pose (seeded by ``--seed`` and the pose
 number, so a second seed draws a different set of rigs, facings and poses)
@@ -197,6 +197,7 @@ def main():
     p.add_argument("--method", default="combined")
     p.add_argument("--scale", type=float, default=0.5)
     p.add_argument("--noise", type=float, default=1.5)
+    p.add_argument("--particles", type=int, default=10, help="swarm size (glpose fit's default)")
     p.add_argument("--only", default=None, help="comma-separated pose numbers to run")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
@@ -209,7 +210,8 @@ def main():
         t0 = time.perf_counter()
         with Evaluator(model, rig, scale=args.scale, ctx=ctx) as ev:
             ev.set_observed(masks)
-            fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i)
+            fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i,
+                                        particles=args.particles)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], PART_NAMES))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
