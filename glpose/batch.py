@@ -11,12 +11,11 @@ Outputs go to ``OUT/<name>/`` (those of ``glpose track``). A trial whose ``resul
 is there and no ``results.jsonl.part`` is **skipped**; one with a ``.part`` is **resumed**
 (``track --resume``); one with both (a finished run, then an interrupted one over it) is
 reported as failed with both files left as they are; ``overwrite`` runs every trial again from
-the start. A trial that fails
-(bad input, a refused output) is reported and the others go on. A worker process that dies
-(killed, out of memory) takes its trial with it: the trial is run again, resuming from its
-``.part`` so no finished frame is lost, up to ``retries`` times. While a worker runs a trial,
-the trial's folder holds :data:`ATTEMPTS` (the attempt count), which is how a retry knows it
-is one, on either engine.
+the start. A trial that fails (bad input, a refused output) is reported and the others go
+on. A worker process that dies (killed, out of memory) takes its trial with it: the trial is
+run again, resuming from its ``.part`` so no finished frame is lost, up to ``retries`` times.
+While a worker runs a trial, the trial's folder holds :data:`ATTEMPTS` (the attempt count),
+which is how a retry knows it is one, on either engine.
 
 Engines: ``local`` (a pool of ``workers`` processes, started with the ``spawn`` method) or
 ``ray`` (:func:`run_batch`; the optional extra ``pip install ".[cluster]"``).

@@ -274,8 +274,11 @@ class PartFile:
     def finished_on_disk(self):
         """How many frame rows the file holds complete (an interruption can land after a row
         reached the disk but before :meth:`append` recorded it in ``rows``)."""
-        fd = self._file.fileno()
-        return max(os.pread(fd, os.fstat(fd).st_size, 0).count(b"\n") - 1, 0)
+        try:
+            fd = self._file.fileno()
+            return max(os.pread(fd, os.fstat(fd).st_size, 0).count(b"\n") - 1, 0)
+        except (OSError, ValueError):  # unreadable (or closed): what append recorded
+            return len(self.rows)
 
 
 # --- overlay videos ---------------------------------------------------------------------------
