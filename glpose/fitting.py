@@ -168,7 +168,7 @@ def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
         hold_by = tuple(n for t in below for n in t.dofs if n not in s.dofs)
         out.append(replace(s, name=f"{label} {s.name}", parts=PART_NAMES, n_changes=n_changes,
                            group=f"{label} {s.group}", w_start=0.5, init_sigma=sigma,
-                           restarts=1, screen=0, hold=tuple(dict.fromkeys(hold)),
+                           restarts=1, screen=0, preselect=0, hold=tuple(dict.fromkeys(hold)),
                            hold_by=tuple(dict.fromkeys(hold_by)), mirror=False,
                            decide=False))
     out[0] = replace(out[0], decide=True)  # the facing hypotheses are decided by now

@@ -443,6 +443,19 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone
 
 
+def test_both_arms_restart_fits_its_own_budget():
+    """A refinement block screens nothing, so it preselects nothing; the restart budget's
+    estimate of both arms' ARM_RESTART (hierarchy stages + holding refinement) fits within
+    RESTART_BUDGET. (The lower-arm blocks kept the hierarchy's preselect = 40, never used but
+    counted, which put both arms at 2,560 > 2,500: a both-arm restart never ran.)"""
+    from glpose.fitting import ARM_RESTART, RESTART_BUDGET
+    from glpose.skeleton import dof_bounds
+
+    assert all(s.preselect == 0 and s.screen == 0 for s in REFINEMENT)
+    fitter = Fitter(None, None, dof_bounds(np.zeros(3), np.ones(3)))
+    assert fitter._cost_estimate(ARM_RESTART) <= RESTART_BUDGET
+
+
 def test_a_screen_without_a_hull_is_an_error_not_a_silent_no_op(model, truth):
     from glpose.tracking import TRACK_STAGES
 
