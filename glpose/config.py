@@ -50,7 +50,7 @@ def _relative_to(folder, text, pair):
     return text if os.path.isabs(text) else os.path.join(folder, text)
 
 
-def _convert(action, key, value, folder, fail):
+def option_value(action, key, value, folder, fail):
     """The parsed value of ``action`` for the file's ``value`` (or ``fail(message)``)."""
     if isinstance(action, argparse._StoreTrueAction):
         if not isinstance(value, bool):
@@ -126,7 +126,7 @@ def apply_config(parser, path, argv=()):
                g._group_actions} - {dest} for g in parser._mutually_exclusive_groups):
             continue  # the command line chose another source
         action = actions[dest]
-        action.default = _convert(action, key, value, str(path.parent), fail)
+        action.default = option_value(action, key, value, str(path.parent), fail)
         action.required = False
         for group in parser._mutually_exclusive_groups:
             if action in group._group_actions:

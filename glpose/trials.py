@@ -44,7 +44,7 @@ import tomllib
 from pathlib import Path, PurePosixPath
 
 from .calibration import detect_format
-from .config import NOT_CONFIGURABLE, _convert, apply_config, check_exclusive, resolved_config
+from .config import NOT_CONFIGURABLE, apply_config, check_exclusive, option_value, resolved_config
 from .errors import InputError
 from .sequence import TrackSettings
 
@@ -116,7 +116,7 @@ def _apply_table(parser, table, folder, where):
                 for other in group._group_actions:
                     other.default = None
                 group.required = False
-        action.default = _convert(action, key, value, str(folder), fail)
+        action.default = option_value(action, key, value, str(folder), fail)
         action.required = False
 
 
