@@ -15,44 +15,31 @@ from pathlib import Path
 
 import cv2
 
-from .body import DEFAULT_LEVEL, BodyModel
+from .body import BodyModel
 from .calibration import load_rig_checked, world_up
 from .config import config_text
 from .errors import InputError
 from .evaluator import Evaluator
 from .fileio import check_writable, refuse_existing, write_json, write_png, write_text_atomic
 from .overlap import dump_paths, dump_pose
-from .pipeline import MaskPreparation, fit_silhouettes, load_masks, result_dict
+from .pipeline import FitOptions, MaskPreparation, fit_silhouettes, load_masks, result_dict
 from .plot import convergence_plot
 from .shape import SubjectShape
 
 log = logging.getLogger("glpose")
 
 
-@dataclasses.dataclass
-class FitSettings:
-    """What ``glpose fit`` does, as plain values (the command line's options).
-
-    ``calib`` is a calibration :func:`glpose.calibration.load_rig` reads, ``masks`` a folder
-    of ``<camera>.png`` silhouettes (white = person), ``shape`` a shape JSON file (default an
-    average adult), ``up`` a world direction (default the rig's, else +z). ``crop`` removes
-    what lies below the waist, as ``track`` does by default; ``sequential`` runs independent
-    sub-chains one after another instead of in one batch.
+@dataclasses.dataclass(kw_only=True)
+class FitSettings(FitOptions):
+    """What ``glpose fit`` does, as plain values (the command line's options): the shared
+    :class:`~glpose.pipeline.FitOptions` and ``masks``, a folder of ``<camera>.png``
+    silhouettes (white = person). ``crop`` removes what lies below the waist, as ``track``
+    does by default; ``sequential`` runs independent sub-chains one after another instead of
+    in one batch.
     """
 
-    calib: str
     masks: str
-    units: str = None
-    size: tuple = None
-    up: tuple = None
-    shape: str = None
     crop: bool = False
-    method: str = "combined"
-    fitness: str = "xor"
-    particles: int = 10
-    seed: int = 0
-    scale: float = 0.5
-    level: int = DEFAULT_LEVEL
     sequential: bool = False
 
 

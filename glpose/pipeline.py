@@ -1,17 +1,42 @@
 """From silhouettes to a pose: the steps shared by ``glpose fit``, ``demo`` and the benchmarks."""
 
+import dataclasses
 import os
 import time
 
 import numpy as np
 
 from . import __version__
+from .body import DEFAULT_LEVEL
 from .errors import InputError
 from .fitness import per_camera_report
 from .fitting import Fitter
 from .hull import SilhouetteTest, crop_to_upper_body, root_bounds
 from .segment import load_mask
 from .skeleton import JOINT_NAMES, Pose, dof_bounds
+
+
+@dataclasses.dataclass(kw_only=True)
+class FitOptions:
+    """The options every command that fits poses shares (``fit``, ``track``, ``shape``), as
+    plain values: ``calib`` a calibration :func:`glpose.calibration.load_rig` reads (its
+    ``units`` and image ``size`` when the file does not say), ``up`` a world direction
+    (default the rig's, else +z), ``shape`` a shape JSON file (default an average adult), and
+    the fit itself: schedule ``method``, ``fitness``, swarm size ``particles``, ``seed``,
+    evaluator ``scale`` and subdivision ``level``. :class:`glpose.fitframe.FitSettings` and
+    :class:`glpose.sequence.TrackSettings` add what each command reads and writes."""
+
+    calib: str
+    units: str = None
+    size: tuple = None
+    up: tuple = None
+    shape: str = None
+    method: str = "combined"
+    fitness: str = "xor"
+    particles: int = 10
+    seed: int = 0
+    scale: float = 0.5
+    level: int = DEFAULT_LEVEL
 
 
 def load_masks(folder, rig):

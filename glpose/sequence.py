@@ -68,7 +68,7 @@ from .fileio import (
 )
 from .gltf import write_motion_glb
 from .overlap import contact_sheet, outline_image
-from .pipeline import MaskPreparation, result_dict
+from .pipeline import FitOptions, MaskPreparation, result_dict
 from .plot import quality_plot
 from .segment import (
     Segmenter,
@@ -99,9 +99,10 @@ MOTION_FILES = ("motion.bvh", "motion.trc", "motion.c3d", "joints.csv", "motion.
                 "viewer.html", "quality.png")  # _write_outputs
 
 
-@dataclasses.dataclass
-class TrackSettings:
-    """What ``glpose track`` does, as plain values (the command line's options).
+@dataclasses.dataclass(kw_only=True)
+class TrackSettings(FitOptions):
+    """What ``glpose track`` does, as plain values (the command line's options): the shared
+    :class:`~glpose.pipeline.FitOptions` and what follows.
 
     Frames come from exactly one of ``masks`` (a folder laid out as
     :func:`glpose.segment.save_masks` writes it), ``videos`` (``{camera: video or image
@@ -110,25 +111,14 @@ class TrackSettings:
     (videos record their own; :func:`frame_rate`).
     """
 
-    calib: str
     masks: str = None
     videos: dict = None
     video_dir: str = None
-    units: str = None
-    size: tuple = None
-    up: tuple = None
     segment: str = "background"
     backdrop: str = "blue"
     background: dict = None
     frames: str = None
     no_crop: bool = False
-    shape: str = None
-    method: str = "combined"
-    fitness: str = "xor"
-    particles: int = 10
-    seed: int = 0
-    scale: float = 0.5
-    level: int = DEFAULT_LEVEL
     save_masks: str = None
     smooth: float = 0.0  # low-pass cutoff of the motion outputs, Hz (0: raw poses)
     fps: float = None
