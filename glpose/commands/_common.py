@@ -2,11 +2,13 @@
 argparse types that refuse bad values before any work, naming the option."""
 
 import argparse
+import dataclasses
 import math
 from pathlib import Path
 
 from ..calibration import load_rig_checked
 from ..calibration import world_up as resolve_up
+from ..pipeline import FitOptions
 from ..resources import asset_path
 from ..shape import SubjectShape
 from ..skeleton import Pose
@@ -57,6 +59,17 @@ def add_up_arg(parser):
 def world_up(args, rig=None):
     """World up of ``--up`` and the rig (:func:`glpose.calibration.world_up`)."""
     return resolve_up(getattr(args, "up", None), rig)
+
+
+def fit_options(args):
+    """The :class:`glpose.pipeline.FitOptions` fields of a command's options, as a dict
+    (``size`` and ``up`` as tuples; a fit option the command does not have keeps its
+    default)."""
+    values = {f.name: getattr(args, f.name) for f in dataclasses.fields(FitOptions)
+              if hasattr(args, f.name)}
+    for name in ("size", "up"):
+        values[name] = tuple(values[name]) if values.get(name) else None
+    return values
 
 
 def _integer(text, accept, wanted):

@@ -19,6 +19,7 @@ from ._common import (
     add_rig_args,
     add_shape_arg,
     add_up_arg,
+    fit_options,
     non_negative_int,
     positive_int,
 )
@@ -95,12 +96,8 @@ def fit_with_args(ev, model, rig, masks, args):
 
 def settings_from_args(args):
     """The :class:`glpose.fitframe.FitSettings` of the command line's options."""
-    return FitSettings(calib=args.calib, masks=args.masks, units=args.units,
-                       size=tuple(args.size) if args.size else None,
-                       up=tuple(args.up) if args.up else None, shape=args.shape,
-                       crop=args.crop, method=args.method, fitness=args.fitness,
-                       particles=args.particles, seed=args.seed, scale=args.scale,
-                       level=args.level, sequential=args.sequential)
+    return FitSettings(**fit_options(args), masks=args.masks, crop=args.crop,
+                       sequential=args.sequential)
 
 
 def run(args):

@@ -14,6 +14,7 @@ from ._common import (
     add_rig_args,
     add_shape_arg,
     add_up_arg,
+    fit_options,
     frame_rate,
     positive_float,
     positive_int,
@@ -90,16 +91,12 @@ def source_settings(args):
     options of :func:`add_source_args`, the rig, shape and up options and the fit options
     (those a command does not have keep their defaults)."""
     return dict(
-        calib=args.calib, masks=args.masks,
+        fit_options(args), masks=args.masks,
         videos=parse_video_args(args.videos) if args.videos else None,
-        video_dir=args.video_dir, units=args.units,
-        size=tuple(args.size) if args.size else None, up=tuple(args.up) if args.up else None,
-        segment=args.segment, backdrop=args.backdrop,
+        video_dir=args.video_dir, segment=args.segment, backdrop=args.backdrop,
         background=parse_video_args(args.background, "--background") if args.background
         else None,
-        frames=args.frames, no_crop=getattr(args, "no_crop", True),
-        **{k: getattr(args, k) for k in ("shape", "method", "fitness", "particles", "seed",
-                                         "scale", "level") if hasattr(args, k)})
+        frames=args.frames, no_crop=getattr(args, "no_crop", True))
 
 
 def settings_from_args(args):
