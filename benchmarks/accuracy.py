@@ -83,6 +83,8 @@ def main():
     p.add_argument("--focal", action="store_true")
     p.add_argument("--seed", type=int, default=0,
                    help="fit pose i with seed SEED + i (the poses and their damage stay the same)")
+    p.add_argument("--draw-everything", action="store_true",
+                   help="draw every triangle of every particle (Evaluator draw_fixed_once=False)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
@@ -99,7 +101,8 @@ def main():
 
     def run_config(label, method, fitness, fit_rig, noise=1.5, driver="pso"):
         errs, evals, secs, within = [], [], [], []
-        with Evaluator(model, fit_rig, scale=args.scale, ctx=ctx) as ev:
+        with Evaluator(model, fit_rig, scale=args.scale, ctx=ctx,
+                       draw_fixed_once=not args.draw_everything) as ev:
             for i, truth in enumerate(truths):
                 masks = masks_for(i, noise)
                 ev.set_observed(masks)

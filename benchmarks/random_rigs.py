@@ -199,6 +199,8 @@ def main():
     p.add_argument("--noise", type=float, default=1.5)
     p.add_argument("--particles", type=int, default=10, help="swarm size (glpose fit's default)")
     p.add_argument("--only", default=None, help="comma-separated pose numbers to run")
+    p.add_argument("--draw-everything", action="store_true",
+                   help="draw every triangle of every particle (Evaluator draw_fixed_once=False)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     model = BodyModel(up=UP)
@@ -208,7 +210,8 @@ def main():
     for i in only:
         family, truth, rig, masks = make_case(i, args.seed, model, args.noise)
         t0 = time.perf_counter()
-        with Evaluator(model, rig, scale=args.scale, ctx=ctx) as ev:
+        with Evaluator(model, rig, scale=args.scale, ctx=ctx,
+                       draw_fixed_once=not args.draw_everything) as ev:
             ev.set_observed(masks)
             fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i,
                                         particles=args.particles)

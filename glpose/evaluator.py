@@ -51,6 +51,9 @@ ATLAS_MEMORY_LIMIT = 256 * 2**20  # bytes of depth buffer per atlas (4 B/pixel):
 DEPTH_STEP = 2.0**-16  # depth decrement per draw, far above the 2^-24 step of a D24 buffer
 GROUP = 64  # local_size_x of skin.comp and count.comp
 DRAWS_PER_CHUNK = 16  # instanced draws per chunk, each flushed: binning overlaps rasterising
+FIXED_SLOTS = 8  # groups per batch whose fixed parts are drawn once (fixed-part atlas tiles / C)
+FIXED_MEMORY_LIMIT = 64 * 2**20  # bytes of the fixed-part atlas's depth buffer
+FIXED_DEPTH = 0.5  # depth of every fixed-part fragment (the fixed atlas is cleared to 1)
 _GL_CLIP_DISTANCE0 = 0x3000
 _N_CLIP = 5  # clip distances written by silhouette.vert
 
@@ -84,6 +87,66 @@ def blend_table(u):
         joints[k, : len(js)] = js
         weights[k, : len(js)] = u[k, js]
     return joints, weights
+
+
+def triangle_joints(joints, weights, triangles, n_joints=12):
+    """Which joints each triangle's vertices follow.
+
+    Parameters
+    ----------
+    joints, weights
+        :func:`blend_table` of the drawn level.
+    triangles : (T, 3) int
+        Vertex indices of the drawn triangles.
+
+    Returns
+    -------
+    (T, n_joints) bool
+        ``out[t, j]``: joint ``j`` has a share in some vertex of triangle ``t``, so the
+        triangle moves when joint ``j``'s transform changes (and only then).
+    """
+    used = np.zeros((len(joints), n_joints), dtype=bool)
+    nonzero = weights[..., 3] != 0
+    rows = np.repeat(np.arange(len(joints)), joints.shape[1]).reshape(joints.shape)
+    used[rows[nonzero], joints[nonzero]] = True
+    return used[np.asarray(triangles)].any(axis=1)
+
+
+def split_triangles(transforms, tri_joints):
+    """The triangles of a group of poses that move, that stay and that cover nothing.
+
+    Parameters
+    ----------
+    transforms : (P, 12, 4, 4) float
+        World joint transforms of the group's poses, hidden parts collapsed
+        (:func:`glpose.body.apply_visibility`).
+    tri_joints : (T, 12) bool
+        :func:`triangle_joints`.
+
+    Returns
+    -------
+    moving, fixed : (T,) bool
+        ``fixed``: every joint of the triangle has the same transform in every pose of the
+        group, so the triangle covers the same pixels in all of them. ``moving``: the others,
+        less the degenerate ones.
+    degenerate : (T,) bool
+        Every joint of the triangle is collapsed (hidden) onto one and the same point in every
+        pose: all three vertices lie there and the triangle covers no pixel centre. Neither
+        moving nor fixed; drawing it would add nothing.
+    """
+    T = np.asarray(transforms)
+    same = np.all(T == T[:1], axis=(0, 2, 3))
+    collapsed = list(np.flatnonzero(np.all(T[:, :, :3, :3] == 0, axis=(0, 2, 3))))
+    degenerate = np.zeros(len(tri_joints), dtype=bool)
+    while collapsed:  # classes of collapsed joints sitting on one point in every pose
+        anchor = T[:, collapsed[0], :3, 3]
+        members = [j for j in collapsed if np.array_equal(T[:, j, :3, 3], anchor)]
+        collapsed = [j for j in collapsed if j not in members]
+        outside = np.ones(tri_joints.shape[1], dtype=bool)
+        outside[members] = False
+        degenerate |= ~(tri_joints & outside).any(axis=1)
+    moving = ~degenerate & (tri_joints & ~same).any(axis=1)
+    return moving, ~degenerate & ~moving, degenerate
 
 
 def atlas_layout(n_tiles, tile_size, max_size, memory_limit=ATLAS_MEMORY_LIMIT, bytes_per_px=4):
@@ -137,6 +200,9 @@ class Evaluator:
         Bytes of atlas depth buffer (4 per pixel; +1 per pixel in :meth:`render_masks`).
     cull : bool
         Cull back faces (exact for the closed body surface; about half the fragments).
+    draw_fixed_once : bool
+        Draw the parts that do not move within a group of poses once per group, not once per
+        pose (see "Drawing only what moves" below); False draws every triangle of every pose.
 
     Attributes
     ----------
@@ -155,6 +221,25 @@ class Evaluator:
         stage in :attr:`last_timings`: ``kinematics`` (CPU), ``upload_skin``, ``draw``,
         ``count`` and ``readback``.
 
+    Notes
+    -----
+    **Drawing only what moves.** In a hierarchical stage most of the body is the same in every
+    particle: the parts fitted before are fixed, those not yet fitted hidden. For a group of
+    poses (:meth:`evaluate_transforms` ``groups``; by default the whole batch) the triangles
+    split three ways (:func:`split_triangles`): *degenerate* ones, whose joints are all
+    collapsed onto one point, are never drawn; *fixed* ones, all of whose joints have the same
+    transform in every pose of the group, are drawn once per camera into a tile of a second,
+    fixed-part atlas (depth :data:`FIXED_DEPTH`); only the *moving* ones are drawn per pose.
+    ``count.comp`` counts a pixel of a pose as covered when this draw covered it **or** the
+    group's fixed tile did: the union of two rasters of disjoint triangle sets is the raster
+    of all of them, so each pixel is still counted once. A group's fixed tiles are kept while
+    the next batch's group in the same place has bit-identical fixed transforms (a swarm's
+    stage): then the fixed parts are not drawn again at all. The fixed tile of a group is its
+    place among the batch's groups, never a cache slot chosen by history, so a pose's counts
+    stay a function of its batch. The fixed parts are drawn in another tile than the pose's
+    own, which moves float rounding: a pixel whose centre lies within about 1e-4 px of a
+    fixed edge can flip (a few pixels in a million, as between two tiles of the atlas).
+
     Examples
     --------
     >>> with Evaluator(BodyModel(up=rig.up), rig, scale=0.5) as ev:  # doctest: +SKIP
@@ -163,8 +248,9 @@ class Evaluator:
     """
 
     def __init__(self, model, rig, level=DEFAULT_LEVEL, scale=1.0, ctx=None, max_tiles=None,
-                 memory_limit=ATLAS_MEMORY_LIMIT, cull=True):
+                 memory_limit=ATLAS_MEMORY_LIMIT, cull=True, draw_fixed_once=True):
         self.model, self.level, self.scale, self.cull = model, int(level), float(scale), cull
+        self.draw_fixed_once = bool(draw_fixed_once)
         rig = list(rig)
         if not rig:
             raise ValueError("the rig has no cameras")
@@ -182,6 +268,10 @@ class Evaluator:
             raise ValueError("every base-mesh vertex must follow exactly one joint")
         triangles = model.triangles_at(self.level).astype(np.uint32)
         self.n_vertices, self.n_triangles = len(joints), len(triangles)
+        self._triangles, self._tri_joints = triangles, triangle_joints(joints, weights, triangles)
+        self._subsets = {}  # triangle mask bytes -> (vao, triangles) of that subset
+        self._fixed = None  # (tiles per row, rows, depth, fbo, slots) of the fixed-part atlas
+        self._fixed_keys = {}  # slot -> what its tiles hold (fixed triangles and transforms)
         self.profile, self.last_timings = False, {}
         self.observed_pixels = np.zeros(len(self.cameras), dtype=np.int64)
         self.observed_masks = None
@@ -194,7 +284,7 @@ class Evaluator:
         self._objects, self._atlas, self._mask_fbo, self._epoch = [], None, None, 0
         self._layout = None  # (tiles per row, rows) of the current batch
         self._chunk, self._counts_size, self._has_observed = 0, 0, False
-        self._joints = self._skinned = self._boxes = self._counts = None
+        self._joints = self._skinned = self._boxes = self._counts = self._slots = None
         ctx = activate(self.ctx)
         self._skin = load_program(ctx, compute="skin.comp",
                                   defines={"BLEND_SLOTS": joints.shape[1]})
@@ -209,9 +299,7 @@ class Evaluator:
         self._cage = self._new(ctx.buffer(cage.tobytes()))
         self.n_cage = len(cage)
         self._cameras_buf = self._new(ctx.buffer(self._camera_records().tobytes()))
-        self._ibo = self._new(ctx.buffer(triangles.tobytes()))
-        self._vaos = [self._new(ctx.vertex_array(p, [], index_buffer=self._ibo,
-                                                 index_element_size=4)) for p in programs]
+        self._programs = programs
         tw, th = self.tile_size
         self._observed = self._new(ctx.texture_array((tw, th, len(self.cameras)), 1))
 
@@ -272,8 +360,9 @@ class Evaluator:
             log.debug("atlas %dx%d px: %d tiles of %s", *size, per_row * rows, self.tile_size)
         chunk = min(self._layout[0] * self._layout[1] // C, n_particles)
         if chunk > self._chunk:
-            self._free(self._joints, self._skinned, self._boxes)
+            self._free(self._joints, self._skinned, self._boxes, self._slots)
             self._joints = self._new(ctx.buffer(reserve=chunk * 12 * 64))
+            self._slots = self._new(ctx.buffer(reserve=max(chunk, FIXED_SLOTS) * 4))
             self._skinned = self._new(ctx.buffer(reserve=chunk * self.n_vertices * 16))
             self._boxes = self._new(ctx.buffer(reserve=chunk * C * 16))
             self._chunk = chunk
@@ -379,10 +468,15 @@ class Evaluator:
         self.last_timings["kinematics"] = self._t_start - t0
         return counts[..., 0], counts[..., 1]
 
-    def evaluate_transforms(self, transforms):
+    def evaluate_transforms(self, transforms, groups=None):
         """:meth:`evaluate` for world joint transforms (P, 12, 4, 4) float, metres, hidden
-        parts already collapsed (:meth:`glpose.body.BodyModel.joint_transforms`)."""
-        counts, _ = self._run(transforms, write_mask=False)
+        parts already collapsed (:meth:`glpose.body.BodyModel.joint_transforms`).
+
+        ``groups`` (sizes summing to P, in batch order) says which consecutive poses belong
+        together, e.g. the particles of one swarm; each group's fixed parts are drawn once
+        (class notes). Default: the whole batch is one group. The counts do not depend on
+        the grouping beyond float rounding at fixed edges."""
+        counts, _ = self._run(transforms, write_mask=False, groups=groups)
         return counts[..., 0], counts[..., 1]
 
     def render_masks(self, poses, visible=None, with_counts=False):
@@ -410,12 +504,15 @@ class Evaluator:
         counts, masks = self._run(T, write_mask=True)
         return (masks, counts[..., 0], counts[..., 1]) if with_counts else masks
 
-    def _run(self, transforms, write_mask):
+    def _run(self, transforms, write_mask, groups=None):
         self._check_open()
         T = np.asarray(transforms, dtype=np.float64)
         if T.ndim != 4 or T.shape[1:] != (12, 4, 4):
             raise ValueError(f"joint transforms must have shape (P, 12, 4, 4), found {T.shape}")
         P, C, (tw, th) = len(T), len(self.cameras), self.tile_size
+        groups = [P] if groups is None else [int(g) for g in groups]
+        if any(g < 0 for g in groups) or sum(groups) != P:
+            raise ValueError(f"group sizes {groups} must be non-negative and sum to the {P} poses")
         masks = np.zeros((P, C, th, tw), dtype=bool) if write_mask else None
         self._t_start = mark = time.perf_counter()
         self.last_timings = times = dict.fromkeys(("upload_skin", "draw", "count", "readback"), 0.0)
@@ -434,13 +531,20 @@ class Evaluator:
         activate(self.ctx)
         previous = self.ctx.fbo  # rebound afterwards
         chunk = self._prepare(P)
+        draws, slots, fixed = self._plan(T, groups, write_mask)
+        for first in range(0, len(fixed), chunk):  # fixed parts not drawn for an earlier batch
+            jobs = fixed[first : first + chunk]
+            self._skin_chunk(gl_T[[p for p, _, _ in jobs]])
+            lap("upload_skin")
+            self._draw_fixed(jobs)
+            lap("draw")
         for p0 in range(0, P, chunk):
             n = min(chunk, P - p0)
             self._skin_chunk(gl_T[p0 : p0 + n])
             lap("upload_skin")
-            self._draw_chunk(n, write_mask)
+            self._draw_chunk(p0, n, draws, write_mask)
             lap("draw")
-            self._count_chunk(n, p0 * C)
+            self._count_chunk(n, p0 * C, slots[p0 : p0 + n])
             if write_mask:
                 self._read_masks(masks[p0 : p0 + n])
             lap("count")
@@ -451,6 +555,71 @@ class Evaluator:
             previous.use()
         lap("readback")
         return counts.reshape(P, C, 2).astype(np.int64), masks
+
+    def _plan(self, T, groups, write_mask):
+        """What to draw for a batch: ``draws`` [(first pose, stop, vao, triangles)] covering
+        the batch, ``slots`` (P,) int32, the fixed-part slot of each pose (-1: none), and
+        ``fixed`` [(pose, slot, (vao, triangles))], the fixed parts to draw before the batch
+        (those whose slot does not hold them already)."""
+        draws, fixed = [], []
+        slots = np.full(len(T), -1, dtype=np.int32)
+        capacity = self._fixed_capacity() if self.draw_fixed_once and not write_mask else 0
+        start, n_fixed = 0, 0
+        for size in groups:
+            if size == 0:
+                continue
+            group = T[start : start + size]
+            moving, still, _ = split_triangles(group, self._tri_joints)
+            if size > 1 and still.any() and n_fixed < capacity:
+                slot, n_fixed = n_fixed, n_fixed + 1
+                joints = np.flatnonzero(self._tri_joints[still].any(axis=0))
+                key = (still.tobytes(), group[0, joints].tobytes())  # all the tiles depend on
+                if self._fixed_keys.get(slot) != key:
+                    self._fixed_keys[slot] = key
+                    fixed.append((start, slot, self._subset(still)))
+                slots[start : start + size] = slot
+            else:
+                moving = moving | still
+            draws.append((start, start + size, *self._subset(moving)))
+            start += size
+        return draws, slots, fixed
+
+    def _subset(self, mask):
+        """(vao, number of triangles) drawing the triangles of ``mask`` (T,) bool, cached."""
+        key = mask.tobytes()
+        if key not in self._subsets:
+            tri = np.ascontiguousarray(self._triangles[mask])
+            if len(tri) == 0:
+                self._subsets[key] = (None, 0)
+            else:
+                ibo = self._new(self.ctx.buffer(tri.tobytes()))
+                vaos = tuple(self._new(self.ctx.vertex_array(p, [], index_buffer=ibo,
+                                                             index_element_size=4))
+                             for p in self._programs)
+                self._subsets[key] = (vaos, len(tri))
+        return self._subsets[key]
+
+    def _fixed_capacity(self):
+        """Groups per batch whose fixed parts can have tiles (0: the fixed-part atlas does not
+        fit its memory limit); allocates the fixed-part atlas on first use. Its layout is a
+        constant of the evaluator (slots of C tiles, in order), so a slot's raster never
+        depends on what was drawn before."""
+        if self._fixed is None:
+            C, (tw, th) = len(self.cameras), self.tile_size
+            slots = min(FIXED_SLOTS, FIXED_MEMORY_LIMIT // (C * tw * th * 4))
+            if slots < 1 or tw > self._max_size or th > self._max_size:
+                self._fixed = (0, 0, None, None, 0)
+                return 0
+            per_row, rows = atlas_layout(slots * C, self.tile_size, self._max_size,
+                                         FIXED_MEMORY_LIMIT)
+            slots = min(slots, per_row * rows // C)
+            depth = self.ctx.depth_texture((per_row * tw, rows * th))
+            depth.compare_func = ""
+            fbo = self.ctx.framebuffer(depth_attachment=depth)
+            fbo.clear(depth=1.0)
+            self._park()
+            self._fixed = (per_row, rows, self._new(depth), self._new(fbo), slots)
+        return self._fixed[4]
 
     def _skin_chunk(self, gl_T):
         n, C = len(gl_T), len(self.cameras)
@@ -469,8 +638,61 @@ class Evaluator:
         self._bounds.run(math.ceil(n * C / GROUP))
         self.ctx.memory_barrier()
 
-    def _draw_chunk(self, n, write_mask):
-        ctx, C = self.ctx, len(self.cameras)
+    def _set_draw_state(self, depth):
+        ctx = self.ctx
+        self._skinned.bind_to_storage_buffer(3)
+        self._cameras_buf.bind_to_storage_buffer(4)
+        ctx.enable_only(moderngl.DEPTH_TEST | (moderngl.CULL_FACE if self.cull else 0))
+        ctx.front_face, ctx.cull_face, ctx.depth_func = "ccw", "back", "<"
+        ctx.depth_clamp_range = (depth, depth)  # every fragment at exactly this depth
+        for i in range(_N_CLIP):
+            ctx.enable_direct(_GL_CLIP_DISTANCE0 + i)
+
+    def _reset_draw_state(self):
+        ctx = self.ctx
+        for i in range(_N_CLIP):
+            ctx.disable_direct(_GL_CLIP_DISTANCE0 + i)
+        ctx.depth_clamp_range = None
+        ctx.enable_only(0)
+
+    def _set_tiles(self, program, per_row, viewport, tile_shift=0):
+        uniforms = {"n_vertices": self.n_vertices, "n_cameras": len(self.cameras),
+                    "atlas_size": viewport, "z_near": DEFAULT_Z_NEAR,
+                    "tile_size": self.tile_size, "tiles_per_row": per_row,
+                    "tile_shift": tile_shift}
+        for name, value in uniforms.items():
+            if name in program:
+                program[name].value = value
+
+    def _draw_fixed(self, jobs):
+        """Draw the fixed parts of ``jobs`` [(pose, slot, (vaos, triangles))], whose poses were
+        just skinned in this order, each into its slot's C tiles of the fixed-part atlas."""
+        C, (tw, th) = len(self.cameras), self.tile_size
+        per_row, rows, _, fbo, _ = self._fixed
+        for _, slot, _ in jobs:  # clear only the slots drawn again
+            for tile in range(slot * C, (slot + 1) * C):
+                x, y = (tile % per_row) * tw, (tile // per_row) * th
+                fbo.clear(depth=1.0, viewport=(x, y, tw, th))
+        fbo.use()
+        viewport = (per_row * tw, rows * th)
+        fbo.viewport = (0, 0, *viewport)
+        self._set_draw_state(FIXED_DEPTH)
+        try:
+            for r, (_, slot, (vaos, n_tri)) in enumerate(jobs):
+                if vaos is None:
+                    continue
+                program = vaos[0].program
+                self._set_tiles(program, per_row, viewport, tile_shift=(slot - r) * C)
+                program["first_instance"].value = r * C
+                vaos[0].render(moderngl.TRIANGLES, vertices=3 * n_tri, instances=C)
+            flush(self.ctx)
+        finally:
+            self._reset_draw_state()
+
+    def _draw_chunk(self, p0, n, draws, write_mask):
+        """Draw the moving triangles of the chunk's poses ``p0 .. p0 + n`` (``draws`` of
+        :meth:`_plan`) into their tiles of the atlas."""
+        C = len(self.cameras)
         per_row, rows = self._layout
         fbo = self._atlas[3]
         if write_mask:
@@ -483,46 +705,44 @@ class Evaluator:
         fbo.use()
         viewport = (per_row * self.tile_size[0], rows * self.tile_size[1])  # the batch's layout
         fbo.viewport = (0, 0, *viewport)
-        vao = self._vaos[int(write_mask)]
-        uniforms = {"n_vertices": self.n_vertices, "n_cameras": C, "atlas_size": viewport,
-                    "z_near": DEFAULT_Z_NEAR, "tile_size": self.tile_size,
-                    "tiles_per_row": per_row}
-        for name, value in uniforms.items():
-            if name in vao.program:
-                vao.program[name].value = value
-        self._skinned.bind_to_storage_buffer(3)
-        self._cameras_buf.bind_to_storage_buffer(4)
-        ctx.enable_only(moderngl.DEPTH_TEST | (moderngl.CULL_FACE if self.cull else 0))
-        ctx.front_face, ctx.cull_face, ctx.depth_func = "ccw", "back", "<"
-        ctx.depth_clamp_range = (depth, depth)  # every fragment at exactly this depth
-        for i in range(_N_CLIP):
-            ctx.enable_direct(_GL_CLIP_DISTANCE0 + i)
+        self._set_draw_state(depth)
         try:
             step = math.ceil(n / min(n, DRAWS_PER_CHUNK))  # particles per draw
-            for first in range(0, n, step):
-                vao.program["first_instance"].value = first * C
-                vao.render(moderngl.TRIANGLES, vertices=3 * self.n_triangles,
-                           instances=min(step, n - first) * C)
-                flush(ctx)  # rasterise these while the next ones are binned
+            for start, stop, vaos, n_tri in draws:
+                start, stop = max(start, p0) - p0, min(stop, p0 + n) - p0  # chunk-local
+                if vaos is None or start >= stop:
+                    continue
+                program = vaos[int(write_mask)].program
+                self._set_tiles(program, per_row, viewport)
+                for first in range(start, stop, step):
+                    program["first_instance"].value = first * C
+                    vaos[int(write_mask)].render(moderngl.TRIANGLES, vertices=3 * n_tri,
+                                                 instances=min(step, stop - first) * C)
+                    flush(self.ctx)  # rasterise these while the next ones are binned
         finally:
-            for i in range(_N_CLIP):
-                ctx.disable_direct(_GL_CLIP_DISTANCE0 + i)
-            ctx.depth_clamp_range = None
-            ctx.enable_only(0)
+            self._reset_draw_state()
         self._covered_below = depth + DEPTH_STEP / 2
 
-    def _count_chunk(self, n, count_offset):
+    def _count_chunk(self, n, count_offset, slots):
         ctx, C, prog = self.ctx, len(self.cameras), self._count
         ctx.memory_barrier()
+        has_fixed = bool((slots >= 0).any())
         uniforms = {"tile_size": self.tile_size, "tiles_per_row": self._layout[0],
                     "has_observed": self._has_observed, "covered_below": self._covered_below,
-                    "n_cameras": C, "count_offset": count_offset, "depth": 0, "observed": 1}
+                    "n_cameras": C, "count_offset": count_offset, "depth": 0, "observed": 1,
+                    "has_fixed": has_fixed, "fixed_depth": 2,
+                    "fixed_tiles_per_row": self._fixed[0] if has_fixed else 1,
+                    "fixed_covered_below": 0.5 * (FIXED_DEPTH + 1.0)}
         for name, value in uniforms.items():
             if name in prog:
                 prog[name].value = value
         self._atlas[2].use(0)
         self._observed.use(1)
-        for binding, buf in ((4, self._cameras_buf), (5, self._counts), (6, self._boxes)):
+        (self._fixed[2] if has_fixed else self._atlas[2]).use(2)
+        if has_fixed:
+            self._slots.write(np.ascontiguousarray(slots, dtype=np.int32).tobytes())
+        for binding, buf in ((4, self._cameras_buf), (5, self._counts), (6, self._boxes),
+                             (9, self._slots)):
             buf.bind_to_storage_buffer(binding)
         prog.run(math.ceil(self.tile_size[1] / (2 * GROUP)), n * C)  # 2 rows per invocation
         ctx.memory_barrier()

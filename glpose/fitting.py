@@ -271,7 +271,9 @@ class Fitter:
         """Costs of several (poses (P_i, 20), visible) groups in one evaluator call; with
         ``counts`` also the pixel counts ``(model (P, C), overlap (P, C))`` of all of them."""
         T = np.concatenate([self.model.joint_transforms(p, v) for p, v in items])
-        model_px, overlap_px = self.evaluator.evaluate_transforms(T)
+        # each group (a swarm's particles) has its fixed parts drawn once (Evaluator notes)
+        model_px, overlap_px = self.evaluator.evaluate_transforms(
+            T, groups=[len(p) for p, _ in items])
         cost = self.fitness(model_px, overlap_px, self.evaluator.observed_pixels)
         self.evaluations += len(cost)
         if counts:

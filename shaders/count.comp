@@ -5,6 +5,11 @@
 // left larger depths. One invocation per (pair of tile rows, instance) scans its rows inside
 // the instance's bounding box (bounds.comp), 2 x 2 pixels per textureGather, and counts model
 // pixels and, where the observed silhouette is set, overlap pixels.
+//
+// A particle with a fixed-part slot (evaluator.py, "Drawing only what moves") had only its
+// moving triangles drawn; its fixed ones were drawn once for its group into tile
+// slot * n_cameras + camera of the fixed-part atlas, at a depth below `fixed_covered_below`
+// on a cleared (depth 1) tile. A pixel is covered when either raster covers it.
 #include "glpose_common.glsl"
 
 layout(local_size_x = 64) in;
@@ -12,6 +17,7 @@ layout(local_size_x = 64) in;
 layout(std430, binding = BINDING_CAMERAS) readonly buffer Cameras { CameraGL cameras[]; };
 layout(std430, binding = BINDING_COUNTS) buffer Counts { uint counts[]; };
 layout(std430, binding = BINDING_BOXES) readonly buffer Boxes { ivec4 boxes[]; };
+layout(std430, binding = BINDING_FIXED_SLOT) readonly buffer FixedSlot { int fixed_slot[]; };
 
 uniform sampler2D depth;          // the atlas depth buffer, no comparison, NEAREST
 uniform sampler2DArray observed;  // R8, layer = camera, row 0 = top image row (OpenCV)
@@ -19,6 +25,10 @@ uniform bool has_observed;
 uniform float covered_below;
 uniform int n_cameras;
 uniform int count_offset;  // global instance number of the chunk's first instance
+uniform sampler2D fixed_depth;  // the fixed-part atlas depth buffer, no comparison, NEAREST
+uniform bool has_fixed;   // some particle of the chunk has a slot (else fixed_slot is unset)
+uniform int fixed_tiles_per_row;
+uniform float fixed_covered_below;
 
 // textureGather returns the texels (x, y + 1), (x + 1, y + 1), (x + 1, y), (x, y) of the
 // 2 x 2 block whose lower-left texel is (x, y).
@@ -37,6 +47,10 @@ void main() {
     vec2 atlas = vec2(textureSize(depth, 0));
     vec2 obs_size = vec2(textureSize(observed, 0).xy);
     vec2 origin = vec2(tile_origin(i));
+    int slot = has_fixed ? fixed_slot[i / n_cameras] : -1;
+    vec2 fixed_atlas = vec2(textureSize(fixed_depth, 0));
+    vec2 fixed_origin = vec2(tile_origin_in(max(slot, 0) * n_cameras + camera,
+                                            fixed_tiles_per_row));
     // Texels past the box (odd widths or heights) are not counted.
     bvec4 row_in = lessThanEqual(ivec4(y) + GATHER_DY, ivec4(box.w));
     uint model = 0u;
@@ -46,7 +60,13 @@ void main() {
                                                                  ivec4(box.z))));
         // The corner shared by the four texels, in normalised coordinates.
         vec4 z = textureGather(depth, (origin + vec2(x + 1, y + 1)) / atlas);
-        uvec4 covered = uvec4(inside) & uvec4(lessThan(z, vec4(covered_below)));
+        bvec4 drawn = lessThan(z, vec4(covered_below));
+        if (slot >= 0) {
+            vec2 at = (fixed_origin + vec2(x + 1, y + 1)) / fixed_atlas;
+            vec4 f = textureGather(fixed_depth, at);
+            drawn = bvec4(uvec4(drawn) | uvec4(lessThan(f, vec4(fixed_covered_below))));
+        }
+        uvec4 covered = uvec4(inside) & uvec4(drawn);
         model += covered.x + covered.y + covered.z + covered.w;
         if (has_observed && any(bvec4(covered))) {
             // OpenCV rows run top-down: GL rows y, y + 1 are rows height - 1 - y, height - 2 - y;
@@ -59,11 +79,11 @@ void main() {
             overlap += both.x + both.y + both.z + both.w;
         }
     }
-    int slot = 2 * (count_offset + i);
+    int counter = 2 * (count_offset + i);
     if (model > 0u) {
-        atomicAdd(counts[slot], model);
+        atomicAdd(counts[counter], model);
     }
     if (overlap > 0u) {
-        atomicAdd(counts[slot + 1], overlap);
+        atomicAdd(counts[counter + 1], overlap);
     }
 }

@@ -14,6 +14,7 @@
 #define BINDING_BOXES 6        // (P * C) ivec4: pixel bounding box of each instance
 #define BINDING_CAGE_JOINT 7   // (N) int: joint of each base-mesh vertex
 #define BINDING_CAGE 8         // (N) vec4: base-mesh vertex in its joint's frame, w = 1
+#define BINDING_FIXED_SLOT 9   // (P) int: fixed-part slot of each particle of the chunk, -1 none
 
 #define N_JOINTS 12
 
@@ -25,7 +26,12 @@ struct CameraGL {
 uniform ivec2 tile_size;   // pixels: the largest camera image; one tile per instance
 uniform int tiles_per_row; // tiles side by side in the atlas
 
+// Bottom-left corner (pixels) of tile `i` of an atlas with `per_row` tiles side by side.
+ivec2 tile_origin_in(int i, int per_row) {
+    return ivec2(i % per_row, i / per_row) * tile_size;
+}
+
 // Bottom-left corner (pixels) of the atlas tile of chunk-local instance `i`.
 ivec2 tile_origin(int i) {
-    return ivec2(i % tiles_per_row, i / tiles_per_row) * tile_size;
+    return tile_origin_in(i, tiles_per_row);
 }

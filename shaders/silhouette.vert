@@ -1,6 +1,8 @@
 #version 430
 // One instance per (particle, camera) of the chunk: instance i = particle * n_cameras + camera
-// = first_instance + gl_InstanceID (a chunk is drawn in a few instanced draws).
+// = first_instance + gl_InstanceID (a chunk is drawn in a few instanced draws). Its tile is
+// i + tile_shift: 0 in the atlas; for the fixed parts of a group, drawn once per camera into
+// the fixed-part atlas, the shift puts them into the group's slot.
 // The vertex is fetched from the skinned buffer (no vertex attributes; gl_VertexID is the
 // index-buffer value), projected with the camera's P @ V and mapped into the instance's tile
 // of the atlas. Clip distances 0-3 are the camera's frustum sides (they become the tile's
@@ -17,6 +19,7 @@ uniform int n_cameras;   // C
 uniform vec2 atlas_size; // pixels: the viewport, the batch's tile layout (not the texture)
 uniform float z_near;    // metres: the near clipping distance along the optical axis
 uniform int first_instance;  // chunk-local instance of this draw's gl_InstanceID 0
+uniform int tile_shift;  // tile = instance + tile_shift (0; the fixed-part atlas: its slot)
 
 out gl_PerVertex {
     vec4 gl_Position;
@@ -37,7 +40,7 @@ void main() {
     gl_ClipDistance[4] = clip.w - z_near;  // clip.w is the depth along the optical axis
 
     // Camera NDC [-1, 1] -> atlas pixels [origin, origin + size], still homogeneous.
-    vec2 origin = vec2(tile_origin(instance));
+    vec2 origin = vec2(tile_origin(instance + tile_shift));
     vec2 size = vec2(cameras[camera].size.xy);
     vec2 a = size / atlas_size;
     vec2 b = (2.0 * origin + size) / atlas_size - 1.0;

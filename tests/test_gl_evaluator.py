@@ -6,9 +6,16 @@ import numpy as np
 import pytest
 from _cpu_raster import boundary, edge_distance, silhouette
 
-from glpose.body import DEFAULT_LEVEL, BodyModel
-from glpose.evaluator import DEPTH_STEP, Evaluator, atlas_layout, blend_table
-from glpose.skeleton import DOF_INDEX, neutral_seated_pose
+from glpose.body import DEFAULT_LEVEL, PART_NAMES, BodyModel
+from glpose.evaluator import (
+    DEPTH_STEP,
+    Evaluator,
+    atlas_layout,
+    blend_table,
+    split_triangles,
+    triangle_joints,
+)
+from glpose.skeleton import DOF_INDEX, JOINT_INDEX, neutral_seated_pose
 
 pytestmark = pytest.mark.gl
 
@@ -96,6 +103,109 @@ def test_counts_do_not_depend_on_earlier_larger_batches(gl_ctx, rig, model):
         masks = ev.render_masks(poses)
     assert np.array_equal(before[0], after[0]) and np.array_equal(before[1], after[1])
     assert np.array_equal(masks.sum(axis=(2, 3)), after[0])  # read back from the same layout
+
+
+def stage_group(model, base, dofs, visible, n, seed, spread_deg=30):
+    """Joint transforms of ``n`` particles of a stage: ``base`` (20,) with only ``dofs``
+    varied (by up to ``spread_deg``), the parts outside ``visible`` hidden."""
+    poses = np.repeat(np.asarray(base)[None], n, axis=0)
+    idx = [DOF_INDEX[d] for d in dofs]
+    poses[:, idx] += np.radians(np.random.default_rng(seed).uniform(-spread_deg, spread_deg,
+                                                                    (n, len(idx))))
+    return model.joint_transforms(poses, visible)
+
+
+def record_fixed_draws(ev):
+    """Record the slots of every fixed-part draw of ``ev`` in the returned list."""
+    slots, draw = [], ev._draw_fixed
+
+    def recording(jobs):
+        slots.extend(slot for _, slot, _ in jobs)
+        return draw(jobs)
+
+    ev._draw_fixed = recording
+    return slots
+
+
+def test_fixed_parts_drawn_once_count_what_drawing_everything_counts(gl_ctx, rig, model):
+    """Drawing only what moves: a batch of sub-chain swarms (head, left upper arm with the
+    forearm hidden, right lower arm with all visible), a single-particle group and an empty
+    one. Oracle: the numpy count of the read-back masks of the same poses, every triangle
+    drawn in its own tile (``render_masks`` never uses the fixed-part atlas). The fixed parts
+    lie in another tile, so a pixel whose centre is within float rounding of a fixed edge may
+    flip: at most 2 per silhouette. Chunked (2 particles per chunk) and not."""
+    base = random_poses(1, seed=41)[0]
+    groups = [stage_group(model, base, ("alpha1", "gamma1"), ("torso", "head"), 6, 1),
+              stage_group(model, base, ("alpha2", "gamma2", "alpha3", "gamma3"),
+                          ("torso", "left_upper_arm"), 7, 2),
+              stage_group(model, base, ("beta6", "alpha7"), PART_NAMES, 5, 3),
+              stage_group(model, base, ("beta6",), PART_NAMES, 1, 4),
+              np.zeros((0, 12, 4, 4))]
+    T, sizes = np.concatenate(groups), [len(g) for g in groups]
+    for max_tiles in (None, 8):
+        with Evaluator(model, rig, ctx=gl_ctx, scale=0.5, max_tiles=max_tiles) as ev:
+            ev.set_observed(list(ev.render_masks(random_poses(1, seed=42))[0]))
+            observed = ev.observed_masks
+            masks = ev._run(T, write_mask=True)[1]
+            drawn = record_fixed_draws(ev)
+            for _ in range(2):  # the second time every slot holds its fixed parts already
+                model_px, overlap_px = ev.evaluate_transforms(T, groups=sizes)
+                assert np.abs(model_px - masks.sum(axis=(2, 3))).max() <= 2
+                assert np.abs(overlap_px - (masks & observed).sum(axis=(2, 3))).max() <= 2
+                assert model_px.min() > 500
+            assert drawn == [0, 1, 2]  # one slot per group of two or more, drawn once
+            drawn_all = Evaluator(model, rig, ctx=gl_ctx, scale=0.5, max_tiles=max_tiles,
+                                  draw_fixed_once=False)
+            with drawn_all:
+                drawn_all.set_observed(list(observed))
+                every = drawn_all.evaluate_transforms(T, groups=sizes)
+            assert np.array_equal(every[0], masks.sum(axis=(2, 3)))  # the same layout
+            assert np.abs(every[1] - overlap_px).max() <= 2
+
+
+def test_fixed_parts_are_drawn_again_when_they_move(gl_ctx, rig, model):
+    """A slot's fixed tiles are reused only for bit-identical fixed transforms: the next
+    stage (the torso moved, the same arm DOF varied) is counted against the new torso, and
+    a pose's counts do not depend on what the evaluator counted before."""
+    arm = ("alpha3", "gamma3")
+    first = stage_group(model, random_poses(1, seed=43)[0], arm, PART_NAMES, 6, 5)
+    moved = random_poses(1, seed=43)[0]
+    moved[:3] += [0.05, 0.0, 0.0]
+    moved[DOF_INDEX["beta0"]] += np.radians(20)
+    second = stage_group(model, moved, arm, PART_NAMES, 6, 5)
+    root = JOINT_INDEX["root"]
+    assert np.abs(first[0, root] - second[0, root]).max() > 0.01  # the torso moved
+    with Evaluator(model, rig, ctx=gl_ctx, scale=0.5) as ev:
+        fresh = ev.evaluate_transforms(second)[0]
+        expected = ev._run(second, write_mask=True)[1].sum(axis=(2, 3))
+        drawn = record_fixed_draws(ev)
+        ev.evaluate_transforms(first)
+        again = ev.evaluate_transforms(second)[0]
+        assert drawn == [0, 0]  # the first stage's torso, then the second's again
+    assert np.array_equal(again, fresh)
+    assert np.abs(again - expected).max() <= 2
+
+
+def test_split_triangles_moving_fixed_and_degenerate(model):
+    """Every triangle is exactly one of moving, fixed and degenerate; moving ones touch a
+    joint that differs between the poses; degenerate ones follow hidden joints only."""
+    joints, weights = blend_table(model.blend_weights(DEFAULT_LEVEL))
+    triangles = model.triangles_at(DEFAULT_LEVEL)
+    tri_joints = triangle_joints(joints, weights, triangles)
+    assert tri_joints.any(axis=1).all()
+    base = random_poses(1, seed=44)[0]
+    left_arm = [JOINT_INDEX[j] for j in ("l_shoulder", "l_elbow", "l_wrist")]
+    T = stage_group(model, base, ("alpha3", "gamma3"), ("torso", "left_upper_arm"), 5, 6)
+    moving, fixed, degenerate = split_triangles(T, tri_joints)
+    assert np.array_equal(moving.astype(int) + fixed + degenerate, np.ones(len(triangles)))
+    assert moving.any() and fixed.any() and degenerate.any()
+    assert tri_joints[moving][:, left_arm].any(axis=1).all()
+    assert not tri_joints[fixed][:, left_arm].any()
+    shown = [JOINT_INDEX[j] for j in ("root", "clavicle_left", "clavicle_right", "l_shoulder")]
+    assert not tri_joints[degenerate][:, shown].any()
+    # all visible and one pose: nothing moves, nothing is degenerate
+    moving, fixed, degenerate = split_triangles(model.joint_transforms(base[None]), tri_joints)
+    assert fixed.all() and not moving.any() and not degenerate.any()
 
 
 def assert_matches_cpu(ev, model, poses, visible=None, min_pixels=1):

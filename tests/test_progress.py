@@ -113,7 +113,7 @@ class FlatEvaluator:
     observed_pixels = np.array([1000.0, 1000.0])
     observed_masks = None
 
-    def evaluate_transforms(self, T):
+    def evaluate_transforms(self, T, groups=None):
         n = len(T)
         return np.full((n, 2), 800.0), np.full((n, 2), 600.0)
 

@@ -35,6 +35,7 @@ from ._common import non_negative_int, positive_float, scale_float
 PARTICLES = (10, 40, 160)
 SCALES = (1.0, 0.5, 0.25)
 SPLIT_PARTICLES = (10, 160)  # where the time goes is shown for these, at scale 1
+STAGE_SCALES = (1.0, 0.5)  # the schedule's stage batches are measured at these
 STAGES = ("kinematics", "upload_skin", "draw", "count", "readback")
 
 
@@ -89,12 +90,53 @@ def bench_poses(n, seed=0):
     return poses
 
 
-def measure(ev, poses, seconds):
-    """Evaluations per second over at least ``seconds`` of back-to-back batches."""
-    ev.evaluate(poses)  # warm up (allocation, shader variants)
+def stage_batches(model, n_particles=10, seed=0):
+    """Batches like those of the fitting schedule's stages: [(label, transforms, groups)].
+
+    For every group of :data:`glpose.fitting.HIERARCHICAL` (one swarm per stage, the stages
+    of a group in one batch, the parts of earlier groups visible and the rest hidden, as in
+    :meth:`~glpose.fitting.Fitter.run_stages`), for a refinement block (one forearm, all
+    visible) and for the combined step (everything moves): ``n_particles`` poses per swarm,
+    the stage's DOF varied by up to 20 degrees (or 5 cm) around a seated pose."""
+    from ..body import PART_NAMES
+    from ..fitting import COMBINED_STEP, HIERARCHICAL, REFINEMENT
+    from ..skeleton import DOF_INDEX
+
+    rng = np.random.default_rng(seed)
+    base = bench_poses(1, seed)[0]
+
+    def swarm(stage, visible):
+        poses = np.repeat(base[None], n_particles, axis=0)
+        for name in stage.dofs:
+            spread = 0.05 if name.startswith("root") else np.radians(20.0)
+            poses[:, DOF_INDEX[name]] += rng.uniform(-spread, spread, n_particles)
+        return model.joint_transforms(poses, visible)
+
+    out, fitted, groups = [], set(), {}
+    for stage in HIERARCHICAL:
+        groups.setdefault(stage.group, []).append(stage)
+    for group in groups.values():
+        swarms = [swarm(st, tuple(sorted(fitted | set(st.parts)))) for st in group]
+        out.append((" + ".join(st.name for st in group), np.concatenate(swarms),
+                    [len(w) for w in swarms]))
+        fitted |= {p for st in group for p in st.parts}
+    for stage in (REFINEMENT[-1], COMBINED_STEP):
+        out.append((stage.name, swarm(stage, PART_NAMES), [n_particles]))
+    return out
+
+
+def measure(ev, poses, seconds, groups=None):
+    """Evaluations per second over at least ``seconds`` of back-to-back batches of ``poses``
+    (P, 20), or of joint transforms (P, 12, 4, 4) in ``groups``."""
+    if np.ndim(poses) == 4:
+        def evaluate(_):
+            return ev.evaluate_transforms(poses, groups)
+    else:
+        evaluate = ev.evaluate
+    evaluate(poses)  # warm up (allocation, shader variants)
     batches, t0 = 0, time.perf_counter()
     while True:
-        ev.evaluate(poses)
+        evaluate(poses)
         batches += 1
         elapsed = time.perf_counter() - t0
         if elapsed >= seconds and batches >= 2:
@@ -199,7 +241,9 @@ def run(args):
     poses = bench_poses(max(PARTICLES))
     ctx = create_context()
     gl = context_info(ctx)
-    steps = len(SCALES) * len(PARTICLES) + len(SPLIT_PARTICLES) + (not args.no_pyrender)
+    stages = stage_batches(model)
+    steps = (len(SCALES) * len(PARTICLES) + len(SPLIT_PARTICLES) + (not args.no_pyrender)
+             + len(STAGE_SCALES))
     progress = StageProgress(args.quiet)
     bar = progress.task(steps + (args.soak > 0), "step", "bench")
     rows, splits = [], {}
@@ -219,6 +263,21 @@ def run(args):
                     for P in SPLIT_PARTICLES:
                         splits[P] = split(ev, poses[:P], 3 if args.quick or P > 40 else 10)
                         step_done(bar, f"time split P={P}")
+        stage_rows = []
+        for scale in STAGE_SCALES:  # drawing the fixed parts once per group, or every time
+            with (Evaluator(model, rig, scale=scale, ctx=ctx, draw_fixed_once=False) as every,
+                  Evaluator(model, rig, scale=scale, ctx=ctx) as once):
+                for ev in (every, once):
+                    ev.set_observed(observed)
+                for label, T, groups in stages:
+                    row = {"stage": label, "scale": scale, "particles": len(T),
+                           "swarms": len(groups)}
+                    for key, ev in (("draw_everything", every), ("draw_fixed_once", once)):
+                        row[key + "_evals_per_s"] = measure(ev, T, seconds, groups)[0]
+                    row["speed_up"] = (row["draw_fixed_once_evals_per_s"]
+                                       / row["draw_everything_evals_per_s"])
+                    stage_rows.append(row)
+            step_done(bar, f"stage batches scale {scale:g}")
         baseline = {}
         if not args.no_pyrender:
             baseline = pyrender_baseline(rig_path, observed, SCALES, seconds, DEFAULT_LEVEL)
@@ -233,7 +292,8 @@ def run(args):
         row["ratio"] = row["glpose_evals_per_s"] / base if base else None
     report = {"glpose": __version__, "machine": machine(), "gl": gl, "level": DEFAULT_LEVEL,
               "triangles_per_view": triangles, "cameras": len(rig), "results": rows,
-              "time_split_ms": {str(k): v for k, v in splits.items()}, "soak": soak}
+              "time_split_ms": {str(k): v for k, v in splits.items()}, "stages": stage_rows,
+              "soak": soak}
     print_report(report)
     if args.json is not None:
         write_json(args.json, report, overwrite=args.overwrite)
@@ -286,6 +346,16 @@ def print_report(r):
         parts = ", ".join(f"{k} {v:.1f}" for k, v in s.items())
         print(f"time split at scale 1, P={P} (ms per batch, GPU waited for after each stage; "
               f"total {total:.1f}): {parts}")
+    if r["stages"]:
+        print("stage batches (10 particles per swarm): evaluations/s drawing every triangle of "
+              "every particle, and drawing each swarm's fixed parts once")
+        print(f"{'scale':>5} {'P':>4}  {'every triangle':>14} {'fixed once':>11} {'speed-up':>8}"
+              "  stage")
+        for row in r["stages"]:
+            print(f"{row['scale']:>5g} {row['particles']:>4}  "
+                  f"{row['draw_everything_evals_per_s']:>14.1f} "
+                  f"{row['draw_fixed_once_evals_per_s']:>11.1f} {row['speed_up']:>7.2f}x  "
+                  f"{row['stage']}")
     if r["soak"]:
         s = r["soak"]
         rss = ", ".join(f"{k} {v:.1f}" for k, v in s["vmrss_mib"].items() if v is not None)
