@@ -24,6 +24,7 @@ DILATE_PX = 3  # pixels: tolerance of the carving to silhouette noise
 HEIGHT_SLACK = 0.15  # metres: root height band half-width (covers ~40 deg of forward lean)
 CENTROID_RADIUS = 0.35  # metres: max horizontal distance of the root from the centroid
 MARGIN = 0.05  # metres: added around the horizontal footprint
+COARSE = 3  # visual_hull: fine voxels per side of the coarse cells it rules out first
 SPLAT_DILATE_MAX_PX = 8  # splat: disks up to this radius by one dilation per radius (measured
 # 5-10x faster than drawing each at the 1-3 px of a hull voxel; slower for large disks)
 
@@ -101,18 +102,30 @@ class SilhouetteTest:
         return (hit | ~seen).all(axis=1).reshape(points.shape[:-1])
 
 
-def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
+def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT, coarse=COARSE):
     """Voxel centres (N, 3) of the silhouettes' visual hull around ``centre`` (metres).
 
     A voxel is kept when it is inside the (dilated) silhouette of every camera that sees it
     and at least ``max(2, C - 1)`` cameras see it. The cameras are applied one after another
     to the voxels still alive: one that a camera sees outside its silhouette can never be
     kept, so it is not projected into the others (the same hull as testing every voxel in
-    every camera, a few times faster)."""
+    every camera, a few times faster).
+
+    Before that, cells of ``coarse`` x ``coarse`` x ``coarse`` voxels are ruled out whole
+    where a camera sees all of them outside its silhouette (:func:`_coarse_cells`, one
+    projection per cell); only the voxels of the other cells are tested one by one. The
+    rule-out is conservative, so the hull is exactly the voxel-by-voxel one (tested), in grid
+    order; ``coarse=1`` skips it."""
     centre = triangulate_centroids(rig, masks) if centre is None else np.asarray(centre)
     axis = np.arange(-half_extent, half_extent + 1e-9, voxel)
-    grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3) + centre
     test = SilhouetteTest(rig, masks)
+    n = len(axis)
+    if coarse > 1:
+        alive = _coarse_cells(test, axis, centre, int(coarse))
+    else:
+        alive = np.arange(n**3)
+    i, j, k = np.unravel_index(alive, (n, n, n))
+    grid = np.stack([axis[i], axis[j], axis[k]], axis=-1) + centre
     alive = np.arange(len(grid))
     seen_count = np.zeros(len(grid), np.int64)
     for c in range(len(test.cameras)):
@@ -121,6 +134,81 @@ def visual_hull(rig, masks, centre=None, voxel=VOXEL, half_extent=HALF_EXTENT):
         alive = alive[hit | ~seen]
     keep = alive[seen_count[alive] >= max(2, len(masks) - 1)]
     return grid[keep]
+
+
+def _coarse_cells(test, axis, centre, coarse):
+    """Flat indices (sorted) into the ``len(axis)**3`` voxel grid of the voxels that no
+    camera rules out by cell: for a cell of up to ``coarse**3`` voxels, a camera rules out
+    all of them when every one is in front of it, inside its image and at least a pixel off
+    its dilated silhouette. That is decided from the cell's centre: the voxel centres lie
+    within ``rho`` (the half-diagonal) of it, so their pixels lie within ``r`` of its pixel,
+    ``r = stretch * rho * sqrt(1 + t^2) / (z - rho)`` (the pinhole Jacobian's bound over the
+    ball, ``t`` the largest normalised radius there; ``stretch`` bounds lens distortion and
+    K, :func:`_pixel_stretch`), plus a pixel of rounding each way."""
+    n = len(axis)
+    blocks = np.arange(0, n, coarse)
+    lo, hi = axis[blocks], axis[np.minimum(blocks + coarse - 1, n - 1)]
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    nb = len(blocks)
+    b = np.stack(np.meshgrid(*(np.arange(nb),) * 3, indexing="ij"), -1).reshape(-1, 3)
+    cells = mid[b] + centre
+    rho = np.linalg.norm(half[b], axis=1)
+    alive = np.arange(len(cells))
+    for camera, mask in zip(test.cameras, test.masks):
+        h, w = mask.shape
+        distance = cv2.distanceTransform((~mask).astype(np.uint8), cv2.DIST_L2,
+                                         cv2.DIST_MASK_PRECISE)
+        cam = camera.world_to_camera(cells[alive])
+        z, r_ball = cam[:, 2], rho[alive]
+        near = z - r_ball
+        front = near > 1e-6
+        t = (np.hypot(cam[:, 0], cam[:, 1]) + r_ball) / np.where(front, near, 1.0)
+        r = _pixel_stretch(camera) * r_ball * np.sqrt(1.0 + t * t) / np.where(front, near, 1.0)
+        r += 1.5  # the rounding of the voxels' and the centre's pixels
+        u, v = camera.project(cells[alive]).T
+        inside = front & (u - r >= 0) & (u + r <= w - 1) & (v - r >= 0) & (v + r <= h - 1)
+        ui = np.clip(np.round(u), 0, w - 1).astype(np.int64)
+        vi = np.clip(np.round(v), 0, h - 1).astype(np.int64)
+        out = inside & (distance[vi, ui] > r)
+        alive = alive[~out]
+    # the voxels of the remaining cells, as flat grid indices in grid order
+    offsets = np.arange(coarse)
+    voxels = b[alive][:, :, None] * coarse + offsets  # (M, 3, coarse) voxel indices per axis
+    ii = voxels[:, 0, :, None, None]
+    jj = voxels[:, 1, None, :, None]
+    kk = voxels[:, 2, None, None, :]
+    valid = (ii < n) & (jj < n) & (kk < n)
+    flat = (ii * n + jj) * n + kk
+    return np.sort(np.broadcast_to(flat, valid.shape)[valid])
+
+
+def _pixel_stretch(camera, samples=24, safety=1.25):
+    """A bound on how far pixels move per unit of normalised image coordinates (X/Z, Y/Z)
+    anywhere in the image: the largest spectral norm of the Jacobian of K and the lens
+    distortion, over a ``samples`` x ``samples`` grid of the image, times ``safety`` for the
+    places between the samples."""
+    key = (camera.name, camera.size, camera.K.tobytes(), np.asarray(camera.dist).tobytes())
+    if key in _STRETCH:
+        return _STRETCH[key]
+    w, h = camera.size
+    uv = np.stack(np.meshgrid(np.linspace(0, w - 1, samples), np.linspace(0, h - 1, samples)),
+                  -1).reshape(-1, 2)
+    xy = cv2.undistortPoints(uv.reshape(-1, 1, 2), camera.K, camera.dist).reshape(-1, 2)
+    step = 1e-6
+
+    def pixels(q):  # normalised -> distorted pixels, through the camera's own projection
+        cam = np.c_[q, np.ones(len(q))]
+        return camera.project((cam - camera.t) @ camera.R)
+
+    base = pixels(xy)
+    jac = np.stack([(pixels(xy + [step, 0.0]) - base) / step,
+                    (pixels(xy + [0.0, step]) - base) / step], axis=-1)  # (N, 2, 2)
+    stretch = safety * float(np.linalg.norm(jac, ord=2, axis=(1, 2)).max())
+    _STRETCH[key] = stretch
+    return stretch
+
+
+_STRETCH = {}  # camera -> _pixel_stretch
 
 
 def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):

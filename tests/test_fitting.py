@@ -186,23 +186,32 @@ def test_silhouette_test_passes_the_true_bones_and_rejects_points_off_the_body(
 
 def test_visual_hull_carved_camera_by_camera_equals_the_all_camera_test(gl_session, model,
                                                                         rig, truth):
-    """Dropping voxels a camera rejects before projecting into the next must keep exactly the
-    voxels of the plain rule (inside every seeing camera's silhouette, seen by C - 1), also
-    with a camera that sees only part of the person."""
+    """Dropping voxels a camera rejects before projecting into the next, and whole coarse
+    cells first, must keep exactly the voxels of the plain rule (inside every seeing camera's
+    silhouette, seen by C - 1), also with a camera that sees only part of the person, with
+    strong lens distortion (the Utrecht cameras' k1 = -0.37) and a half-metre grid offset
+    that puts the person at the edge of some images."""
+    from glpose.calibration import Rig
+    from glpose.camera import Camera
     from glpose.hull import HALF_EXTENT, VOXEL, visual_hull
 
     masks = render(gl_session, model, rig, truth.vector)[0]
     cut = [m.copy() for m in masks]
     cut[1][:, : cut[1].shape[1] // 2] = False  # one camera's silhouette half gone
-    for case in (masks, cut):
-        centre = triangulate_centroids(rig, case)
+    barrel = Rig([Camera(c.name, c.K, [-0.37, 0.2, 0.001, -0.002, -0.07], c.R, c.t, c.size)
+                  for c in rig])
+    for cameras, case, shift in ((rig, masks, 0.0), (rig, cut, 0.0), (barrel, masks, 0.0),
+                                 (rig, masks, 0.5)):
+        centre = triangulate_centroids(cameras, case) + shift
         axis = np.arange(-HALF_EXTENT, HALF_EXTENT + 1e-9, VOXEL)
         grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3)
         grid += centre
-        hit, seen = SilhouetteTest(rig, case).lookup(grid)
+        hit, seen = SilhouetteTest(cameras, case).lookup(grid)
         plain = grid[(hit | ~seen).all(axis=1) & (seen.sum(axis=1) >= len(rig) - 1)]
         assert len(plain) > 100
-        np.testing.assert_array_equal(visual_hull(rig, case, centre), plain)
+        for coarse in (1, 2, 3, 4):
+            np.testing.assert_array_equal(visual_hull(cameras, case, centre, coarse=coarse),
+                                          plain)
 
 
 def test_splat_equals_drawing_every_disk(rig):
