@@ -28,14 +28,17 @@ the outputs into one folder. How it keeps a user's files safe:
   run removes its temporary files and leaves no half-written output under a final name.
 """
 
+import contextlib
 import dataclasses
 import hashlib
 import json
 import logging
 import os
+import queue
 import shutil
 import stat
 import tempfile
+import threading
 from pathlib import Path
 
 import cv2
@@ -68,7 +71,7 @@ from .fileio import (
 )
 from .gltf import write_motion_glb
 from .overlap import contact_sheet, outline_image
-from .pipeline import FitOptions, MaskPreparation, result_dict
+from .pipeline import FitOptions, MaskPreparation, result_dict, search_bounds
 from .plot import quality_plot
 from .segment import (
     Segmenter,
@@ -411,6 +414,66 @@ class FrameSource:
 # --- the run ----------------------------------------------------------------------------------
 
 
+def prefetched(items, depth=1):
+    """Iterate ``items`` (an iterator) on a background thread, at most ``depth`` items ahead
+    of the consumer, so that producing the next item (decoding, segmenting and preparing a
+    frame: OpenCV and numpy, which release the GIL for most of it) overlaps with consuming
+    this one (the fit). Items come in order; an exception raised by ``items`` is raised here
+    where its item would have come. When the consumer stops early (an error, Ctrl-C, a closed
+    generator) the thread stops at its next item and ``items`` is closed on it (a video
+    reader's ``with`` block ends there); this waits for that."""
+    slots = queue.Queue(maxsize=max(int(depth), 1))
+    stop = threading.Event()
+    end = object()
+
+    def put(entry):
+        while not stop.is_set():
+            try:
+                slots.put(entry, timeout=0.05)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def produce():
+        try:
+            for item in items:
+                if not put((item, None)):
+                    return
+            put((end, None))
+        except BaseException as exc:  # handed to the consumer, raised there
+            put((end, exc))
+        finally:
+            close = getattr(items, "close", None)
+            if close is not None:
+                close()
+
+    worker = threading.Thread(target=produce, name="glpose-prefetch", daemon=True)
+    worker.start()
+    try:
+        while True:
+            item, exc = slots.get()
+            if exc is not None:
+                raise exc
+            if item is end:
+                return
+            yield item
+    finally:
+        stop.set()
+        worker.join()
+
+
+def _prepared_frames(source, prepare, rig, model, resumed):
+    """:meth:`FrameSource.frames` with each frame from ``resumed`` on prepared for the fit:
+    ``(k, index, masks, images, prepared masks, search bounds)``, None for frames before."""
+    for k, index, masks, images in source.frames(lambda k: k >= resumed):
+        if k < resumed:
+            yield k, index, masks, images, None, None
+            continue
+        prepared = prepare(masks)
+        yield k, index, masks, images, prepared, search_bounds(rig, prepared, model)
+
+
 def planned_outputs(out, settings, rig, n_frames, has_images):
     """Every file a run writes into ``out`` (and ``save_masks``), for the up-front check."""
     out = Path(out)
@@ -568,7 +631,8 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
     sheets, written = [], []
     try:
         with Evaluator(model, pinhole, level=settings.level, scale=settings.scale) as ev, \
-                Evaluator(model, pinhole, level=DEFAULT_LEVEL, scale=1.0, ctx=ev.ctx) as full:
+                Evaluator(model, pinhole, level=DEFAULT_LEVEL, scale=1.0, ctx=ev.ctx) as full, \
+                contextlib.ExitStack() as stack:
             tracker = Tracker(ev, model, pinhole, settings.fitness, settings.seed, progress,
                               particles=settings.particles)
             tracker.restore(part.rows)
@@ -576,7 +640,10 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
             from .progress import open_task  # frames done / n, rate and ETA on one line
 
             frames_bar = open_task(progress, n, "frame", "track", initial=resumed)
-            for k, index, masks, images in source.frames(lambda k: k >= resumed):
+            frames = prefetched(_prepared_frames(source, prepare, pinhole, model, resumed))
+            # the next frame is decoded, segmented and prepared while this one is fitted
+            stack.enter_context(contextlib.closing(frames))  # the thread ends with the run
+            for k, index, masks, images, m, bounds in frames:
                 if progress is not None:
                     progress.prefix = f"frame {index}: "
                 if k < resumed:
@@ -585,8 +652,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                     if settings.save_masks:  # the frame in flight may have saved some masks
                         save_masks(settings.save_masks, index, masks, overwrite=overwrite,
                                    keep_identical=k == resumed)
-                    m = prepare(masks)
-                    fit, counts, reinit = tracker.fit_frame(m)
+                    fit, counts, reinit = tracker.fit_frame(m, bounds)
                     row = result_dict(fit, model, pinhole, counts, ev.observed_pixels, "track",
                                       settings.fitness, settings.seed, settings.scale,
                                       frame=int(index), time_s=float(index / fps),

@@ -89,8 +89,9 @@ class Tracker:
         self.previous = np.array(rows[-1]["pose_vector"], dtype=np.float64)
         self.frames_done = len(rows)
 
-    def fit_frame(self, masks):
-        """Fit one frame's masks (already undistorted, rig order).
+    def fit_frame(self, masks, global_bounds=None):
+        """Fit one frame's masks (already undistorted, rig order); ``global_bounds`` is
+        their :func:`glpose.pipeline.search_bounds` when already known.
 
         Returns
         -------
@@ -101,7 +102,8 @@ class Tracker:
         self.evaluator.set_observed(masks)
         seed = self.seed + self.frames_done
         self.frames_done += 1
-        global_bounds = search_bounds(self.rig, masks, self.model)
+        if global_bounds is None:
+            global_bounds = search_bounds(self.rig, masks, self.model)
         if self.previous is not None:
             t0 = time.perf_counter()
             bounds = tracking_bounds(self.previous, global_bounds)

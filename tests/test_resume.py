@@ -204,10 +204,10 @@ def _interrupted_run(sequence, tmp_path, monkeypatch, *extra):
                              tmp_path / "out", *extra)]
     real = tracking.Tracker.fit_frame
 
-    def fit_frame(self, frame_masks):
+    def fit_frame(self, frame_masks, *args):
         if self.frames_done == 1:
             raise KeyboardInterrupt
-        return real(self, frame_masks)
+        return real(self, frame_masks, *args)
 
     monkeypatch.setattr(tracking.Tracker, "fit_frame", fit_frame)
     assert main(argv) == 130

@@ -98,3 +98,39 @@ def test_track_real_recording_two_frames(gl_session, tmp_path):
     video = cv2.VideoCapture(str(out / "overlay_cam1.mp4"))
     assert int(video.get(cv2.CAP_PROP_FRAME_COUNT)) == 2
     assert len(list((tmp_path / "masks" / "cam2").glob("*.png"))) == 2
+
+
+def test_prefetched_keeps_order_raises_in_place_and_closes_its_source():
+    """sequence.prefetched: the items in order, produced on another thread at most one
+    ahead; an error of the source comes where its item would have; a consumer that stops
+    early stops the thread and closes the source (on that thread)."""
+    import threading
+
+    from glpose.sequence import prefetched
+
+    produced, closed_on = [], []
+
+    def source(n, fail_at=None):
+        try:
+            for i in range(n):
+                if i == fail_at:
+                    raise ValueError(f"frame {i} is broken")
+                produced.append((i, threading.current_thread().name))
+                yield i
+        finally:
+            closed_on.append(threading.current_thread().name)
+
+    assert list(prefetched(source(5))) == [0, 1, 2, 3, 4]
+    assert {name for _, name in produced} == {"glpose-prefetch"}
+    got = []
+    with pytest.raises(ValueError, match="frame 3 is broken"):
+        for item in prefetched(source(6, fail_at=3)):
+            got.append(item)
+    assert got == [0, 1, 2]  # everything before the broken frame was consumed first
+    produced.clear()
+    stream = prefetched(source(100))
+    assert next(stream) == 0
+    stream.close()  # e.g. Ctrl-C during a fit
+    assert len(produced) <= 3  # it ran at most a queue slot and an item ahead, then stopped
+    assert closed_on[-1] == "glpose-prefetch" and len(closed_on) == 3
+    assert all(t.name != "glpose-prefetch" for t in threading.enumerate())
