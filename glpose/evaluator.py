@@ -1,7 +1,11 @@
 """The GL silhouette evaluator: many poses x all cameras -> exact pixel counts (paper eq. 9).
 
 Per batch of P poses the CPU computes the (P, 12, 4, 4) joint transforms and uploads them
-(the only per-batch upload besides a few bytes of counter resets); the rest stays on the GPU:
+(the only per-batch upload besides a few bytes of counter resets); the rest stays on the GPU.
+The joint transforms and the cameras are uniform blocks, not storage buffers: every vertex
+reads them at indices that vary, and llvmpipe reads dynamically indexed storage buffers
+several times slower (measured: batches 1.9-2.5x faster at P = 10 than with storage buffers).
+A chunk is then at most ``GL_MAX_UNIFORM_BLOCK_SIZE / 768`` particles (85 with 64 KiB).
 
 1. **Skinning, once per particle** (``shaders/skin.comp``): a compute shader evaluates the
    skinned subdivision surface ``p_k = sum_j T_j u_kj`` (:mod:`glpose.body`) from a fixed sparse
@@ -286,13 +290,18 @@ class Evaluator:
         self._chunk, self._counts_size, self._has_observed = 0, 0, False
         self._joints = self._skinned = self._boxes = self._counts = self._slots = None
         ctx = activate(self.ctx)
+        # the joint transforms are a uniform block (skin.comp): at most this many particles
+        self._max_chunk = max(int(info["GL_MAX_UNIFORM_BLOCK_SIZE"]) // (12 * 64), 1)
         self._skin = load_program(ctx, compute="skin.comp",
-                                  defines={"BLEND_SLOTS": joints.shape[1]})
-        self._bounds = load_program(ctx, compute="bounds.comp")
-        self._count = load_program(ctx, compute="count.comp")
-        programs = [load_program(ctx, "silhouette.vert", "silhouette.frag"),
+                                  defines={"BLEND_SLOTS": joints.shape[1],
+                                           "MAX_CHUNK": self._max_chunk})
+        C = {"N_CAMERAS": len(self.cameras)}
+        self._bounds = load_program(ctx, compute="bounds.comp",
+                                    defines={"MAX_CHUNK": self._max_chunk, **C})
+        self._count = load_program(ctx, compute="count.comp", defines=C)
+        programs = [load_program(ctx, "silhouette.vert", "silhouette.frag", defines=C),
                     load_program(ctx, "silhouette.vert", "silhouette.frag",
-                                 defines={"WRITE_MASK": 1})]
+                                 defines={"WRITE_MASK": 1, **C})]
         self._blend_joint = self._new(ctx.buffer(joints.tobytes()))
         self._blend_u = self._new(ctx.buffer(weights.tobytes()))
         self._cage_joint = self._new(ctx.buffer(cage_joint.tobytes()))
@@ -358,10 +367,11 @@ class Evaluator:
             self._mask_fbo = None
             self._atlas, self._epoch = (per_row, rows, self._new(depth), self._new(fbo)), 0
             log.debug("atlas %dx%d px: %d tiles of %s", *size, per_row * rows, self.tile_size)
-        chunk = min(self._layout[0] * self._layout[1] // C, n_particles)
+        chunk = min(self._layout[0] * self._layout[1] // C, n_particles, self._max_chunk)
         if chunk > self._chunk:
             self._free(self._joints, self._skinned, self._boxes, self._slots)
-            self._joints = self._new(ctx.buffer(reserve=chunk * 12 * 64))
+            # the whole declared uniform block, whatever the chunk
+            self._joints = self._new(ctx.buffer(reserve=self._max_chunk * 12 * 64))
             self._slots = self._new(ctx.buffer(reserve=max(chunk, FIXED_SLOTS) * 4))
             self._skinned = self._new(ctx.buffer(reserve=chunk * self.n_vertices * 16))
             self._boxes = self._new(ctx.buffer(reserve=chunk * C * 16))
@@ -624,8 +634,10 @@ class Evaluator:
     def _skin_chunk(self, gl_T):
         n, C = len(gl_T), len(self.cameras)
         self._joints.write(gl_T.tobytes())
-        for binding, buf in enumerate((self._joints, self._blend_joint, self._blend_u,
-                                       self._skinned, self._cameras_buf)):
+        self._joints.bind_to_uniform_block(0)
+        self._cameras_buf.bind_to_uniform_block(4)
+        for binding, buf in enumerate((self._blend_joint, self._blend_u, self._skinned),
+                                      start=1):
             buf.bind_to_storage_buffer(binding)
         for binding, buf in ((6, self._boxes), (7, self._cage_joint), (8, self._cage)):
             buf.bind_to_storage_buffer(binding)
@@ -641,7 +653,7 @@ class Evaluator:
     def _set_draw_state(self, depth):
         ctx = self.ctx
         self._skinned.bind_to_storage_buffer(3)
-        self._cameras_buf.bind_to_storage_buffer(4)
+        self._cameras_buf.bind_to_uniform_block(4)
         ctx.enable_only(moderngl.DEPTH_TEST | (moderngl.CULL_FACE if self.cull else 0))
         ctx.front_face, ctx.cull_face, ctx.depth_func = "ccw", "back", "<"
         ctx.depth_clamp_range = (depth, depth)  # every fragment at exactly this depth
@@ -741,8 +753,8 @@ class Evaluator:
         (self._fixed[2] if has_fixed else self._atlas[2]).use(2)
         if has_fixed:
             self._slots.write(np.ascontiguousarray(slots, dtype=np.int32).tobytes())
-        for binding, buf in ((4, self._cameras_buf), (5, self._counts), (6, self._boxes),
-                             (9, self._slots)):
+        self._cameras_buf.bind_to_uniform_block(4)
+        for binding, buf in ((5, self._counts), (6, self._boxes), (9, self._slots)):
             buf.bind_to_storage_buffer(binding)
         prog.run(math.ceil(self.tile_size[1] / (2 * GROUP)), n * C)  # 2 rows per invocation
         ctx.memory_barrier()

@@ -15,8 +15,8 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, binding = BINDING_JOINTS) readonly buffer Joints { mat4 joints[]; };
-layout(std430, binding = BINDING_CAMERAS) readonly buffer Cameras { CameraGL cameras[]; };
+layout(std140, binding = BINDING_JOINTS) uniform Joints { mat4 joints[MAX_CHUNK * N_JOINTS]; };
+layout(std140, binding = BINDING_CAMERAS) uniform Cameras { CameraGL cameras[N_CAMERAS]; };
 layout(std430, binding = BINDING_BOXES) writeonly buffer Boxes { ivec4 boxes[]; };
 layout(std430, binding = BINDING_CAGE_JOINT) readonly buffer CageJoint { int cage_joint[]; };
 layout(std430, binding = BINDING_CAGE) readonly buffer Cage { vec4 cage[]; };

@@ -14,7 +14,7 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, binding = BINDING_CAMERAS) readonly buffer Cameras { CameraGL cameras[]; };
+layout(std140, binding = BINDING_CAMERAS) uniform Cameras { CameraGL cameras[N_CAMERAS]; };
 layout(std430, binding = BINDING_COUNTS) buffer Counts { uint counts[]; };
 layout(std430, binding = BINDING_BOXES) readonly buffer Boxes { ivec4 boxes[]; };
 layout(std430, binding = BINDING_FIXED_SLOT) readonly buffer FixedSlot { int fixed_slot[]; };

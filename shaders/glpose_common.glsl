@@ -5,11 +5,11 @@
 // bottom-left, pixel centres at half-integers). Instances are numbered within a chunk as
 // i = particle * n_cameras + camera.
 
-#define BINDING_JOINTS 0       // (P, 12) mat4: world joint transforms of the chunk's particles
+#define BINDING_JOINTS 0       // uniform block, (P, 12) mat4: the chunk's world joint transforms
 #define BINDING_BLEND_JOINT 1  // (K * BLEND_SLOTS) int: joint of each blend slot
 #define BINDING_BLEND_U 2      // (K * BLEND_SLOTS) vec4: blend vector u_kj of each slot
 #define BINDING_SKINNED 3      // (P * K) vec4: posed subdivided vertices, world, w = 1
-#define BINDING_CAMERAS 4      // (C) CameraGL
+#define BINDING_CAMERAS 4      // uniform block, (C) CameraGL; N_CAMERAS is set by the loader
 #define BINDING_COUNTS 5       // (P * C * 2) uint: model pixels, overlap pixels
 #define BINDING_BOXES 6        // (P * C) ivec4: pixel bounding box of each instance
 #define BINDING_CAGE_JOINT 7   // (N) int: joint of each base-mesh vertex
@@ -18,6 +18,8 @@
 
 #define N_JOINTS 12
 
+// Per-camera and per-particle records that every invocation reads are uniform blocks, not
+// storage buffers: llvmpipe reads dynamically indexed storage buffers several times slower.
 struct CameraGL {
     mat4 clip_from_world;  // projection_matrix_gl @ view_matrix_gl of the scaled camera
     ivec4 size;            // x, y: image width and height in pixels; z, w unused

@@ -12,7 +12,7 @@
 #include "glpose_common.glsl"
 
 layout(std430, binding = BINDING_SKINNED) readonly buffer Skinned { vec4 skinned[]; };
-layout(std430, binding = BINDING_CAMERAS) readonly buffer Cameras { CameraGL cameras[]; };
+layout(std140, binding = BINDING_CAMERAS) uniform Cameras { CameraGL cameras[N_CAMERAS]; };
 
 uniform int n_vertices;  // K
 uniform int n_cameras;   // C

@@ -6,7 +6,10 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, binding = BINDING_JOINTS) readonly buffer Joints { mat4 joints[]; };
+// A uniform block, not a storage buffer: llvmpipe reads dynamically indexed storage buffers
+// several times slower (measured: skinning 3x faster). MAX_CHUNK (the most particles per
+// chunk) is set by the loader so that the block fits GL_MAX_UNIFORM_BLOCK_SIZE.
+layout(std140, binding = BINDING_JOINTS) uniform Joints { mat4 joints[MAX_CHUNK * N_JOINTS]; };
 layout(std430, binding = BINDING_BLEND_JOINT) readonly buffer BlendJoint { int blend_joint[]; };
 layout(std430, binding = BINDING_BLEND_U) readonly buffer BlendU { vec4 blend_u[]; };
 layout(std430, binding = BINDING_SKINNED) writeonly buffer Skinned { vec4 skinned[]; };

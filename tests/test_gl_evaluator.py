@@ -61,6 +61,21 @@ def test_counts_equal_numpy_count_of_read_back_masks(gl_ctx, rig, model):
             assert fit_model.dtype == np.int64
 
 
+def test_more_particles_than_one_uniform_block_holds(gl_ctx, rig, model):
+    """The chunk's joint transforms are a uniform block (at most ``_max_chunk`` particles):
+    a larger batch is skinned and counted chunk by chunk, exactly."""
+    with Evaluator(model, rig, ctx=gl_ctx, scale=0.25) as ev:
+        P = ev._max_chunk + 7
+        assert 1 < ev._max_chunk < P <= 2 * ev._max_chunk
+        poses = random_poses(P, seed=61)
+        masks, model_px, _ = ev.render_masks(poses, with_counts=True)
+        assert np.array_equal(model_px, masks.sum(axis=(2, 3)))
+        assert np.array_equal(ev.evaluate(poses)[0], model_px)
+        assert np.array_equal(ev.evaluate(poses[-3:])[0],
+                              ev.render_masks(poses[-3:]).sum(axis=(2, 3)))
+        assert model_px.min() > 300
+
+
 def test_count_boxes_are_tight_around_the_silhouettes(gl_ctx, rig, model):
     """bounds.comp boxes each silhouette from the control cage (its convex hull holds the
     limit-surface skin): every covered pixel inside, and no more than a few pixels of slack
