@@ -31,6 +31,7 @@ Units
     :data:`DOF_BOUNDS_DEG`; the root location is in metres.
 """
 
+import functools
 import json
 from dataclasses import dataclass
 
@@ -182,8 +183,19 @@ def rot_z(a):
 
 
 def euler_xzy(alpha, beta, gamma):
-    """Joint rotation ``Rx(alpha) @ Rz(gamma) @ Ry(beta)``; radians, (...) -> (..., 3, 3)."""
-    return rot_x(alpha) @ rot_z(gamma) @ rot_y(beta)
+    """Joint rotation ``Rx(alpha) @ Rz(gamma) @ Ry(beta)``; radians, (...) -> (..., 3, 3).
+
+    The product written out (one array built instead of three and two matrix products: the
+    kinematics run for every particle of every batch)."""
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    cb, sb = np.cos(beta), np.sin(beta)
+    cg, sg = np.cos(gamma), np.sin(gamma)
+    z = np.zeros_like(ca * cb * cg)
+    ca, sa, cb, sb, cg, sg = np.broadcast_arrays(ca, sa, cb, sb, cg, sg)
+    return np.stack([cg * cb, -sg, cg * sb,
+                     ca * sg * cb + sa * sb, ca * cg, ca * sg * sb - sa * cb,
+                     sa * sg * cb - ca * sb, sa * cg, sa * sg * sb + ca * cb],
+                    axis=-1).reshape(*z.shape, 3, 3)
 
 
 _HALF_TURN = np.pi / 2
@@ -196,6 +208,16 @@ _REST[JOINT_INDEX["r_shoulder"]] = rot_z(np.array(_HALF_TURN))
 
 
 def base_rotation(up=(0.0, 0.0, 1.0)):
+    """Rotation (3, 3) from the model frame to the world frame for a given world up (see
+    :func:`_base_rotation`; cached per direction, a fresh copy each call)."""
+    up = np.asarray(up, dtype=np.float64)
+    if up.shape != (3,) or not np.isfinite(up).all() or not np.any(up):
+        raise ValueError(f"world up must be a finite non-zero 3-vector, got {up!r}")
+    return _base_rotation(tuple(float(v) for v in up)).copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _base_rotation(up):
     """Rotation (3, 3) from the model frame to the world frame for a given world up.
 
     Model ``+y`` goes to ``up``. For ``up = +z`` the person faces ``-y`` and their left is

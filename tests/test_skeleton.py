@@ -48,6 +48,12 @@ def test_rotation_helpers_match_right_handed_axes():
     R = euler_xzy(np.array(0.1), np.array(0.2), np.array(0.3))
     np.testing.assert_allclose(R, rot_x(np.array(0.1)) @ rot_z(np.array(0.3))
                                @ rot_y(np.array(0.2)))
+    # the written-out product, batched and broadcast, against the three factors
+    a, b, g = np.random.default_rng(3).uniform(-np.pi, np.pi, (3, 5, 12))
+    np.testing.assert_allclose(euler_xzy(a, b, g), rot_x(a) @ rot_z(g) @ rot_y(b), atol=1e-15)
+    np.testing.assert_allclose(euler_xzy(a, 0.0, g[0]),
+                               rot_x(a) @ rot_z(np.broadcast_to(g[0], a.shape))
+                               @ rot_y(np.zeros_like(a)), atol=1e-15)
 
 
 def test_batched_fk_equals_single_pose_fk_and_has_shapes():
