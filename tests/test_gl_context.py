@@ -106,17 +106,21 @@ def test_osmesa_fallback():
 
 
 def test_shader_loader_caches_per_context_files_and_defines(gl_ctx):
-    a = shaders.load_program(gl_ctx, "silhouette.vert", "silhouette.frag")
-    assert shaders.load_program(gl_ctx, "silhouette.vert", "silhouette.frag") is a
+    cams = {"N_CAMERAS": 4}  # the uniform-block sizes the evaluator defines
+    a = shaders.load_program(gl_ctx, "silhouette.vert", "silhouette.frag", defines=cams)
+    assert shaders.load_program(gl_ctx, "silhouette.vert", "silhouette.frag",
+                                defines=cams) is a
     b = shaders.load_program(gl_ctx, "silhouette.vert", "silhouette.frag",
-                             defines={"WRITE_MASK": 1})
+                             defines={"WRITE_MASK": 1, **cams})
     assert b is not a
     assert "glpose_common.glsl" in gl_ctx.includes
-    c = shaders.load_program(gl_ctx, compute="skin.comp", defines={"BLEND_SLOTS": 2})
-    assert shaders.load_program(gl_ctx, compute="skin.comp", defines={"BLEND_SLOTS": 2}) is c
+    skin = {"BLEND_SLOTS": 2, "MAX_CHUNK": 8}
+    c = shaders.load_program(gl_ctx, compute="skin.comp", defines=skin)
+    assert shaders.load_program(gl_ctx, compute="skin.comp", defines=dict(skin)) is c
     other = create_context()
     try:
-        assert shaders.load_program(other, "silhouette.vert", "silhouette.frag") is not a
+        assert shaders.load_program(other, "silhouette.vert", "silhouette.frag",
+                                    defines=cams) is not a
         n = shaders.cached_program_count(other)
         shaders.release_programs(other)
         assert n == 1 and shaders.cached_program_count(other) == 0
