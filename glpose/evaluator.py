@@ -4,7 +4,8 @@ Per batch of P poses the CPU computes the (P, 12, 4, 4) joint transforms and upl
 (the only per-batch upload besides a few bytes of counter resets); the rest stays on the GPU.
 The joint transforms and the cameras are uniform blocks, not storage buffers: every vertex
 reads them at indices that vary, and llvmpipe reads dynamically indexed storage buffers
-several times slower (measured: batches 1.9-2.5x faster at P = 10 than with storage buffers).
+several times slower (measured back to back: stage batches 1.9-2.4x faster at P = 10, scale
+1/2, than with storage buffers).
 A chunk is then at most ``GL_MAX_UNIFORM_BLOCK_SIZE / 768`` particles (85 with 64 KiB).
 
 1. **Skinning, once per particle** (``shaders/skin.comp``): a compute shader evaluates the
