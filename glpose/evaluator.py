@@ -373,7 +373,7 @@ class Evaluator:
             self._free(self._joints, self._skinned, self._boxes, self._slots)
             # the whole declared uniform block, whatever the chunk
             self._joints = self._new(ctx.buffer(reserve=self._max_chunk * 12 * 64))
-            self._slots = self._new(ctx.buffer(reserve=max(chunk, FIXED_SLOTS) * 4))
+            self._slots = self._new(ctx.buffer(reserve=chunk * 4))  # per particle
             self._skinned = self._new(ctx.buffer(reserve=chunk * self.n_vertices * 16))
             self._boxes = self._new(ctx.buffer(reserve=chunk * C * 16))
             self._chunk = chunk
@@ -618,7 +618,7 @@ class Evaluator:
         if self._fixed is None:
             C, (tw, th) = len(self.cameras), self.tile_size
             slots = min(FIXED_SLOTS, FIXED_MEMORY_LIMIT // (C * tw * th * 4))
-            if slots < 1 or tw > self._max_size or th > self._max_size:
+            if slots < 1:  # (a tile larger than the GL limit failed in _prepare already)
                 self._fixed = (0, 0, None, None, 0)
                 return 0
             per_row, rows = atlas_layout(slots * C, self.tile_size, self._max_size,

@@ -190,12 +190,11 @@ def euler_xzy(alpha, beta, gamma):
     ca, sa = np.cos(alpha), np.sin(alpha)
     cb, sb = np.cos(beta), np.sin(beta)
     cg, sg = np.cos(gamma), np.sin(gamma)
-    z = np.zeros_like(ca * cb * cg)
     ca, sa, cb, sb, cg, sg = np.broadcast_arrays(ca, sa, cb, sb, cg, sg)
     return np.stack([cg * cb, -sg, cg * sb,
                      ca * sg * cb + sa * sb, ca * cg, ca * sg * sb - sa * cb,
                      sa * sg * cb - ca * sb, sa * cg, sa * sg * sb + ca * cb],
-                    axis=-1).reshape(*z.shape, 3, 3)
+                    axis=-1).reshape(*ca.shape, 3, 3)
 
 
 _HALF_TURN = np.pi / 2
@@ -208,8 +207,18 @@ _REST[JOINT_INDEX["r_shoulder"]] = rot_z(np.array(_HALF_TURN))
 
 
 def base_rotation(up=(0.0, 0.0, 1.0)):
-    """Rotation (3, 3) from the model frame to the world frame for a given world up (see
-    :func:`_base_rotation`; cached per direction, a fresh copy each call)."""
+    """Rotation (3, 3) from the model frame to the world frame for a given world up.
+
+    Model ``+y`` goes to ``up``. For ``up = +z`` the person faces ``-y`` and their left is
+    ``+x``; for any other up the z-up base is turned by the smallest rotation taking
+    ``+z`` onto ``up`` (a half turn about ``x`` when ``up = -z``). Computed once per
+    direction (the kinematics ask for it every batch); each call gets its own copy.
+
+    Parameters
+    ----------
+    up : (3,) array_like
+        World up direction (any length > 0).
+    """
     up = np.asarray(up, dtype=np.float64)
     if up.shape != (3,) or not np.isfinite(up).all() or not np.any(up):
         raise ValueError(f"world up must be a finite non-zero 3-vector, got {up!r}")
@@ -218,22 +227,9 @@ def base_rotation(up=(0.0, 0.0, 1.0)):
 
 @functools.lru_cache(maxsize=64)
 def _base_rotation(up):
-    """Rotation (3, 3) from the model frame to the world frame for a given world up.
-
-    Model ``+y`` goes to ``up``. For ``up = +z`` the person faces ``-y`` and their left is
-    ``+x``; for any other up the z-up base is turned by the smallest rotation taking
-    ``+z`` onto ``up`` (a half turn about ``x`` when ``up = -z``).
-
-    Parameters
-    ----------
-    up : (3,) array_like
-        World up direction (any length > 0).
-    """
+    """:func:`base_rotation` of a checked ``up`` tuple, cached."""
     up = np.asarray(up, dtype=np.float64)
-    n = np.linalg.norm(up)
-    if up.shape != (3,) or not np.isfinite(up).all() or n == 0:
-        raise ValueError(f"world up must be a finite non-zero 3-vector, got {up!r}")
-    up = up / n
+    up = up / np.linalg.norm(up)
     base_zup = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
     z = np.array([0.0, 0.0, 1.0])
     axis = np.cross(z, up)
