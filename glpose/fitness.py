@@ -95,7 +95,9 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
         ``precision`` (model pixels inside the silhouette) and ``recall`` (silhouette pixels
         explained) over all cameras, ``parts`` (each part's precision: a limb outside the
         silhouettes scores low; None for a part adding under :data:`MIN_PART_SHARE` of the
-        body's pixels, hidden behind others), ``poor`` (bool) and ``reasons`` (why).
+        body's pixels, hidden behind others), ``poor`` (bool) and ``reasons`` (why). A limb
+        hidden in every camera makes a fit poor: on random rigs it happened only to fits
+        whose arm had settled inside the torso while the silhouettes showed it elsewhere.
     """
     m, o, t = (np.asarray(a, float) for a in (model, overlap, observed))
     iou = o / np.maximum(m + t - o, 1.0)
@@ -112,6 +114,9 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
     for p, v in precision.items():
         if v is not None and v < POOR_PART_PRECISION:
             reasons.append(f"{p} precision {v:.2f} < {POOR_PART_PRECISION}")
+        elif v is None and p != "torso":  # a limb no camera sees: tucked into the body
+            reasons.append(f"{p} hidden in every camera (adds under {MIN_PART_SHARE:.0%} "
+                           "of the body's pixels)")
     return {"score": float(iou.mean()), "worst_camera": names[worst],
             "worst_camera_iou": float(iou[worst]),
             "precision": float(o.sum() / max(m.sum(), 1.0)),

@@ -20,7 +20,7 @@ from .body import PART_NAMES, PARTS, descends
 from .fitness import POOR_PART_PRECISION, get_fitness, quality_report
 from .hull import SilhouetteTest
 from .optimisers import PSOOptimiser
-from .pso import run_swarms_batched
+from .pso import PSOResult, run_swarms_batched
 from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINTS, N_DOF
 
 BETA0 = DOF_INDEX["beta0"]  # the torso's facing: its twist about the spine (eq. 3)
@@ -121,8 +121,9 @@ class Stage:
 #   screen 500 forearms the same way and start from the 10 fittest of the 40 best
 #   (``preselect``), because a forearm folded in front of the torso is as "inside the hull"
 #   as the true one;
-# * ``combined`` runs two refinement passes (:func:`refinement`, blocks that hold the parts
-#   below them) between the hierarchy and the 20-D step.
+# * ``combined`` runs a refinement pass (:func:`refinement`, blocks that hold the parts
+#   below them) between the hierarchy and the 20-D step, and ends with a held compass
+#   search (:class:`CompassStage`); a second refinement pass in its place was worse.
 # ``paper-hierarchical`` and ``paper-combined`` are Table II as printed: one swarm per stage,
 # uniform starts, the waist fixed in stage 2.
 TORSO_CENTRE = ("root", "clavicle_neck")  # joints whose mean is the torso's centre
@@ -176,20 +177,89 @@ def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
 
 
 REFINEMENT = refinement(HIERARCHICAL)
+
+
+@dataclass(frozen=True)
+class CompassStage:
+    """A held compass search (beyond the paper): the last stage of ``combined``.
+
+    A compass (pattern) search (Hooke & Jeeves 1961; Kolda, Lewis & Torczon 2003) over
+    ``moves``, each a one-DOF :class:`Stage` with its own hold: every iteration tries each
+    move at ``+step`` and ``-step`` from the current pose (all of them in one evaluator
+    batch, the whole body visible), takes the best improvement or, if cheaper, all the
+    improving moves applied in turn (one more evaluation), multiplies the step of an
+    improving move by ``expand`` and halves the step of a move that improved neither way. It
+    stops when every step is below ``min_step`` or after ``budget`` evaluations. Steps are
+    fractions of each DOF's search range; ``beta0`` wraps round its full circle.
+
+    The swarms before it end near the truth but not on it: measured on random rigs the true
+    pose costs 10-30 % less than where ``combined`` stopped. A swarm of 10 in 2-4 DOF stops
+    once its inertia has decayed, and the coupled errors it leaves (a clavicle pushed forward
+    with the upper arm flexed less to reach the same elbow, a torso turned with the arms
+    reaching back) are along directions no single block moves. The holds make those moves
+    single steps: a clavicle move keeps the elbow and wrist where they are by re-solving the
+    arm below it, a torso move keeps the head and hands (:func:`hold_joints`).
+
+    Duck-types as a stage for the schedule loop (``group``, ``parts``, ``dofs`` and the
+    flags it reads)."""
+
+    name: str
+    moves: tuple
+    budget: int = 1000
+    step: float = 0.08
+    min_step: float = 0.004
+    expand: float = 1.5
+    group: str = "compass"
+    parts: tuple = PART_NAMES
+    mirror: bool = False
+    decide: bool = False
+    screen: int = 0
+    preselect: int = 0
+
+    @property
+    def dofs(self):
+        return tuple(dict.fromkeys(m.dofs[0] for m in self.moves))
+
+
+_ARM_CHAINS = ((("alpha2", "gamma2"), ("alpha3", "gamma3", "beta3", "alpha4"),
+                ("l_elbow", "l_wrist")),
+               (("alpha5", "gamma5"), ("alpha6", "gamma6", "beta6", "alpha7"),
+                ("r_elbow", "r_wrist")))
+_TORSO_DOFS = ("root_x", "root_y", "root_z", "alpha0", "beta0", "gamma0")
+
+
+def compass_moves(blocks=REFINEMENT):
+    """The moves of :data:`COMPASS`: every DOF of the refinement blocks alone, with its
+    block's hold (a torso DOF holds the head, shoulders, elbows and wrists, the clavicles
+    re-solved; an upper-arm DOF holds the elbow and wrist by the forearm); each clavicle DOF
+    holding the elbow and wrist by the whole arm below it; and each torso DOF holding the
+    head top, elbows and wrists by the neck and arm DOF (the clavicles turn with the torso)."""
+    moves = [replace(s, name=f"move {d}", dofs=(d,), pivot=()) for s in blocks for d in s.dofs]
+    for clavicle, below, held in _ARM_CHAINS:
+        moves += [Stage(f"move {d} (arm held)", (d,), PART_NAMES, 10, "compass", hold=held,
+                        hold_by=below) for d in clavicle]
+    limbs = ("alpha1", "gamma1") + _ARM_CHAINS[0][1] + _ARM_CHAINS[1][1]
+    hands = ("head_top",) + _ARM_CHAINS[0][2] + _ARM_CHAINS[1][2]
+    moves += [Stage(f"move {d} (hands held)", (d,), PART_NAMES, 10, "compass", hold=hands,
+                    hold_by=limbs) for d in _TORSO_DOFS]
+    return tuple(moves)
+
+
+COMPASS = CompassStage("compass", compass_moves())
 ARMS = (("left_upper_arm", "left_lower_arm"), ("right_upper_arm", "right_lower_arm"))
-# The arm stages of the hierarchy (fresh hull-screened starts) and a holding refinement of
-# them: what Fitter.recover runs again for a failing arm.
+# The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
+# again for a failing arm, before a compass of that arm's moves.
 _ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
 ARM_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}")
-                    for s in _ARM_STAGES) + refinement(_ARM_STAGES, label="restart refine")
+                    for s in _ARM_STAGES)
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
+RESTART_COMPASS_MIN = 100  # the least budget worth a compass after an arm restart
 SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
-    # two refinement passes, then N = 30: the whole fit stays under 5,000 evaluations
-    "combined": HIERARCHICAL + REFINEMENT + refinement(HIERARCHICAL, label="refine 2")
-    + (replace(COMBINED_STEP, n_changes=30),),
+    # one refinement pass, the 20-D step with N = 30, then the held compass search
+    "combined": HIERARCHICAL + REFINEMENT + (replace(COMBINED_STEP, n_changes=30), COMPASS),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
@@ -438,6 +508,11 @@ class Fitter:
             else:
                 groups.append([stage])
         for group in groups:
+            if isinstance(group[0], CompassStage):
+                for stage in group:
+                    pose, out = self._compass(stage, pose)
+                    results.append(out)
+                continue
             before = set(fitted)
             # batched: the whole group in one lockstep batch; sequential: stage by stage
             for unit in ([group] if batched else [[s] for s in group]):
@@ -469,6 +544,62 @@ class Fitter:
         return FitResult(pose, float(cost[0]), results, self.evaluations - evals0,
                          time.perf_counter() - t0, (m[0], o[0]))
 
+    def _compass(self, stage, pose):
+        """Run a :class:`CompassStage` from ``pose`` (20,); returns the pose and a
+        :class:`~glpose.pso.PSOResult` record of the run (``w_trace``: the mean step, as a
+        fraction of each range, that each iteration tried)."""
+        moves = stage.moves
+        dof = np.array([DOF_INDEX[m.dofs[0]] for m in moves])
+        lo, hi = self.bounds[:, dof]
+        span = hi - lo
+        circle = span >= 2 * np.pi - 1e-9  # beta0: wrap instead of clipping at +-180 degrees
+        step, floor = stage.step * span, stage.min_step * span
+        evals0 = self.evaluations
+        cost = float(self.costs(pose[None], PART_NAMES)[0])
+        trace, steps, iterations = [cost], [], 0
+        while self.evaluations - evals0 < stage.budget:
+            active = np.flatnonzero(step >= floor)
+            if not len(active):
+                break
+            tried, who = [], []
+            for k in active:
+                x = pose[dof[k]] + np.array([step[k], -step[k]])
+                x = wrap_angle(x) if circle[k] else np.clip(x, lo[k], hi[k])
+                x = x[x != pose[dof[k]]]
+                if len(x):
+                    tried.append(self._place(moves[k], pose, x[:, None]))
+                    who += [(k, v) for v in x]
+            steps.append(float(np.mean(step[active] / span[active])))
+            costs = self.costs(np.concatenate(tried), PART_NAMES) if tried else []
+            placed = np.concatenate(tried) if tried else []
+            best = {}
+            for (k, x), c, p in zip(who, costs, placed):
+                if c < cost and (k not in best or c < best[k][0]):
+                    best[k] = (float(c), x, p)
+            step[np.setdiff1d(active, list(best))] *= 0.5
+            iterations += 1
+            if best:
+                order = sorted(best, key=lambda k: best[k][0])
+                new_cost, _, new_pose = best[order[0]]
+                if len(order) > 1:  # every improving move, one after another
+                    joint = pose
+                    for k in order:
+                        joint = self._place(moves[k], joint, np.array([[best[k][1]]]))[0]
+                    c = float(self.costs(joint[None], PART_NAMES)[0])
+                    if c < new_cost:
+                        new_cost, new_pose = c, joint
+                step[order] *= stage.expand
+                pose, cost = new_pose, new_cost
+            trace.append(cost)
+            if self.progress:
+                self.progress(stage.name, iterations, cost, steps[-1], self.evaluations)
+        pose = pose.copy()
+        pose[BETA0] = wrap_angle(pose[BETA0])
+        out = PSOResult(pose[[DOF_INDEX[n] for n in stage.dofs]], cost, iterations, self.evaluations - evals0,
+                        np.array(trace), np.array(steps + [np.nan]),
+                        hit_iteration_cap=bool(np.any(step >= floor)), stage=stage.name)
+        return pose, out
+
     def fit(self, method="combined", start_pose=None, batched=True):
         """Fit with a named schedule (:data:`SCHEDULES`). ``start_pose`` (20,) gives the values
         of DOF not yet optimised (default: the centre of the bounds for the root, zero angles
@@ -483,37 +614,57 @@ class Fitter:
         return fit
 
     def recover(self, fit, batched=True):
-        """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms whose parts
-        fall outside the silhouettes (or, when none does, both arms) are fitted again from
-        fresh hull-screened starts with the rest of the body in place and visible, followed
-        by a holding refinement of those arms (:data:`ARM_RESTART`), at most
+        """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms with a part
+        outside the silhouettes or hidden in every camera (or, when none is singled out, both
+        arms) are fitted again from fresh hull-screened starts with the rest of the body in
+        place and visible (:data:`ARM_RESTART`), then polished by the compass moves of those
+        arms (:class:`CompassStage`, with what is left of the budget), at most
         :attr:`restart_budget` evaluations in all and no more than keeps the whole fit within
-        :data:`FIT_BUDGET`. The new pose is kept if its whole-body cost is lower.
+        :data:`FIT_BUDGET`. When both arms do not fit in that budget, each flagged arm is
+        tried alone, the worst first. The new pose is kept if its whole-body cost is lower.
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
         """
         t0, evals0 = time.perf_counter(), self.evaluations
-        poor = {p for p, v in fit.quality["parts"].items()
-                if v is not None and v < POOR_PART_PRECISION}
-        sides = [arm for arm in ARMS if poor & set(arm)] or list(ARMS)
-        parts = {p for arm in sides for p in arm}
-        dofs = {n for s in _ARM_STAGES if set(s.parts) <= parts for n in s.dofs}
-        stages = tuple(s for s in ARM_RESTART if set(s.dofs) <= dofs)
-        rest = set(PART_NAMES) - parts
-        for _ in range(2):  # at most two attempts, each from fresh screens
-            spend = self.evaluations - evals0 + self._cost_estimate(stages)
-            if spend > self.restart_budget or fit.evaluations + spend > FIT_BUDGET:
+        parts = fit.quality["parts"]
+        badness = {p: 2.0 if v is None else 1.0 - v for p, v in parts.items()
+                   if p != "torso" and (v is None or v < POOR_PART_PRECISION)}
+        flagged = [arm for arm in ARMS if badness.keys() & set(arm)] or list(ARMS)
+        flagged.sort(key=lambda arm: -max(badness.get(p, 0.0) for p in arm))
+        tries = [flagged] + ([[arm] for arm in flagged] if len(flagged) > 1 else [flagged])
+        attempts = 0
+        for sides in tries:
+            if attempts == 2 or not fit.quality["poor"]:
                 break
-            trial = self._run_stages(stages, fit.pose, batched, fitted=rest)
+            arm_parts = {p for arm in sides for p in arm}
+            dofs = {n for s in _ARM_STAGES if set(s.parts) <= arm_parts for n in s.dofs}
+            stages = tuple(s for s in ARM_RESTART if set(s.dofs) <= dofs)
+            left = min(self.restart_budget - (self.evaluations - evals0),
+                       FIT_BUDGET - fit.evaluations - (self.evaluations - evals0))
+            spend = self._cost_estimate(stages)
+            if spend + RESTART_COMPASS_MIN > left:
+                continue  # a single arm may still fit
+            attempts += 1
+            trial = self._run_stages(stages, fit.pose, batched,
+                                     fitted=set(PART_NAMES) - arm_parts)
+            moves = tuple(m for m in COMPASS.moves if m.dofs[0] in dofs)
+            left -= trial.evaluations
+            if left > RESTART_COMPASS_MIN:
+                polish = replace(COMPASS, name="restart compass", group="restart compass",
+                                 moves=moves, budget=left - 2 * len(moves) - 1)
+                pose, out = self._compass(polish, trial.pose)
+                trial.stages.append(out)
+                trial.evaluations += out.evaluations
+                trial.pose, trial.cost = pose, out.best_cost
             kept = trial.cost < fit.cost
-            fit.restarts.append({"parts": sorted(parts), "cost_before": fit.cost,
+            fit.restarts.append({"parts": sorted(arm_parts), "cost_before": fit.cost,
                                  "cost_after": trial.cost, "kept": bool(kept),
                                  "evaluations": trial.evaluations})
             if kept:  # an unchanged pose keeps its quality: no second assessment
-                fit.pose, fit.cost, fit.counts = trial.pose, trial.cost, trial.counts
+                fit.pose, fit.cost = trial.pose, trial.cost
+                _, (m, o) = self.costs_batch([(fit.pose[None], PART_NAMES)], counts=True)
+                fit.counts = (m[0], o[0])
                 fit.stages = fit.stages + trial.stages
                 fit.quality = self.assess(fit.pose)
-            if not fit.quality["poor"]:
-                break
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit
@@ -522,6 +673,7 @@ class Fitter:
         """Evaluations a run of ``stages`` is expected to take (for the restart budget):
         about 30 iterations of the swarm per stage, plus screens' preselection."""
         return sum(30 * self.n_particles + s.preselect for s in stages)
+
     def assess(self, pose):
         """:func:`glpose.fitness.quality_report` of a pose (20,), in one batch of 1 + 6
         evaluations: the whole body; the torso alone; and for every other part the body

@@ -9,7 +9,15 @@ import pytest
 from glpose.body import PART_NAMES, BodyModel
 from glpose.cli import main
 from glpose.evaluator import Evaluator
-from glpose.fitting import HIERARCHICAL, REFINEMENT, SCHEDULES, Fitter, get_schedule, hold_joints
+from glpose.fitting import (
+    COMPASS,
+    HIERARCHICAL,
+    REFINEMENT,
+    SCHEDULES,
+    Fitter,
+    get_schedule,
+    hold_joints,
+)
 from glpose.hull import SilhouetteTest, root_bounds, triangulate_centroids
 from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds
 from glpose.resources import asset_path
@@ -46,11 +54,12 @@ def test_schedules_are_data_with_table_two_stages():
                     ("beta6", "alpha7")]
     assert sorted(sum(dofs, ())) == sorted(DOF_NAMES)  # every DOF exactly once
     combined = get_schedule("combined")
-    assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-1].w_start == 0.5
-    assert set(combined[-1].dofs) == set(DOF_NAMES)
-    refine = combined[len(HIERARCHICAL) : -1]  # two block passes: same DOF, whole body visible
-    assert [s.dofs for s in refine] == dofs + dofs
-    assert refine[: len(dofs)] == REFINEMENT and len({s.name for s in refine}) == 2 * len(dofs)
+    assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-2].w_start == 0.5
+    assert set(combined[-2].dofs) == set(DOF_NAMES)  # the paper's 20-D step, then the compass
+    assert combined[-1] == COMPASS and set(COMPASS.dofs) == set(DOF_NAMES)
+    assert all(len(m.dofs) == 1 for m in COMPASS.moves)
+    refine = combined[len(HIERARCHICAL) : -2]  # a block pass: same DOF, whole body visible
+    assert [s.dofs for s in refine] == dofs and refine == REFINEMENT
     assert all(s.init_sigma and s.parts == tuple(PART_NAMES) for s in refine)
     assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
         s.n_changes for s in HIERARCHICAL if len(s.dofs) < 4)  # denser for the 4-DOF stages
@@ -88,7 +97,7 @@ def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth):
     error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 45.0, per_joint  # mm, at a quarter of the resolution (160 x 120)
     assert fit.evaluations < 6000
-    assert [r.stage for r in fit.stages][-1] == "combined"
+    assert [r.stage for r in fit.stages][-2:] == ["combined", "compass"]
     assert np.all((fit.pose >= bounds[0] - 1e-12) & (fit.pose <= bounds[1] + 1e-12))
 
 
@@ -420,6 +429,37 @@ def test_a_start_facing_backwards_recovers_through_the_mirror_hypothesis(
     assert error < 40
 
 
+def test_compass_takes_the_coupled_clavicle_step_the_blocks_miss(gl_session, model, rig, truth):
+    """The failure the swarms leave on random rigs: the clavicle pushed forward (alpha2 up)
+    with the upper arm re-solved to put the elbow and wrist where they were. The compass's
+    arm-held clavicle move undoes it in one step; its cost never rises, it keeps to its
+    budget and to the bounds."""
+    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
+    arm = [DOF_INDEX[n] for n in ("alpha3", "gamma3", "beta3", "alpha4")]
+    held = [JOINT_INDEX[j] for j in ("l_elbow", "l_wrist")]
+    shoulder = JOINT_INDEX["l_shoulder"]
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        fitter = Fitter(ev, model, bounds, hull=SilhouetteTest(rig, masks))
+        start = truth.vector.copy()
+        start[DOF_INDEX["alpha2"]] += np.radians(22)
+        start = hold_joints(model, start[None], held, model.joint_positions(truth.vector)[held],
+                            arm, bounds, iterations=6)[0]
+        want = model.joint_positions(truth.vector)
+        off = np.linalg.norm(model.joint_positions(start)[shoulder] - want[shoulder])
+        assert off > 0.04  # the shoulder 40+ mm forward, the hand (nearly) where it was
+        before = float(fitter.costs(start[None], PART_NAMES)[0])
+        stage = dataclasses.replace(COMPASS, budget=600)
+        pose, out = fitter._compass(stage, start)
+    assert out.best_cost < before and np.all(np.diff(out.gbest_trace) <= 0)
+    assert out.evaluations <= stage.budget + 2 * len(stage.moves) + 1  # one batch past it
+    assert np.all((pose >= bounds[0] - 1e-12) & (pose <= bounds[1] + 1e-12))
+    assert np.linalg.norm(model.joint_positions(pose)[shoulder] - want[shoulder]) < 0.2 * off
+    error, per_joint = mpjpe(model.joint_positions(pose), want)
+    assert error < 4.0, per_joint  # mm (measured 0.1; the moves without holds leave 6)
+
+
 def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     """A fit whose left arm points away from the silhouettes is poor by its own quality
     figure; recover() fits that arm again (and only that arm) and puts it back."""
@@ -453,16 +493,18 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
 
 
 def test_both_arms_restart_fits_its_own_budget():
-    """A refinement block screens nothing, so it preselects nothing; the restart budget's
-    estimate of both arms' ARM_RESTART (hierarchy stages + holding refinement) fits within
-    RESTART_BUDGET. (The lower-arm blocks kept the hierarchy's preselect = 40, never used but
-    counted, which put both arms at 2,560 > 2,500: a both-arm restart never ran.)"""
-    from glpose.fitting import ARM_RESTART, RESTART_BUDGET
+    """The restart budget's estimate of both arms' ARM_RESTART (their hierarchy stages from
+    fresh screens) leaves room for the compass that polishes them within RESTART_BUDGET, and
+    for a one-arm restart after a typical fit (6,400-6,900 evaluations on random rigs)
+    within FIT_BUDGET."""
+    from glpose.fitting import ARM_RESTART, FIT_BUDGET, RESTART_BUDGET, RESTART_COMPASS_MIN
     from glpose.skeleton import dof_bounds
 
-    assert all(s.preselect == 0 and s.screen == 0 for s in REFINEMENT)
     fitter = Fitter(None, None, dof_bounds(np.zeros(3), np.ones(3)))
-    assert fitter._cost_estimate(ARM_RESTART) <= RESTART_BUDGET
+    both = fitter._cost_estimate(ARM_RESTART)
+    assert both + 4 * RESTART_COMPASS_MIN <= RESTART_BUDGET
+    one = fitter._cost_estimate([s for s in ARM_RESTART if s.name.startswith("restart left")])
+    assert 6900 + one + 4 * RESTART_COMPASS_MIN <= FIT_BUDGET
 
 
 def test_a_screen_without_a_hull_is_an_error_not_a_silent_no_op(model, truth):
