@@ -595,8 +595,8 @@ class Fitter:
                 self.progress(stage.name, iterations, cost, steps[-1], self.evaluations)
         pose = pose.copy()
         pose[BETA0] = wrap_angle(pose[BETA0])
-        out = PSOResult(pose[[DOF_INDEX[n] for n in stage.dofs]], cost, iterations, self.evaluations - evals0,
-                        np.array(trace), np.array(steps + [np.nan]),
+        out = PSOResult(pose[[DOF_INDEX[n] for n in stage.dofs]], cost, iterations,
+                        self.evaluations - evals0, np.array(trace), np.array(steps + [np.nan]),
                         hit_iteration_cap=bool(np.any(step >= floor)), stage=stage.name)
         return pose, out
 
