@@ -246,6 +246,12 @@ def compass_moves(blocks=REFINEMENT):
 
 
 COMPASS = CompassStage("compass", compass_moves())
+# Before the beam decides (REFINEMENT's first block), each facing hypothesis is polished with
+# a short compass: the arms fitted to a torso turned 20-40 degrees off can make the wrong
+# facing cost less than the right one until both are polished (random rigs, seed 1: 10 of 16
+# poses within 50 mm against 7 without it; seed 0: 11 of 16 either way).
+HYPOTHESIS_COMPASS = replace(COMPASS, name="compass hypothesis", group="compass hypothesis",
+                             budget=300)
 ARMS = (("left_upper_arm", "left_lower_arm"), ("right_upper_arm", "right_lower_arm"))
 # The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
 # again for a failing arm, before a compass of that arm's moves.
@@ -255,11 +261,15 @@ ARM_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.grou
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
 RESTART_COMPASS_MIN = 100  # the least budget worth a compass after an arm restart
+FACING_COMPASS_BUDGET = 800  # a poor fit's other facing hypothesis: its compass ...
+FACING_COMPASS_MIN = 300  # ... runs if at least this much of the budget is left
 SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
-    # one refinement pass, the 20-D step with N = 30, then the held compass search
-    "combined": HIERARCHICAL + REFINEMENT + (replace(COMBINED_STEP, n_changes=30), COMPASS),
+    # each facing hypothesis polished before the beam decides, one refinement pass, the 20-D
+    # step with N = 30, then the held compass search
+    "combined": HIERARCHICAL + (HYPOTHESIS_COMPASS,) + REFINEMENT
+    + (replace(COMBINED_STEP, n_changes=30), COMPASS),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
@@ -277,8 +287,9 @@ def get_schedule(name):
 class FitResult:
     """Outcome of a fit: the pose vector (radians, metres), its cost, per-stage optimiser runs,
     the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible, the
-    facing ``hypotheses`` of the beam (:meth:`Fitter.run_beam`), the ``quality`` figure
-    (:meth:`Fitter.assess`) and the arm ``restarts`` (:meth:`Fitter.recover`)."""
+    facing ``hypotheses`` of the beam (:meth:`Fitter.run_beam`) and the poses of those not kept
+    (``alternatives``, where the beam decided), the ``quality`` figure (:meth:`Fitter.assess`)
+    and what :meth:`Fitter.recover` tried (``restarts``)."""
 
     pose: np.ndarray
     cost: float
@@ -289,6 +300,7 @@ class FitResult:
     hypotheses: list = field(default_factory=list)
     quality: dict = None
     restarts: list = field(default_factory=list)
+    alternatives: list = field(default_factory=list)  # poses (20,) of the hypotheses not kept
 
 
 class Fitter:
@@ -492,6 +504,7 @@ class Fitter:
             fit = replace(tail, stages=fit.stages + tail.stages)
         fit.hypotheses = [{"beta0_deg": float(np.degrees(b.pose[BETA0])), "cost": b.cost,
                            "kept": j == best} for j, b in enumerate(branches)]
+        fit.alternatives = [b.pose for j, b in enumerate(branches) if j != best]
         fit.evaluations = self.evaluations - evals0
         fit.seconds = time.perf_counter() - t0
         return fit
@@ -625,6 +638,17 @@ class Fitter:
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
         """
         t0, evals0 = time.perf_counter(), self.evaluations
+        for alternative in fit.alternatives:  # the facing the beam did not keep, polished
+            left = min(self.restart_budget, FIT_BUDGET - fit.evaluations) - (
+                self.evaluations - evals0)
+            if not fit.quality["poor"] or left < FACING_COMPASS_MIN:
+                break
+            polish = replace(COMPASS, name="facing compass", group="facing compass",
+                             budget=min(FACING_COMPASS_BUDGET, left - 2 * len(COMPASS.moves) - 1))
+            pose, out = self._compass(polish, alternative)
+            self._keep_if_better(fit, pose, out.best_cost, [out], {
+                "parts": sorted(PART_NAMES), "facing_deg": float(np.degrees(pose[BETA0])),
+                "evaluations": out.evaluations})
         parts = fit.quality["parts"]
         badness = {p: 2.0 if v is None else 1.0 - v for p, v in parts.items()
                    if p != "torso" and (v is None or v < POOR_PART_PRECISION)}
@@ -655,19 +679,24 @@ class Fitter:
                 trial.stages.append(out)
                 trial.evaluations += out.evaluations
                 trial.pose, trial.cost = pose, out.best_cost
-            kept = trial.cost < fit.cost
-            fit.restarts.append({"parts": sorted(arm_parts), "cost_before": fit.cost,
-                                 "cost_after": trial.cost, "kept": bool(kept),
-                                 "evaluations": trial.evaluations})
-            if kept:  # an unchanged pose keeps its quality: no second assessment
-                fit.pose, fit.cost = trial.pose, trial.cost
-                _, (m, o) = self.costs_batch([(fit.pose[None], PART_NAMES)], counts=True)
-                fit.counts = (m[0], o[0])
-                fit.stages = fit.stages + trial.stages
-                fit.quality = self.assess(fit.pose)
+            self._keep_if_better(fit, trial.pose, trial.cost, trial.stages, {
+                "parts": sorted(arm_parts), "evaluations": trial.evaluations})
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit
+
+    def _keep_if_better(self, fit, pose, cost, stages, record):
+        """Adopt ``pose`` into ``fit`` if its whole-body ``cost`` is lower (with its stage
+        records, counts and a new assessment); log the try in ``fit.restarts``."""
+        kept = cost < fit.cost
+        fit.restarts.append({**record, "cost_before": fit.cost, "cost_after": float(cost),
+                             "kept": bool(kept)})
+        if kept:  # an unchanged pose keeps its quality: no second assessment
+            fit.pose, fit.cost = pose, float(cost)
+            _, (m, o) = self.costs_batch([(pose[None], PART_NAMES)], counts=True)
+            fit.counts = (m[0], o[0])
+            fit.stages = fit.stages + list(stages)
+            fit.quality = self.assess(pose)
 
     def _cost_estimate(self, stages):
         """Evaluations a run of ``stages`` is expected to take (for the restart budget):

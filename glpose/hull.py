@@ -5,18 +5,21 @@
 2. Carve a voxel visual hull around it: a voxel is kept when it projects inside the silhouette
    (dilated by a few pixels for segmentation noise) in every camera that sees it, and all
    cameras but one (at least two) see it: space outside most views is unknown, not occupied.
-3. The head top is the hull's highest point along world up. An upright-to-leaning seated torso
-   puts the root (waist) ``H = torso + neck + head`` below it, give or take the lean: the root
-   height band is ``[top - H - 0.15, top - H + 0.15]`` m. Horizontally the root lies within
+3. The head top is the highest point along world up of the hull's largest connected part (a few
+   cameras leave "ghost" blobs apart from the body that every view explains: 3 voxels 1.4 m from
+   the body and 0.6 m above the head on a random 3-camera rig). An upright to leaning seated
+   torso puts the root (waist) ``H = torso + neck + head`` below it, give or take the lean: the
+   root height band is ``[top - H - 0.15, top - H + 0.15]`` m. Horizontally the root lies within
    the hull's footprint in the band from ``top - H`` to ``top - H + 0.3`` m (the lower torso),
-   plus a 5 cm margin, and within 0.35 m of the triangulated centroid (four views leave
-   "ghost" volumes in a visual hull; the upper body's centroid is never far from the waist).
+   plus a 5 cm margin, and within 0.35 m of the triangulated centroid (four views leave "ghost"
+   volumes in a visual hull; the upper body's centroid is never far from the waist).
 """
 
 import itertools
 
 import cv2
 import numpy as np
+from scipy import ndimage
 
 VOXEL = 0.03  # metres: hull voxel size
 HALF_EXTENT = 1.2  # metres: half side of the carved cube around the triangulated centroid
@@ -211,6 +214,22 @@ def _pixel_stretch(camera, samples=24, safety=1.25):
 _STRETCH = {}  # camera -> _pixel_stretch
 
 
+def largest_component(points, voxel=VOXEL):
+    """The points (M, 3) of the largest 26-connected part of voxel centres ``points`` (N, 3)
+    on a grid of side ``voxel`` (:func:`scipy.ndimage.label`), in their order."""
+    points = np.asarray(points, float)
+    if len(points) == 0:
+        return points
+    index = np.rint((points - points.min(axis=0)) / voxel).astype(np.int64)
+    grid = np.zeros(index.max(axis=0) + 1, bool)
+    grid[tuple(index.T)] = True
+    labels, n = ndimage.label(grid, structure=np.ones((3, 3, 3), bool))
+    if n <= 1:
+        return points
+    label = labels[tuple(index.T)]
+    return points[label == np.argmax(np.bincount(label)[1:]) + 1]
+
+
 def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
     """Root location search box from the silhouettes (module docstring).
 
@@ -228,7 +247,7 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
     """
     up = np.asarray(up, float) / np.linalg.norm(up)
     centre = triangulate_centroids(rig, masks)
-    hull = visual_hull(rig, masks, centre)
+    hull = largest_component(visual_hull(rig, masks, centre))
     if len(hull) < 10:
         raise ValueError("the silhouettes do not intersect in 3-D: check the calibration, its "
                          "units and the masks' camera names")
@@ -253,18 +272,19 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
 def crop_to_upper_body(rig, masks, shape, up=(0.0, 0.0, 1.0), below=0.12, voxel=VOXEL):
     """Remove silhouette pixels explained only by the hull below the waist (legs, chair).
 
-    The body model ends at the waist, real silhouettes do not. The visual hull's highest
-    point is taken as the head top; hull voxels higher than ``top - H - below`` (``H`` =
-    torso + neck + head, the root height band's lower edge) are splatted back into every
-    camera, and the silhouette is kept only where that splat (dilated by a voxel) covers it.
-    Pixels where the legs or chair are seen *through* the upper body stay, as they must.
+    The body model ends at the waist, real silhouettes do not. The highest point of the visual
+    hull's largest connected part is taken as the head top; its voxels higher than ``top - H -
+    below`` (``H`` = torso + neck + head, the root height band's lower edge) are splatted back
+    into every camera, and the silhouette is kept only where that splat (dilated by a voxel)
+    covers it. Pixels where the legs or chair are seen *through* the upper body stay, as they
+    must.
 
     Returns
     -------
     list of (h, w) bool, and the cut height (metres along up)
     """
     up = np.asarray(up, float) / np.linalg.norm(up)
-    hull = visual_hull(rig, masks, voxel=voxel)
+    hull = largest_component(visual_hull(rig, masks, voxel=voxel), voxel)
     if len(hull) < 10:
         return [np.asarray(m, bool) for m in masks], None
     height = hull @ up

@@ -11,6 +11,7 @@ from glpose.cli import main
 from glpose.evaluator import Evaluator
 from glpose.fitting import (
     COMPASS,
+    FIT_BUDGET,
     HIERARCHICAL,
     REFINEMENT,
     SCHEDULES,
@@ -58,7 +59,8 @@ def test_schedules_are_data_with_table_two_stages():
     assert set(combined[-2].dofs) == set(DOF_NAMES)  # the paper's 20-D step, then the compass
     assert combined[-1] == COMPASS and set(COMPASS.dofs) == set(DOF_NAMES)
     assert all(len(m.dofs) == 1 for m in COMPASS.moves)
-    refine = combined[len(HIERARCHICAL) : -2]  # a block pass: same DOF, whole body visible
+    assert combined[len(HIERARCHICAL)].moves == COMPASS.moves  # each hypothesis polished
+    refine = combined[len(HIERARCHICAL) + 1 : -2]  # a block pass: same DOF, all parts seen
     assert [s.dofs for s in refine] == dofs and refine == REFINEMENT
     assert all(s.init_sigma and s.parts == tuple(PART_NAMES) for s in refine)
     assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
@@ -96,7 +98,7 @@ def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth):
         fit, counts, bounds = fit_silhouettes(ev, model, rig, masks, "combined", "xor", seed=1)
     error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 45.0, per_joint  # mm, at a quarter of the resolution (160 x 120)
-    assert fit.evaluations < 6000
+    assert fit.evaluations <= FIT_BUDGET  # the issue's 8,000 per pose (measured 6,175)
     assert [r.stage for r in fit.stages][-2:] == ["combined", "compass"]
     assert np.all((fit.pose >= bounds[0] - 1e-12) & (fit.pose <= bounds[1] + 1e-12))
 
@@ -492,6 +494,36 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone
 
 
+def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, rig, truth):
+    """A poor fit whose torso faces backwards: recover() polishes the beam's other hypothesis
+    (a rough pose facing the right way) with the compass and keeps it, for its lower cost,
+    before it would restart any arm."""
+    from glpose.fitting import FitResult
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    beta0 = DOF_INDEX["beta0"]
+    wrong = truth.vector.copy()
+    wrong[beta0] = np.angle(np.exp(1j * (wrong[beta0] + np.pi)))
+    rough = truth.vector.copy()
+    for name, degrees in (("beta0", 12), ("alpha3", -15), ("alpha6", 12), ("alpha4", 15)):
+        rough[DOF_INDEX[name]] += np.radians(degrees)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=2,
+                        hull=SilhouetteTest(rig, masks))
+        bad = fitter.assess(wrong)
+        assert bad["poor"]
+        cost = float(fitter.costs(wrong[None], PART_NAMES)[0])
+        fit = fitter.recover(FitResult(wrong.copy(), cost, quality=bad, alternatives=[rough]))
+    first = fit.restarts[0]
+    assert "facing_deg" in first and first["kept"] and first["cost_after"] < cost
+    assert not fit.quality["poor"]
+    turn = np.degrees(np.angle(np.exp(1j * (fit.pose[beta0] - truth.vector[beta0]))))
+    assert abs(turn) < 8
+    error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
+    assert error < 20, per_joint
+
+
 def test_both_arms_restart_fits_its_own_budget():
     """The restart budget's estimate of both arms' ARM_RESTART (their hierarchy stages from
     fresh screens) leaves room for the compass that polishes them within RESTART_BUDGET, and
@@ -516,3 +548,23 @@ def test_a_screen_without_a_hull_is_an_error_not_a_silent_no_op(model, truth):
         Fitter(None, model, bounds).run_stages((screened,), truth.vector)
     # the tracker's local stages fit around the previous pose without screens
     assert all(s.screen == 0 and s.preselect == 0 for s in TRACK_STAGES)
+
+
+def test_a_ghost_blob_above_the_head_does_not_lift_the_root_box(gl_session, model, rig, truth):
+    """Few cameras leave visual-hull "ghosts": blobs apart from the body that every view
+    explains. A 6 cm cube 0.25 m above the head, drawn into every silhouette, is such a
+    ghost; the root box comes from the body's connected hull and still holds the waist."""
+    from glpose.hull import largest_component, splat, visual_hull
+
+    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
+    head = model.joint_positions(truth.vector)[JOINT_INDEX["head_top"]]
+    ghost = head + np.array([0.0, 0.0, 0.25]) + 0.03 * np.array(
+        [[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)], float)
+    haunted = [m | splat(c, ghost, 0.03, m.shape) for m, c in zip(masks, rig)]
+    hull = visual_hull(rig, haunted)
+    assert hull[:, 2].max() > head[2] + 0.2  # the ghost is in the hull ...
+    body = largest_component(hull)
+    assert body[:, 2].max() < head[2] + 0.1  # ... and not in its largest part
+    lo, hi = root_bounds(rig, haunted, model.shape, rig.up)
+    assert np.all(truth.vector[:3] >= lo) and np.all(truth.vector[:3] <= hi)
+    assert hi[2] - lo[2] < 0.35

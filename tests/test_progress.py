@@ -102,7 +102,8 @@ def test_stage_runs_of_the_schedules():
 
     # a mirror stage makes the stages up to the next decide stage run once per facing
     assert stage_runs("hierarchical") == 2 + 2 * (len(HIERARCHICAL) - 2)
-    assert stage_runs("combined") == len(SCHEDULES["combined"]) + len(HIERARCHICAL) - 2
+    # combined: the head and arm stages and the hypothesis compass run once per facing
+    assert stage_runs("combined") == len(SCHEDULES["combined"]) + len(HIERARCHICAL) - 2 + 1
     assert stage_runs("full") == 1
     assert stage_runs("paper-combined") == len(SCHEDULES["paper-combined"])  # no mirror
 
