@@ -33,9 +33,9 @@ def add_fit_args(p, method=True):
     if method:
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
                        help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
-                       "or the hierarchy followed by a 20-D PSO around its result (default "
-                       "combined); paper-* run Table II as printed, without the torso pivot "
-                       "and the hull-screened arm starts")
+                       "or the hierarchy followed by a refinement pass, a 20-D PSO around its "
+                       "result and a compass search (default combined); paper-* run Table II "
+                       "as printed, without the torso pivot and the hull-screened arm starts")
     p.add_argument("--fitness", choices=tuple(FITNESSES), default="xor",
                    help="paper = eq. 9 overlap only; xor = also penalises model pixels outside "
                    "the silhouette (default); iou")
