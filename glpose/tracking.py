@@ -1,12 +1,13 @@
 """Tracking over a sequence (paper §VII: "some form of tracking, possibly with PSO").
 
 The first frame is fitted with the ``combined`` schedule. Every next frame starts from the
-previous pose: one 20-D PSO (``combined``'s last step: w from 0.5, particle 0 at the previous
-pose, the others Gaussian around it, N = 20) in a search box around it (root ±6 cm, angles
-±15° by default, clipped to the anatomical bounds). When the fitted frame's mean IoU over the
-cameras falls below ``reinit_ratio`` times the IoU of the last frame fitted from scratch, the
-frame is fitted again from scratch with ``combined`` (a relative test: real silhouettes with
-legs and chairs never reach the IoU of synthetic ones).
+previous pose: one 20-D PSO (``combined``'s 20-D step: w from 0.5, particle 0 at the previous
+pose, the others Gaussian around it, N = 20) in a search box around it (root ±6 cm, angles ±15°
+by default, clipped to the anatomical bounds), then a held compass search
+(:class:`glpose.fitting.CompassStage`, steps from 2 % of that box, 250 evaluations at most).
+When the fitted frame's mean IoU over the cameras falls below ``reinit_ratio`` times the IoU of
+the last frame fitted from scratch, the frame is fitted again from scratch with ``combined`` (a
+relative test: real silhouettes with legs and chairs never reach the IoU of synthetic ones).
 
 Measured side by side (scripted runs of this Tracker with its stages swapped) against the
 earlier schedule, the seven hierarchical stages again around the previous pose (N = 8,
@@ -15,6 +16,11 @@ w = 0.7) and then the 20-D step with N = 10: on the synthetic motion of
 against 25.3 mm with the motion five times faster, at 270 and 453 against 1,018 and 1,120
 evaluations per frame; on Utrecht frames 200:260:5 mean IoU 0.511 against 0.501 at 132
 against 726 evaluations per frame, no re-fit in either.
+
+The compass after the PSO (``benchmarks/tracking.py --frames 12``, side by side): mean MPJPE
+11.2 -> 5.1 mm at 268 -> 541 evaluations per frame (a budget of 120: 7.7 mm at 404), and with
+the motion five times faster (``--fps 5``) 21.7 -> 14.8 mm at 556 -> 751. Single-frame
+``combined`` fits of the same frames: 6.3 and 5.4 mm at about 6,600 evaluations.
 """
 
 import dataclasses
@@ -22,7 +28,7 @@ import time
 
 import numpy as np
 
-from .fitting import COMBINED_STEP, Fitter
+from .fitting import COMBINED_STEP, COMPASS, Fitter
 from .pipeline import fit_silhouettes, search_bounds
 from .skeleton import DOF_NAMES
 
@@ -31,7 +37,9 @@ TRACK_BOX_ANGLE = np.radians(15.0)  # radians: half-size of the angle search box
 # The local fit around the previous pose (module docstring): no hull screens (their uniform
 # candidates would throw away the previous pose; a frame that needs them is re-fitted from
 # scratch instead).
-TRACK_STAGES = (dataclasses.replace(COMBINED_STEP, n_changes=20),)
+TRACK_STAGES = (dataclasses.replace(COMBINED_STEP, n_changes=20),
+                dataclasses.replace(COMPASS, name="track compass", group="track compass",
+                                    budget=250, step=0.02))
 REINIT_RATIO = 0.85  # re-fit from scratch below this share of the reference mean IoU
 
 
