@@ -583,8 +583,8 @@ class Fitter:
                     tried.append(self._place(moves[k], pose, x[:, None]))
                     who += [(k, v) for v in x]
             steps.append(float(np.mean(step[active] / span[active])))
-            costs = self.costs(np.concatenate(tried), PART_NAMES) if tried else []
-            placed = np.concatenate(tried) if tried else []
+            placed = np.concatenate(tried) if tried else np.empty((0, N_DOF))
+            costs = self.costs(placed, PART_NAMES) if tried else []
             best = {}
             for (k, x), c, p in zip(who, costs, placed):
                 if c < cost and (k not in best or c < best[k][0]):
@@ -638,14 +638,16 @@ class Fitter:
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
         """
         t0, evals0 = time.perf_counter(), self.evaluations
-        for alternative in fit.alternatives:  # the facing the beam did not keep, polished
-            left = min(self.restart_budget, FIT_BUDGET - fit.evaluations) - (
+
+        def left():  # evaluations this recovery may still spend
+            return min(self.restart_budget, FIT_BUDGET - fit.evaluations) - (
                 self.evaluations - evals0)
-            if not fit.quality["poor"] or left < FACING_COMPASS_MIN:
+
+        for alternative in fit.alternatives:  # the facing the beam did not keep, polished
+            if not fit.quality["poor"] or left() < FACING_COMPASS_MIN:
                 break
-            polish = replace(COMPASS, name="facing compass", group="facing compass",
-                             budget=min(FACING_COMPASS_BUDGET, left - 2 * len(COMPASS.moves) - 1))
-            pose, out = self._compass(polish, alternative)
+            pose, out = self._compass_within("facing compass", alternative, left(),
+                                             cap=FACING_COMPASS_BUDGET)
             self._keep_if_better(fit, pose, out.best_cost, [out], {
                 "parts": sorted(PART_NAMES), "facing_deg": float(np.degrees(pose[BETA0])),
                 "evaluations": out.evaluations})
@@ -662,20 +664,15 @@ class Fitter:
             arm_parts = {p for arm in sides for p in arm}
             dofs = {n for s in _ARM_STAGES if set(s.parts) <= arm_parts for n in s.dofs}
             stages = tuple(s for s in ARM_RESTART if set(s.dofs) <= dofs)
-            left = min(self.restart_budget - (self.evaluations - evals0),
-                       FIT_BUDGET - fit.evaluations - (self.evaluations - evals0))
-            spend = self._cost_estimate(stages)
-            if spend + RESTART_COMPASS_MIN > left:
+            if self._cost_estimate(stages) + RESTART_COMPASS_MIN > left():
                 continue  # a single arm may still fit
             attempts += 1
             trial = self._run_stages(stages, fit.pose, batched,
                                      fitted=set(PART_NAMES) - arm_parts)
-            moves = tuple(m for m in COMPASS.moves if m.dofs[0] in dofs)
-            left -= trial.evaluations
-            if left > RESTART_COMPASS_MIN:
-                polish = replace(COMPASS, name="restart compass", group="restart compass",
-                                 moves=moves, budget=left - 2 * len(moves) - 1)
-                pose, out = self._compass(polish, trial.pose)
+            if left() > RESTART_COMPASS_MIN:
+                pose, out = self._compass_within(
+                    "restart compass", trial.pose, left(),
+                    moves=tuple(m for m in COMPASS.moves if m.dofs[0] in dofs))
                 trial.stages.append(out)
                 trial.evaluations += out.evaluations
                 trial.pose, trial.cost = pose, out.best_cost
@@ -684,6 +681,15 @@ class Fitter:
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit
+
+    def _compass_within(self, name, pose, left, moves=COMPASS.moves, cap=None):
+        """:meth:`_compass` of ``moves`` from ``pose`` that spends at most ``left``
+        evaluations: its budget (at most ``cap``) leaves room for the one batch a compass
+        may run past its budget."""
+        budget = left - 2 * len(moves) - 1
+        stage = replace(COMPASS, name=name, group=name, moves=moves,
+                        budget=budget if cap is None else min(cap, budget))
+        return self._compass(stage, pose)
 
     def _keep_if_better(self, fit, pose, cost, stages, record):
         """Adopt ``pose`` into ``fit`` if its whole-body ``cost`` is lower (with its stage
