@@ -1,0 +1,247 @@
+"""A hand-made reference on the real Utrecht recording (issue: real subjects, §6).
+
+    python benchmarks/utrecht_reference.py triangulate
+    python benchmarks/utrecht_reference.py compare TRACK_DIR [TRACK_DIR ...]
+    python benchmarks/utrecht_reference.py held-out --masks MASKS --out DIR [--frames 100,200,300]
+                                               [--fit-shape 3] [--no-crop]
+
+``triangulate`` reads the hand-marked joints of ``utrecht_reference/annotations.json`` (elbows,
+wrists and the top of the neck in frames 100, 200 and 300, every camera where they are
+visible; how they were made: ``utrecht_reference/README.md``), undistorts the marks with each
+camera's OpenCV model (``cv2.undistortPoints``), triangulates each joint by linear DLT, and
+prints the points (mm, the calibration's world) with each mark's reprojection residual in
+pixels (distorted image, ``cv2.projectPoints``) and, for joints seen by three cameras or more,
+where the other cameras put the point in the one left out. Nothing of glpose is used: the
+calibration is read with OpenCV from ``camN/config.xml``.
+
+``compare`` reads the ``results.jsonl`` of ``glpose track`` runs on the recording (joints in
+metres, the calibration's world scaled by ``--units mm``) and prints, per annotated frame
+present in the run, each joint's distance to the reference, the mean over the elbows and
+wrists, and the worst of them. The person keeps the same pose from the first frame to the last
+(the three triangulations agree within a few mm), so it also scores every tracked frame against
+the mean of the three references: the issue's targets are a mean within 60 mm and every
+tracked frame within 120 mm.
+
+``held-out`` leaves each camera out in turn: it tracks ``--frames`` from the saved masks of the
+three other cameras (``glpose track --save-masks`` wrote them; the rig is the recording's with
+the fourth camera marked ``ignore = true``), renders the fitted model into the camera left out,
+and prints precision and recall there against that camera's own silhouette, undistorted the
+way the fit prepares masks. Two silhouettes are scored: the whole person (legs and chair count;
+the upper-body model cannot explain them, so recall is bounded well below 1) and the upper body
+above the waist as ``track``'s crop keeps it.
+"""
+
+import argparse
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+HERE = Path(__file__).resolve().parent / "utrecht_reference"
+DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "utrecht"
+CAMERAS = ("cam1", "cam2", "cam3", "cam4")
+ARM_JOINTS = ("l_elbow", "l_wrist", "r_elbow", "r_wrist")
+UP = (0.0, 0.0, -1.0)
+
+
+def opencv_camera(folder):
+    """(K, distortion, rvec, tvec) of one ``config.xml``, read with OpenCV alone."""
+    fs = cv2.FileStorage(str(folder / "config.xml"), cv2.FILE_STORAGE_READ)
+    try:
+        return (fs.getNode("CameraMatrix").mat(), fs.getNode("DistortionCoeffs").mat().ravel(),
+                fs.getNode("Rotation").mat().reshape(3), fs.getNode("Translation").mat().reshape(3))
+    finally:
+        fs.release()
+
+
+def dlt(marks, cams):
+    """Linear DLT of ``{camera: (x, y)}`` (OpenCV pixel centres, distorted) -> (3,) world."""
+    rows = []
+    for c, p in marks.items():
+        K, d, r, t = cams[c]
+        u = cv2.undistortPoints(np.array([[p]], float), K, d, P=K).ravel()
+        P = K @ np.hstack([cv2.Rodrigues(r)[0], t.reshape(3, 1)])
+        rows += [u[0] * P[2] - P[0], u[1] * P[2] - P[1]]
+    X = np.linalg.svd(np.asarray(rows))[2][-1]
+    return X[:3] / X[3]
+
+
+def project(X, cam):
+    K, d, r, t = cam
+    return cv2.projectPoints(np.asarray(X, float).reshape(1, 3), r, t, K, d)[0].ravel()
+
+
+def reference(data=DATA):
+    """``{frame: {joint: {"point": (3,) mm, "residuals": {cam: px}, "marks": {...}}}}``."""
+    cams = {c: opencv_camera(data / c) for c in CAMERAS}
+    notes = json.loads((HERE / "annotations.json").read_text())
+    out = {}
+    for frame, joints in notes["frames"].items():
+        out[int(frame)] = {}
+        for joint, marks in joints.items():
+            centred = {c: np.asarray(p, float) - 0.5 for c, p in marks.items()}
+            X = dlt(centred, cams)
+            res = {c: float(np.linalg.norm(project(X, cams[c]) - p)) for c, p in centred.items()}
+            loo = {}
+            if len(centred) >= 3:
+                for c in centred:
+                    Y = dlt({k: v for k, v in centred.items() if k != c}, cams)
+                    loo[c] = float(np.linalg.norm(project(Y, cams[c]) - centred[c]))
+            out[int(frame)][joint] = {"point": X, "residuals": res, "left_out": loo,
+                                      "cameras": sorted(centred)}
+    return out
+
+
+def cmd_triangulate(args):
+    ref = reference()
+    print("joint      frame  point (mm)                 residual px per camera "
+          "[others' prediction in the left-out camera, px]")
+    allres, allloo = [], []
+    for frame, joints in ref.items():
+        for joint, r in joints.items():
+            res = "  ".join(f"{c} {v:4.1f}" + (f" [{r['left_out'][c]:4.1f}]" if r["left_out"]
+                                                else "") for c, v in r["residuals"].items())
+            print(f"{joint:10s} {frame:5d}  {np.array2string(r['point'], precision=0):26s} {res}")
+            allres += list(r["residuals"].values())
+            allloo += list(r["left_out"].values())
+    print(f"\nreprojection residual: mean {np.mean(allres):.1f} px, max {np.max(allres):.1f} px "
+          f"({len(allres)} marks); others' prediction in the left-out camera: mean "
+          f"{np.mean(allloo):.1f} px, max {np.max(allloo):.1f} px")
+    pts = {j: np.array([ref[f][j]["point"] for f in ref]) for j in next(iter(ref.values()))}
+    spread = {j: float(np.linalg.norm(p - p.mean(0), axis=1).max()) for j, p in pts.items()}
+    print("largest distance of a frame's point from the joint's mean over the frames (mm): "
+          + ", ".join(f"{j} {v:.0f}" for j, v in spread.items()))
+    forearm = {s: float(np.mean([np.linalg.norm(ref[f][f"{s}_elbow"]["point"]
+                                                - ref[f][f"{s}_wrist"]["point"]) for f in ref]))
+               for s in ("l", "r")}
+    print(f"forearm (elbow to wrist) mean: left {forearm['l']:.0f} mm, right {forearm['r']:.0f} mm")
+
+
+def track_rows(folder):
+    rows = [json.loads(line) for line in (Path(folder) / "results.jsonl").read_text().splitlines()
+            if line.strip()]
+    return {int(r["frame"]): r for r in rows}
+
+
+def joint_errors(row, points):
+    """``{joint: mm}`` between a result row (metres) and reference points (mm)."""
+    return {j: float(np.linalg.norm(np.asarray(row["joints"][j]) * 1000.0 - p))
+            for j, p in points.items()}
+
+
+def cmd_compare(args):
+    ref = reference()
+    mean_ref = {j: np.mean([ref[f][j]["point"] for f in ref], axis=0) for j in ref[200]}
+    for folder in args.track:
+        rows = track_rows(folder)
+        print(f"\n{folder}: {len(rows)} tracked frames")
+        print("frame  " + "  ".join(f"{j:>9s}" for j in mean_ref) + "  arms mean  arms worst")
+        for frame in sorted(ref):
+            near = min(rows, key=lambda k: abs(k - frame))
+            if abs(near - frame) > 2:
+                continue
+            e = joint_errors(rows[near], {j: r["point"] for j, r in ref[frame].items()})
+            arms = [e[j] for j in ARM_JOINTS]
+            print(f"{near:5d}  " + "  ".join(f"{e[j]:9.0f}" for j in mean_ref)
+                  + f"  {np.mean(arms):9.0f}  {np.max(arms):10.0f}")
+        every = [joint_errors(r, mean_ref) for r in rows.values()]
+        arms = np.array([[e[j] for j in ARM_JOINTS] for e in every])
+        print(f"every tracked frame against the mean reference: elbows and wrists mean "
+              f"{arms.mean():.0f} mm, worst frame's mean {arms.mean(1).max():.0f} mm, worst joint "
+              f"{arms.max():.0f} mm; frames with every arm joint within 120 mm: "
+              f"{int((arms.max(1) <= 120).sum())}/{len(arms)}; top of the neck mean "
+              f"{np.mean([e['head_base'] for e in every]):.0f} mm")
+        per_joint = dict(zip(ARM_JOINTS, arms.mean(0)))
+        print("  per joint mean: " + ", ".join(f"{j} {v:.0f}" for j, v in per_joint.items()))
+
+
+def scores(model_mask, observed):
+    both = np.logical_and(model_mask, observed).sum()
+    return both / max(model_mask.sum(), 1), both / max(observed.sum(), 1)
+
+
+def cmd_held_out(args):
+    from glpose.body import BodyModel
+    from glpose.calibration import load_rig, save_toml
+    from glpose.evaluator import Evaluator
+    from glpose.glcontext import create_context
+    from glpose.hull import crop_to_upper_body
+    from glpose.pipeline import MaskPreparation
+    from glpose.segment import load_mask, mask_path
+    from glpose.sequence import TrackSettings, track_sequence
+    from glpose.shape import SubjectShape
+
+    rig = load_rig(DATA, units="mm")
+    prepare = MaskPreparation(rig, UP)
+    frames = [int(f) for f in args.frames.split(",")]
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    ctx = create_context()
+    table = []
+    for held in CAMERAS:
+        run = out / f"without_{held}"
+        if not (run / "results.jsonl").exists():
+            with tempfile.TemporaryDirectory() as tmp:
+                calib = Path(tmp) / "rig.toml"
+                save_toml(rig, calib)
+                text = calib.read_text().replace(f'[cameras.{held}]\n',
+                                                 f'[cameras.{held}]\nignore = true\n')
+                if "ignore = true" not in text:
+                    raise SystemExit(f"could not mark {held} ignored in {calib}")
+                calib.write_text(text)
+                track_sequence(TrackSettings(calib=str(calib), masks=args.masks, up=UP,
+                                             frames=",".join(map(str, frames)),
+                                             fit_shape=args.fit_shape, no_crop=args.no_crop,
+                                             no_overlay=True), str(run))
+        rows = track_rows(run)
+        shape_file = run / "shape.json"
+        shape = SubjectShape.load(shape_file) if shape_file.exists() else SubjectShape()
+        model = BodyModel(shape, up=UP)
+        i = rig.names.index(held)
+        for frame in frames:
+            raw = [load_mask(mask_path(args.masks, c.name, frame), c) for c in rig]
+            whole = prepare(raw)
+            upper, _ = crop_to_upper_body(prepare.rig, whole, shape, prepare.up)
+            pose = np.asarray(rows[frame]["pose_vector"])
+            pinhole = prepare.rig.cameras[i]
+            from glpose.calibration import Rig
+            with Evaluator(model, Rig([pinhole], up=UP), scale=1.0, ctx=ctx) as ev:
+                m = ev.render_masks(pose[None])[0, 0, : pinhole.height, : pinhole.width]
+            pw, rw = scores(m, whole[i])
+            pu, ru = scores(m, upper[i])
+            table.append((held, frame, pw, rw, pu, ru))
+            print(f"{held} left out, frame {frame}: whole person precision {pw:.3f} recall "
+                  f"{rw:.3f}; upper body precision {pu:.3f} recall {ru:.3f}", flush=True)
+    print("\ncamera  precision (whole)  recall (whole)  precision (upper)  recall (upper)")
+    for held in CAMERAS:
+        t = np.array([r[2:] for r in table if r[0] == held])
+        print(f"{held:6s}  {t[:, 0].mean():17.3f}  {t[:, 1].mean():14.3f}  "
+              f"{t[:, 2].mean():17.3f}  {t[:, 3].mean():14.3f}")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    sub.add_parser("triangulate", help="the reference points and their residuals")
+    c = sub.add_parser("compare", help="glpose track results against the reference")
+    c.add_argument("track", nargs="+", help="output folders of glpose track on the recording")
+    h = sub.add_parser("held-out", help="fit on three cameras, score in the fourth")
+    h.add_argument("--masks", required=True, help="masks saved by glpose track --save-masks")
+    h.add_argument("--out", required=True, help="folder for the four runs")
+    h.add_argument("--frames", default="100,200,300")
+    h.add_argument("--fit-shape", type=int, default=0)
+    h.add_argument("--no-crop", action="store_true")
+    args = p.parse_args()
+    if not DATA.is_dir():
+        raise SystemExit(f"the Utrecht recording is not at {DATA}")
+    {"triangulate": cmd_triangulate, "compare": cmd_compare,
+     "held-out": cmd_held_out}[args.command](args)
+
+
+if __name__ == "__main__":
+    main()
