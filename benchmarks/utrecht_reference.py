@@ -2,8 +2,10 @@
 
     python benchmarks/utrecht_reference.py triangulate
     python benchmarks/utrecht_reference.py compare TRACK_DIR [TRACK_DIR ...]
-    python benchmarks/utrecht_reference.py held-out --masks MASKS --out DIR [--frames 100,200,300]
+    python benchmarks/utrecht_reference.py held-out --masks MASKS --out DIR [--frames 100:301:100]
                                                [--fit-shape 3] [--no-crop]
+    python benchmarks/utrecht_reference.py oracle --masks MASKS [--frame 200] [--size 1.3]
+                                               [--below 0.12 | --no-crop]
 
 ``triangulate`` reads the hand-marked joints of ``utrecht_reference/annotations.json`` (elbows,
 wrists and the top of the neck in frames 100, 200 and 300, every camera where they are
@@ -29,16 +31,26 @@ and prints precision and recall there against that camera's own silhouette, undi
 way the fit prepares masks. Two silhouettes are scored: the whole person (legs and chair count;
 the upper-body model cannot explain them, so recall is bounded well below 1) and the upper body
 above the waist as ``track``'s crop keeps it.
+
+``oracle`` asks whether a failure is the search's or the model's, as ``random_rigs.py`` does
+with the true pose: on one frame's saved masks it poses the default shape scaled by ``--size``
+onto the reference by inverse kinematics (least squares on the five reference joints, within
+the DOF bounds), refines that pose locally with ``combined``'s holding passes and compass, and
+runs a full ``combined`` fit from scratch. When the local refinement pulls the arms more than
+120 mm off the reference, or the full fit ends at a lower cost far from it, the cost itself
+prefers a wrong pose: the model, not the search, is what fails.
 """
 
 import argparse
 import json
 import sys
 import tempfile
+import tomllib
 from pathlib import Path
 
 import cv2
 import numpy as np
+import tomli_w
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -167,7 +179,7 @@ def scores(model_mask, observed):
 
 def cmd_held_out(args):
     from glpose.body import BodyModel
-    from glpose.calibration import load_rig, save_toml
+    from glpose.calibration import Rig, load_rig, save_toml
     from glpose.evaluator import Evaluator
     from glpose.glcontext import create_context
     from glpose.hull import crop_to_upper_body
@@ -178,7 +190,6 @@ def cmd_held_out(args):
 
     rig = load_rig(DATA, units="mm")
     prepare = MaskPreparation(rig, UP)
-    frames = [int(f) for f in args.frames.split(",")]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     ctx = create_context()
@@ -189,16 +200,17 @@ def cmd_held_out(args):
             with tempfile.TemporaryDirectory() as tmp:
                 calib = Path(tmp) / "rig.toml"
                 save_toml(rig, calib)
-                text = calib.read_text().replace(f'[cameras.{held}]\n',
-                                                 f'[cameras.{held}]\nignore = true\n')
-                if "ignore = true" not in text:
-                    raise SystemExit(f"could not mark {held} ignored in {calib}")
-                calib.write_text(text)
+                tables = tomllib.loads(calib.read_text())
+                for entry in tables.values():
+                    if entry.get("name") == held:
+                        entry["ignore"] = True
+                calib.write_text(tomli_w.dumps(tables))
                 track_sequence(TrackSettings(calib=str(calib), masks=args.masks, up=UP,
-                                             frames=",".join(map(str, frames)),
+                                             frames=args.frames,
                                              fit_shape=args.fit_shape, no_crop=args.no_crop,
                                              no_overlay=True), str(run))
         rows = track_rows(run)
+        frames = sorted(rows)
         shape_file = run / "shape.json"
         shape = SubjectShape.load(shape_file) if shape_file.exists() else SubjectShape()
         model = BodyModel(shape, up=UP)
@@ -209,7 +221,6 @@ def cmd_held_out(args):
             upper, _ = crop_to_upper_body(prepare.rig, whole, shape, prepare.up)
             pose = np.asarray(rows[frame]["pose_vector"])
             pinhole = prepare.rig.cameras[i]
-            from glpose.calibration import Rig
             with Evaluator(model, Rig([pinhole], up=UP), scale=1.0, ctx=ctx) as ev:
                 m = ev.render_masks(pose[None])[0, 0, : pinhole.height, : pinhole.width]
             pw, rw = scores(m, whole[i])
@@ -224,6 +235,71 @@ def cmd_held_out(args):
               f"{t[:, 2].mean():17.3f}  {t[:, 3].mean():14.3f}")
 
 
+def cmd_oracle(args):
+    import dataclasses
+
+    from scipy.optimize import least_squares
+
+    from glpose.body import BodyModel
+    from glpose.calibration import load_rig
+    from glpose.evaluator import Evaluator
+    from glpose.fitting import COMPASS, REFINEMENT, Fitter
+    from glpose.hull import crop_to_upper_body
+    from glpose.pipeline import MaskPreparation, fit_silhouettes, search_bounds
+    from glpose.segment import load_mask, mask_path
+    from glpose.shape import SubjectShape
+    from glpose.skeleton import JOINT_INDEX
+
+    points = {j: r["point"] / 1000.0 for j, r in reference()[args.frame].items()}
+    rig = load_rig(DATA, units="mm")
+    prepare = MaskPreparation(rig, UP)
+    masks = prepare([load_mask(mask_path(args.masks, c.name, args.frame), c) for c in rig])
+    shape = SubjectShape(**{k: v * args.size
+                            for k, v in dataclasses.asdict(SubjectShape()).items()})
+    if not args.no_crop:
+        masks, _ = crop_to_upper_body(prepare.rig, masks, shape, prepare.up, below=args.below)
+    model = BodyModel(shape, up=UP)
+    names = list(points)
+    rows = [JOINT_INDEX[j] for j in names]
+    target = np.array([points[j] for j in names])
+
+    def errors(pose):
+        J = model.joint_positions(np.asarray(pose)[None])[0][rows] * 1000.0
+        e = dict(zip(names, np.linalg.norm(J - target * 1000.0, axis=1)))
+        return "  ".join(f"{j} {e[j]:4.0f}" for j in ARM_JOINTS)
+
+    with Evaluator(model, prepare.rig, scale=0.5) as ev:
+        ev.set_observed(masks)
+        lo, hi = search_bounds(prepare.rig, masks, model)
+        best = None
+        for facing in np.radians([0.0, 90.0, 180.0, -90.0]):
+            x0 = np.clip(np.r_[target.mean(0), 0.0, facing, np.zeros(15)], lo, hi)
+            fit = least_squares(
+                lambda x: (model.joint_positions(x[None])[0][rows] - target).ravel(),
+                x0, bounds=(lo, hi))
+            best = fit if best is None or fit.cost < best.cost else best
+        fitter = Fitter(ev, model, (lo, hi), fitness="xor", seed=0)
+        refined = fitter.run_stages(REFINEMENT + (COMPASS,), best.x)
+        full, _, _ = fit_silhouettes(ev, model, prepare.rig, masks)
+        print(f"frame {args.frame}, default shape x{args.size}, "
+              + ("no crop" if args.no_crop else f"crop {args.below:+.2f} m below the waist"))
+        print("pose                         xor cost   elbow and wrist errors (mm)")
+        print(f"reference by IK              {fitter.costs(best.x[None], None)[0]:8.3f}   "
+              f"{errors(best.x)}")
+        print(f"refined from the reference   {refined.cost:8.3f}   {errors(refined.pose)}")
+        print(f"combined from scratch        {full.cost:8.3f}   {errors(full.pose)}")
+        J = model.joint_positions(refined.pose[None])[0][rows]
+        drift = 1000.0 * max(np.linalg.norm(J[names.index(j)] - points[j]) for j in ARM_JOINTS)
+        if drift > 120.0:
+            verdict = (f"the cost pulls the arms off the reference (up to {drift:.0f} mm in a "
+                       "local refinement): the model fails, not the search")
+        elif full.cost <= refined.cost:
+            verdict = "the cost prefers the wrong pose: the model fails, not the search"
+        else:
+            verdict = "the reference pose stays and costs less: the search fails"
+        print(verdict)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -233,14 +309,21 @@ def main():
     h = sub.add_parser("held-out", help="fit on three cameras, score in the fourth")
     h.add_argument("--masks", required=True, help="masks saved by glpose track --save-masks")
     h.add_argument("--out", required=True, help="folder for the four runs")
-    h.add_argument("--frames", default="100,200,300")
+    h.add_argument("--frames", default="100:301:100", help="frames to track, A:B:C")
     h.add_argument("--fit-shape", type=int, default=0)
     h.add_argument("--no-crop", action="store_true")
+    o = sub.add_parser("oracle", help="is a failure the search's or the model's?")
+    o.add_argument("--masks", required=True, help="masks saved by glpose track --save-masks")
+    o.add_argument("--frame", type=int, default=200, help="an annotated frame")
+    o.add_argument("--size", type=float, default=1.3, help="the default shape times this")
+    o.add_argument("--below", type=float, default=0.12,
+                   help="crop this far below the waist, metres (track's crop: 0.12)")
+    o.add_argument("--no-crop", action="store_true")
     args = p.parse_args()
     if not DATA.is_dir():
         raise SystemExit(f"the Utrecht recording is not at {DATA}")
     {"triangulate": cmd_triangulate, "compare": cmd_compare,
-     "held-out": cmd_held_out}[args.command](args)
+     "held-out": cmd_held_out, "oracle": cmd_oracle}[args.command](args)
 
 
 if __name__ == "__main__":
