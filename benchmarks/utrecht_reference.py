@@ -30,7 +30,8 @@ the fourth camera marked ``ignore = true``), renders the fitted model into the c
 and prints precision and recall there against that camera's own silhouette, undistorted the
 way the fit prepares masks. Two silhouettes are scored: the whole person (legs and chair count;
 the upper-body model cannot explain them, so recall is bounded well below 1) and the upper body
-above the waist as ``track``'s crop keeps it.
+above the waist as ``track``'s crop keeps it. A run already in ``--out/without_<camera>`` is
+reused as it is (remove the folder to fit again with other options).
 
 ``oracle`` asks whether a failure is the search's or the model's, as ``random_rigs.py`` does
 with the true pose: on one frame's saved masks it poses the default shape scaled by ``--size``
