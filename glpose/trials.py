@@ -135,6 +135,9 @@ def _settings(config, tables, argv, where):
         check_exclusive(parser, args)
     except InputError as exc:
         raise InputError(str(exc), where) from None
+    if args.chunks:
+        raise InputError("chunks is an option of glpose track: a batch tracks each trial "
+                         "whole, several trials at once (--workers)", where)
     return settings_from_args(args), resolved_config(parser, args)
 
 

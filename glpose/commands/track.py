@@ -4,7 +4,10 @@ import os
 import sys
 from pathlib import Path
 
+from ..batch import ENGINES
+from ..chunks import CHUNKS_FOLDER, OVERLAP, track_chunked
 from ..config import add_config_arg
+from ..errors import InputError
 from ..export import EXPORT_UPS
 from ..progress import StageProgress
 from ..segment import METHODS
@@ -61,6 +64,21 @@ def add_parser(sub):
     p.add_argument("--overwrite", action="store_true", help="replace existing outputs")
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted run from DIR/results.jsonl.part (same options)")
+    p.add_argument("--chunks", type=positive_int, default=0, metavar="N",
+                   help="split the frames into N chunks tracked in parallel (each starts with "
+                   "a full fit and shares --overlap frames with the one before it; stitched "
+                   "where neighbours agree best, reported in DIR/chunks.json); writes no "
+                   "overlay videos, and cannot --save-masks")
+    p.add_argument("--overlap", type=positive_int, default=OVERLAP, metavar="K",
+                   help=f"frames a chunk shares with the one before it (default {OVERLAP})")
+    p.add_argument("--workers", type=positive_int, metavar="N",
+                   help="chunks tracked at once, each in its own process (default: the CPU "
+                   "cores, at most N chunks); with --chunks")
+    p.add_argument("--engine", choices=ENGINES, default="local",
+                   help="local processes (default) or Ray tasks for the chunks, as glpose "
+                   "batch runs trials; with --chunks")
+    p.add_argument("--address", metavar="ADDR", help="the Ray cluster for the chunks (--engine "
+                   "ray); with --chunks")
     add_config_arg(p)
     p.set_defaults(func=run)
 
@@ -108,13 +126,32 @@ def settings_from_args(args):
 
 
 def run(args):
+    if not args.chunks:
+        given = [f"--{k}" for k in ("workers", "address") if getattr(args, k) is not None]
+        given += ["--engine"] if args.engine != "local" else []
+        given += ["--overlap"] if args.overlap != OVERLAP else []
+        if given:
+            raise InputError(f"{', '.join(given)} apply only with --chunks")
     progress = StageProgress(args.quiet)
+    config = getattr(args, "resolved_config", None)
     try:
-        rows, written = track_sequence(settings_from_args(args), args.out, args.overwrite,
-                                       args.resume, progress,
-                                       config=getattr(args, "resolved_config", None))
+        if args.chunks:
+            rows, written, _ = track_chunked(settings_from_args(args), args.out, args.chunks,
+                                             args.overlap, args.workers, args.engine,
+                                             args.address, args.overwrite, args.resume,
+                                             progress, config)
+        else:
+            rows, written = track_sequence(settings_from_args(args), args.out, args.overwrite,
+                                           args.resume, progress, config=config)
     except BaseException:
         progress.close()
+        chunks = args.out / CHUNKS_FOLDER
+        if args.chunks and chunks.is_dir() and any(
+                (d / PART).exists() or (d / "results.jsonl").exists() for d in chunks.iterdir()):
+            print(f"glpose track: the finished chunks and frames are kept in "
+                  f"{args.out / CHUNKS_FOLDER}; run the same command with --resume to "
+                  "continue", file=sys.stderr)
+            raise
         part = args.out / PART
         done = (len(part.read_bytes().split(b"\n")) - 2
                 if part.is_file() and not part.is_symlink() else 0)
