@@ -253,6 +253,43 @@ COMPASS = CompassStage("compass", compass_moves())
 HYPOTHESIS_COMPASS = replace(COMPASS, name="compass hypothesis", group="compass hypothesis",
                              budget=300)
 ARMS = (("left_upper_arm", "left_lower_arm"), ("right_upper_arm", "right_lower_arm"))
+
+
+@dataclass(frozen=True)
+class ArmHypotheses:
+    """Other forearms for each arm (beyond the paper), tried after the stages.
+
+    Where ``combined`` fails on random rigs with an arm in the wrong basin, the upper arm is
+    often nearly right and the forearm is not: folded back onto the upper arm (elbow flexion
+    at its bound) or swung round the upper arm's axis (11 of 22 such failures over two seeds
+    had the upper arm within ~25 degrees). From the fitted pose every arm tries the forearms of a
+    grid over its upper-arm twist (``beta3``/``beta6``) and elbow flexion
+    (``alpha4``/``alpha7``), which keeps the elbow where it is and moves the wrist round it:
+    the grid is scored in one batch with the whole body visible, the best grid point of each
+    arm that puts the wrist more than ``min_move`` metres from where it was is polished by
+    a compass of that arm's moves (``budget`` evaluations), and it is kept if the whole body
+    then costs less. As the last stage of a schedule :meth:`Fitter.fit` runs it after any
+    recovery, within what :data:`FIT_BUDGET` leaves; elsewhere the schedule loop runs it in
+    place (it duck-types as a stage)."""
+
+    name: str = "arm hypotheses"
+    twists_deg: tuple = (-60.0, -20.0, 20.0, 60.0)
+    flexions_deg: tuple = (10.0, 45.0, 80.0, 115.0, 145.0)
+    min_move: float = 0.1
+    budget: int = 150
+    group: str = "arm hypotheses"
+    parts: tuple = PART_NAMES
+    mirror: bool = False
+    decide: bool = False
+    screen: int = 0
+    preselect: int = 0
+
+    @property
+    def dofs(self):
+        return tuple(d for _, chain, _ in _ARM_CHAINS for d in chain)
+
+
+ARM_HYPOTHESES = ArmHypotheses()
 # The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
 # again for a failing arm, before a compass of that arm's moves.
 _ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
@@ -267,9 +304,10 @@ SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
     # each facing hypothesis polished before the beam decides, one refinement pass, the 20-D
-    # step with N = 30, then the held compass search
+    # step with N = 30, the held compass search, then (after any recovery of a poor fit:
+    # Fitter.fit) other forearms for each arm
     "combined": HIERARCHICAL + (HYPOTHESIS_COMPASS,) + REFINEMENT
-    + (replace(COMBINED_STEP, n_changes=30), COMPASS),
+    + (replace(COMBINED_STEP, n_changes=30), COMPASS, ARM_HYPOTHESES),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
@@ -289,7 +327,8 @@ class FitResult:
     the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible, the
     facing ``hypotheses`` of the beam (:meth:`Fitter.run_beam`) and the poses of those not kept
     (``alternatives``, where the beam decided), the ``quality`` figure (:meth:`Fitter.assess`)
-    and what :meth:`Fitter.recover` tried (``restarts``)."""
+    and what :meth:`Fitter.recover` and the arm hypotheses after the stages tried
+    (``restarts``)."""
 
     pose: np.ndarray
     cost: float
@@ -526,6 +565,11 @@ class Fitter:
                     pose, out = self._compass(stage, pose)
                     results.append(out)
                 continue
+            if isinstance(group[0], ArmHypotheses):
+                for stage in group:
+                    pose, out = self._arm_hypotheses(stage, pose)
+                    results.append(out)
+                continue
             before = set(fitted)
             # batched: the whole group in one lockstep batch; sequential: stage by stage
             for unit in ([group] if batched else [[s] for s in group]):
@@ -620,11 +664,31 @@ class Fitter:
         stages = get_schedule(method)
         if start_pose is None:
             start_pose = default_start(self.bounds)
-        fit = self.run_stages(stages, start_pose, batched=batched)
+        last = list(stages[-1:]) if isinstance(stages[-1], ArmHypotheses) else []
+        fit = self.run_stages(stages[: len(stages) - len(last)], start_pose, batched=batched)
         fit.quality = self.assess(fit.pose)
         if self.restart_budget and fit.quality["poor"] and any(s.screen for s in stages):
             fit = self.recover(fit, batched)
+        for stage in last:  # after any recovery, within what FIT_BUDGET leaves
+            self._arm_hypotheses_within(fit, stage)
         return fit
+
+    def _arm_hypotheses_within(self, fit, stage):
+        """Run ``stage`` (an :class:`ArmHypotheses`) on ``fit`` if :data:`FIT_BUDGET` leaves
+        room for its grid and at least :data:`RESTART_COMPASS_MIN` evaluations of each arm's
+        compass (its budget shrunk to what is left); the new pose is kept if it costs less."""
+        t0, evals0 = time.perf_counter(), self.evaluations
+        grid = 2 * len(stage.twists_deg) * len(stage.flexions_deg) + 1
+        per_arm = (FIT_BUDGET - fit.evaluations - grid) // 2 - 2 * 6 - 1
+        if per_arm < RESTART_COMPASS_MIN:
+            return
+        stage = replace(stage, budget=min(stage.budget, per_arm))
+        pose, out = self._arm_hypotheses(stage, fit.pose)
+        self._keep_if_better(fit, pose, out.best_cost, [out], {
+            "parts": sorted(p for arm in ARMS for p in arm), "arm_hypotheses": True,
+            "evaluations": out.evaluations})
+        fit.evaluations += self.evaluations - evals0
+        fit.seconds += time.perf_counter() - t0
 
     def recover(self, fit, batched=True):
         """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms with a part
@@ -681,6 +745,44 @@ class Fitter:
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit
+
+    def _arm_hypotheses(self, stage, pose):
+        """Run an :class:`ArmHypotheses` stage from ``pose`` (20,): returns the pose and a
+        :class:`~glpose.pso.PSOResult` record (its trace: the cost before and after)."""
+        evals0 = self.evaluations
+        cost = float(self.costs(pose[None], PART_NAMES)[0])
+        trace = [cost]
+        grid = np.radians([(t, f) for t in stage.twists_deg for f in stage.flexions_deg])
+        candidates, owner = [], []
+        for a, (_, chain, (_, wrist)) in enumerate(_ARM_CHAINS):
+            twist, flexion = DOF_INDEX[chain[2]], DOF_INDEX[chain[3]]
+            c = np.repeat(pose[None], len(grid), axis=0)
+            c[:, twist] = np.clip(grid[:, 0], *self.bounds[:, twist])
+            c[:, flexion] = np.clip(grid[:, 1], *self.bounds[:, flexion])
+            candidates.append(c)
+            owner += [a] * len(grid)
+        candidates, owner = np.concatenate(candidates), np.array(owner)
+        costs = self.costs(candidates, PART_NAMES)
+        joints = self.model.joint_positions(np.concatenate([pose[None], candidates]))
+        for a, (clavicle, chain, (_, wrist)) in enumerate(_ARM_CHAINS):
+            w = JOINT_INDEX[wrist]
+            moved = np.linalg.norm(joints[1:, w] - joints[0, w], axis=1) > stage.min_move
+            pick = np.flatnonzero((owner == a) & moved)
+            if not len(pick):
+                continue
+            start = candidates[pick[np.argmin(costs[pick])]]
+            arm = set(clavicle) | set(chain)
+            trial, out = self._compass_within(
+                f"{stage.name} {'left' if a == 0 else 'right'}", start,
+                stage.budget + 2 * len(arm) + 1,
+                moves=tuple(m for m in COMPASS.moves if m.dofs[0] in arm))
+            if out.best_cost < cost:
+                pose, cost = trial, float(out.best_cost)
+            trace.append(cost)
+        out = PSOResult(pose[[DOF_INDEX[n] for n in stage.dofs]], cost, len(trace) - 1,
+                        self.evaluations - evals0, np.array(trace),
+                        np.full(len(trace), np.nan), stage=stage.name)
+        return pose.copy(), out
 
     def _compass_within(self, name, pose, left, moves=COMPASS.moves, cap=None):
         """:meth:`_compass` of ``moves`` from ``pose`` that spends at most ``left``

@@ -10,6 +10,7 @@ from glpose.body import PART_NAMES, BodyModel
 from glpose.cli import main
 from glpose.evaluator import Evaluator
 from glpose.fitting import (
+    ARM_HYPOTHESES,
     COMPASS,
     FIT_BUDGET,
     HIERARCHICAL,
@@ -55,12 +56,13 @@ def test_schedules_are_data_with_table_two_stages():
                     ("beta6", "alpha7")]
     assert sorted(sum(dofs, ())) == sorted(DOF_NAMES)  # every DOF exactly once
     combined = get_schedule("combined")
-    assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-2].w_start == 0.5
-    assert set(combined[-2].dofs) == set(DOF_NAMES)  # the paper's 20-D step, then the compass
-    assert combined[-1] == COMPASS and set(COMPASS.dofs) == set(DOF_NAMES)
+    assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-3].w_start == 0.5
+    assert set(combined[-3].dofs) == set(DOF_NAMES)  # the paper's 20-D step, the compass,
+    assert combined[-2] == COMPASS and set(COMPASS.dofs) == set(DOF_NAMES)
+    assert combined[-1] == ARM_HYPOTHESES  # then (Fitter.fit, after recovery) other forearms
     assert all(len(m.dofs) == 1 for m in COMPASS.moves)
     assert combined[len(HIERARCHICAL)].moves == COMPASS.moves  # each hypothesis polished
-    refine = combined[len(HIERARCHICAL) + 1 : -2]  # a block pass: same DOF, all parts seen
+    refine = combined[len(HIERARCHICAL) + 1 : -3]  # a block pass: same DOF, all parts seen
     assert [s.dofs for s in refine] == dofs and refine == REFINEMENT
     assert all(s.init_sigma and s.parts == tuple(PART_NAMES) for s in refine)
     assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
@@ -462,6 +464,35 @@ def test_compass_takes_the_coupled_clavicle_step_the_blocks_miss(gl_session, mod
     assert error < 4.0, per_joint  # mm (measured 0.1; the moves without holds leave 6)
 
 
+def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, model, rig,
+                                                                   truth):
+    """The arm failure random rigs leave: the elbow where it should be, the forearm folded
+    back along the upper arm (elbow flexion near its bound) and twisted. The arm hypotheses'
+    grid puts the wrist back round the elbow, the arm's compass polishes it, and it is kept
+    because the whole body costs less; the other arm is left where it was."""
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    wrong = truth.vector.copy()
+    wrong[DOF_INDEX["alpha7"]] = np.radians(148)
+    wrong[DOF_INDEX["beta6"]] += np.radians(50)
+    want = model.joint_positions(truth.vector)
+    wrist = JOINT_INDEX["r_wrist"]
+    assert np.linalg.norm(model.joint_positions(wrong)[wrist] - want[wrist]) > 0.2
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        fitter = Fitter(ev, model, bounds)
+        before = float(fitter.costs(wrong[None], PART_NAMES)[0])
+        pose, out = fitter._arm_hypotheses(ARM_HYPOTHESES, wrong)
+    assert out.best_cost < before and np.all(np.diff(out.gbest_trace) <= 0)
+    arms = len(ARM_HYPOTHESES.twists_deg) * len(ARM_HYPOTHESES.flexions_deg) * 2
+    assert out.evaluations <= 1 + arms + 2 * (ARM_HYPOTHESES.budget + 2 * 6 + 1)
+    joints = model.joint_positions(pose)
+    for name in ("r_elbow", "r_wrist"):
+        assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
+    left = [DOF_INDEX[n] for n in ("alpha2", "gamma2", "alpha3", "gamma3", "beta3", "alpha4")]
+    assert np.allclose(pose[left], wrong[left])  # the left arm's grid found nothing better
+
+
 def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     """A fit whose left arm points away from the silhouettes is poor by its own quality
     figure; recover() fits that arm again (and only that arm) and puts it back."""
@@ -537,6 +568,18 @@ def test_both_arms_restart_fits_its_own_budget():
     assert both + 4 * RESTART_COMPASS_MIN <= RESTART_BUDGET
     one = fitter._cost_estimate([s for s in ARM_RESTART if s.name.startswith("restart left")])
     assert 6900 + one + 4 * RESTART_COMPASS_MIN <= FIT_BUDGET
+
+
+def test_arm_hypotheses_run_only_within_the_fit_budget():
+    """The arm hypotheses after a fit spend what FIT_BUDGET leaves, never more: with too
+    little left they are skipped (no evaluation at all) and the fit is unchanged."""
+    from glpose.fitting import FIT_BUDGET, FitResult
+    from glpose.skeleton import dof_bounds
+
+    fitter = Fitter(None, None, dof_bounds(np.zeros(3), np.ones(3)))  # no evaluator: any
+    fit = FitResult(np.zeros(20), 1.0, evaluations=FIT_BUDGET - 200)  # evaluation would fail
+    fitter._arm_hypotheses_within(fit, ARM_HYPOTHESES)
+    assert fit.evaluations == FIT_BUDGET - 200 and fit.restarts == []
 
 
 def test_a_screen_without_a_hull_is_an_error_not_a_silent_no_op(model, truth):
