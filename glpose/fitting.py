@@ -290,6 +290,11 @@ class ArmHypotheses:
 
 
 ARM_HYPOTHESES = ArmHypotheses()
+
+
+def _arm_moves(dofs):
+    """The :data:`COMPASS` moves of one arm's DOF (its clavicle, upper arm and elbow)."""
+    return tuple(m for m in COMPASS.moves if m.dofs[0] in dofs)
 # The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
 # again for a failing arm, before a compass of that arm's moves.
 _ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
@@ -678,8 +683,12 @@ class Fitter:
         room for its grid and at least :data:`RESTART_COMPASS_MIN` evaluations of each arm's
         compass (its budget shrunk to what is left); the new pose is kept if it costs less."""
         t0, evals0 = time.perf_counter(), self.evaluations
-        grid = 2 * len(stage.twists_deg) * len(stage.flexions_deg) + 1
-        per_arm = (FIT_BUDGET - fit.evaluations - grid) // 2 - 2 * 6 - 1
+        # the cost of the pose and the grid, then per arm a compass (its first cost, its
+        # budget and the one batch it may run past it), and the 1 + 7 of a kept pose's
+        # counts and assessment
+        grid = 1 + 2 * len(stage.twists_deg) * len(stage.flexions_deg)
+        past = 1 + 2 * len(_arm_moves(_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1])) + 1
+        per_arm = (FIT_BUDGET - fit.evaluations - grid - 8) // 2 - past
         if per_arm < RESTART_COMPASS_MIN:
             return
         stage = replace(stage, budget=min(stage.budget, per_arm))
@@ -771,11 +780,10 @@ class Fitter:
             if not len(pick):
                 continue
             start = candidates[pick[np.argmin(costs[pick])]]
-            arm = set(clavicle) | set(chain)
+            moves = _arm_moves(clavicle + chain)
             trial, out = self._compass_within(
                 f"{stage.name} {'left' if a == 0 else 'right'}", start,
-                stage.budget + 2 * len(arm) + 1,
-                moves=tuple(m for m in COMPASS.moves if m.dofs[0] in arm))
+                stage.budget + 2 * len(moves) + 1, moves=moves)
             if out.best_cost < cost:
                 pose, cost = trial, float(out.best_cost)
             trace.append(cost)

@@ -485,7 +485,8 @@ def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, m
         pose, out = fitter._arm_hypotheses(ARM_HYPOTHESES, wrong)
     assert out.best_cost < before and np.all(np.diff(out.gbest_trace) <= 0)
     arms = len(ARM_HYPOTHESES.twists_deg) * len(ARM_HYPOTHESES.flexions_deg) * 2
-    assert out.evaluations <= 1 + arms + 2 * (ARM_HYPOTHESES.budget + 2 * 6 + 1)
+    moves = 8  # an arm's compass moves: its six DOF, and the clavicle's two with the arm held
+    assert out.evaluations <= 1 + arms + 2 * (1 + ARM_HYPOTHESES.budget + 2 * moves + 1)
     joints = model.joint_positions(pose)
     for name in ("r_elbow", "r_wrist"):
         assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
