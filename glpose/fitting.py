@@ -257,7 +257,7 @@ ARMS = (("left_upper_arm", "left_lower_arm"), ("right_upper_arm", "right_lower_a
 
 @dataclass(frozen=True)
 class ArmHypotheses:
-    """Other forearms for each arm (beyond the paper), tried after the stages.
+    """Other forearms for each arm (beyond the paper), tried before the last compass.
 
     Where ``combined`` fails on random rigs with an arm in the wrong basin, the upper arm is
     often nearly right and the forearm is not: folded back onto the upper arm (elbow flexion
@@ -268,15 +268,14 @@ class ArmHypotheses:
     the grid is scored in one batch with the whole body visible, the best grid point of each
     arm that puts the wrist more than ``min_move`` metres from where it was is polished by
     a compass of that arm's moves (``budget`` evaluations), and it is kept if the whole body
-    then costs less. As the last stage of a schedule :meth:`Fitter.fit` runs it after any
-    recovery, within what :data:`FIT_BUDGET` leaves; elsewhere the schedule loop runs it in
-    place (it duck-types as a stage)."""
+    then costs less; the last compass then polishes the whole body around it. Duck-types as
+    a stage for the schedule loop."""
 
     name: str = "arm hypotheses"
     twists_deg: tuple = (-60.0, -20.0, 20.0, 60.0)
     flexions_deg: tuple = (10.0, 45.0, 80.0, 115.0, 145.0)
     min_move: float = 0.1
-    budget: int = 150
+    budget: int = 100
     group: str = "arm hypotheses"
     parts: tuple = PART_NAMES
     mirror: bool = False
@@ -309,10 +308,9 @@ SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
     # each facing hypothesis polished before the beam decides, one refinement pass, the 20-D
-    # step with N = 30, the held compass search, then (after any recovery of a poor fit:
-    # Fitter.fit) other forearms for each arm
+    # step with N = 30, other forearms for each arm, then the held compass search
     "combined": HIERARCHICAL + (HYPOTHESIS_COMPASS,) + REFINEMENT
-    + (replace(COMBINED_STEP, n_changes=30), COMPASS, ARM_HYPOTHESES),
+    + (replace(COMBINED_STEP, n_changes=30), ARM_HYPOTHESES, COMPASS),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
@@ -332,8 +330,7 @@ class FitResult:
     the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible, the
     facing ``hypotheses`` of the beam (:meth:`Fitter.run_beam`) and the poses of those not kept
     (``alternatives``, where the beam decided), the ``quality`` figure (:meth:`Fitter.assess`)
-    and what :meth:`Fitter.recover` and the arm hypotheses after the stages tried
-    (``restarts``)."""
+    and what :meth:`Fitter.recover` tried (``restarts``)."""
 
     pose: np.ndarray
     cost: float
@@ -669,35 +666,11 @@ class Fitter:
         stages = get_schedule(method)
         if start_pose is None:
             start_pose = default_start(self.bounds)
-        last = list(stages[-1:]) if isinstance(stages[-1], ArmHypotheses) else []
-        fit = self.run_stages(stages[: len(stages) - len(last)], start_pose, batched=batched)
+        fit = self.run_stages(stages, start_pose, batched=batched)
         fit.quality = self.assess(fit.pose)
         if self.restart_budget and fit.quality["poor"] and any(s.screen for s in stages):
             fit = self.recover(fit, batched)
-        for stage in last:  # after any recovery, within what FIT_BUDGET leaves
-            self._arm_hypotheses_within(fit, stage)
         return fit
-
-    def _arm_hypotheses_within(self, fit, stage):
-        """Run ``stage`` (an :class:`ArmHypotheses`) on ``fit`` if :data:`FIT_BUDGET` leaves
-        room for its grid and at least :data:`RESTART_COMPASS_MIN` evaluations of each arm's
-        compass (its budget shrunk to what is left); the new pose is kept if it costs less."""
-        t0, evals0 = time.perf_counter(), self.evaluations
-        # the cost of the pose and the grid, then per arm a compass (its first cost, its
-        # budget and the one batch it may run past it), and the 1 + 7 of a kept pose's
-        # counts and assessment
-        grid = 1 + 2 * len(stage.twists_deg) * len(stage.flexions_deg)
-        past = 1 + 2 * len(_arm_moves(_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1])) + 1
-        per_arm = (FIT_BUDGET - fit.evaluations - grid - 8) // 2 - past
-        if per_arm < RESTART_COMPASS_MIN:
-            return
-        stage = replace(stage, budget=min(stage.budget, per_arm))
-        pose, out = self._arm_hypotheses(stage, fit.pose)
-        self._keep_if_better(fit, pose, out.best_cost, [out], {
-            "parts": sorted(p for arm in ARMS for p in arm), "arm_hypotheses": True,
-            "evaluations": out.evaluations})
-        fit.evaluations += self.evaluations - evals0
-        fit.seconds += time.perf_counter() - t0
 
     def recover(self, fit, batched=True):
         """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms with a part

@@ -57,9 +57,9 @@ def test_schedules_are_data_with_table_two_stages():
     assert sorted(sum(dofs, ())) == sorted(DOF_NAMES)  # every DOF exactly once
     combined = get_schedule("combined")
     assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-3].w_start == 0.5
-    assert set(combined[-3].dofs) == set(DOF_NAMES)  # the paper's 20-D step, the compass,
-    assert combined[-2] == COMPASS and set(COMPASS.dofs) == set(DOF_NAMES)
-    assert combined[-1] == ARM_HYPOTHESES  # then (Fitter.fit, after recovery) other forearms
+    assert set(combined[-3].dofs) == set(DOF_NAMES)  # the paper's 20-D step, other forearms,
+    assert combined[-2] == ARM_HYPOTHESES  # then the compass
+    assert combined[-1] == COMPASS and set(COMPASS.dofs) == set(DOF_NAMES)
     assert all(len(m.dofs) == 1 for m in COMPASS.moves)
     assert combined[len(HIERARCHICAL)].moves == COMPASS.moves  # each hypothesis polished
     refine = combined[len(HIERARCHICAL) + 1 : -3]  # a block pass: same DOF, all parts seen
@@ -101,7 +101,7 @@ def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth):
     error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 45.0, per_joint  # mm, at a quarter of the resolution (160 x 120)
     assert fit.evaluations <= FIT_BUDGET  # the issue's 8,000 per pose (measured 6,175)
-    assert [r.stage for r in fit.stages][-2:] == ["combined", "compass"]
+    assert [r.stage for r in fit.stages][-3:] == ["combined", "arm hypotheses", "compass"]
     assert np.all((fit.pose >= bounds[0] - 1e-12) & (fit.pose <= bounds[1] + 1e-12))
 
 
@@ -569,18 +569,6 @@ def test_both_arms_restart_fits_its_own_budget():
     assert both + 4 * RESTART_COMPASS_MIN <= RESTART_BUDGET
     one = fitter._cost_estimate([s for s in ARM_RESTART if s.name.startswith("restart left")])
     assert 6900 + one + 4 * RESTART_COMPASS_MIN <= FIT_BUDGET
-
-
-def test_arm_hypotheses_run_only_within_the_fit_budget():
-    """The arm hypotheses after a fit spend what FIT_BUDGET leaves, never more: with too
-    little left they are skipped (no evaluation at all) and the fit is unchanged."""
-    from glpose.fitting import FIT_BUDGET, FitResult
-    from glpose.skeleton import dof_bounds
-
-    fitter = Fitter(None, None, dof_bounds(np.zeros(3), np.ones(3)))  # no evaluator: any
-    fit = FitResult(np.zeros(20), 1.0, evaluations=FIT_BUDGET - 200)  # evaluation would fail
-    fitter._arm_hypotheses_within(fit, ARM_HYPOTHESES)
-    assert fit.evaluations == FIT_BUDGET - 200 and fit.restarts == []
 
 
 def test_a_screen_without_a_hull_is_an_error_not_a_silent_no_op(model, truth):

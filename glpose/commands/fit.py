@@ -34,7 +34,7 @@ def add_fit_args(p, method=True):
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
                        help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
                        "or the hierarchy followed by a refinement pass, a 20-D PSO around its "
-                       "result, a compass search and other forearms for each arm (default "
+                       "result, other forearms for each arm and a compass search (default "
                        "combined); paper-* run Table II "
                        "as printed, without the torso pivot and the hull-screened arm starts")
     p.add_argument("--fitness", choices=tuple(FITNESSES), default="xor",
