@@ -18,7 +18,6 @@ same command with ``--resume`` skips finished chunks and continues the partial o
 """
 
 import dataclasses
-import json
 import logging
 import os
 import shutil
@@ -104,11 +103,6 @@ def stitch(chunk_rows):
     return rows, boundaries
 
 
-def _chunk_rows(folder):
-    return [json.loads(line) for line in
-            (folder / RESULTS).read_text(encoding="utf-8").splitlines() if line.strip()]
-
-
 def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="local",
                   address=None, overwrite=False, resume=False, progress=None, config=None):
     """Track ``settings`` into ``out`` as ``chunks`` chunks in parallel (module docstring).
@@ -137,7 +131,7 @@ def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="
     report : dict
         What ``chunks.json`` holds.
     """
-    from .batch import failed, run_batch
+    from .batch import _kept_rows, failed, run_batch
     from .trials import Trial
 
     out = Path(out)
@@ -185,7 +179,7 @@ def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="
     if bad:
         raise InputError(f"chunk {bad[0]['name']} failed: {bad[0]['error']} (the finished "
                          "chunks are kept; fix the cause and run again with --resume)", folder)
-    chunk_rows = [_chunk_rows(folder / t.name) for t in trials]
+    chunk_rows = [_kept_rows(folder / t.name) for t in trials]  # each one's results.jsonl
     rows, boundaries = stitch(chunk_rows)
     report = {"chunks": [{"name": t.name, "frames": [p[0], p[-1]], "n_frames": len(p),
                           "status": r["status"], "seconds": r["seconds"]}

@@ -179,8 +179,19 @@ def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
 REFINEMENT = refinement(HIERARCHICAL)
 
 
+class _NoSwarm:
+    """What the schedule loop reads of a stage, for a stage that runs no swarm: it starts no
+    facing beam (``mirror``), decides none (``decide``) and screens no starts (``screen``,
+    ``preselect``)."""
+
+    mirror = False
+    decide = False
+    screen = 0
+    preselect = 0
+
+
 @dataclass(frozen=True)
-class CompassStage:
+class CompassStage(_NoSwarm):
     """A held compass search (beyond the paper): the last stage of ``combined``.
 
     A compass (pattern) search (Hooke & Jeeves 1961; Kolda, Lewis & Torczon 2003) over
@@ -201,7 +212,7 @@ class CompassStage:
     arm below it, a torso move keeps the head and hands (:func:`hold_joints`).
 
     Duck-types as a stage for the schedule loop (``group``, ``parts``, ``dofs`` and the
-    flags it reads)."""
+    flags of :class:`_NoSwarm`)."""
 
     name: str
     moves: tuple
@@ -211,10 +222,6 @@ class CompassStage:
     expand: float = 1.5
     group: str = "compass"
     parts: tuple = PART_NAMES
-    mirror: bool = False
-    decide: bool = False
-    screen: int = 0
-    preselect: int = 0
 
     @property
     def dofs(self):
@@ -256,7 +263,7 @@ ARMS = (("left_upper_arm", "left_lower_arm"), ("right_upper_arm", "right_lower_a
 
 
 @dataclass(frozen=True)
-class ArmHypotheses:
+class ArmHypotheses(_NoSwarm):
     """Other forearms for each arm (beyond the paper), tried before the last compass.
 
     Where ``combined`` fails on random rigs with an arm in the wrong basin, the upper arm is
@@ -278,10 +285,6 @@ class ArmHypotheses:
     budget: int = 100
     group: str = "arm hypotheses"
     parts: tuple = PART_NAMES
-    mirror: bool = False
-    decide: bool = False
-    screen: int = 0
-    preselect: int = 0
 
     @property
     def dofs(self):
@@ -292,7 +295,8 @@ ARM_HYPOTHESES = ArmHypotheses()
 
 
 def _arm_moves(dofs):
-    """The :data:`COMPASS` moves of one arm's DOF (its clavicle, upper arm and elbow)."""
+    """The :data:`COMPASS` moves of the DOF ``dofs`` (an arm's clavicle, upper arm and
+    elbow, or both arms')."""
     return tuple(m for m in COMPASS.moves if m.dofs[0] in dofs)
 # The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
 # again for a failing arm, before a compass of that arm's moves.
@@ -718,7 +722,7 @@ class Fitter:
             if left() > RESTART_COMPASS_MIN:
                 pose, out = self._compass_within(
                     "restart compass", trial.pose, left(),
-                    moves=tuple(m for m in COMPASS.moves if m.dofs[0] in dofs))
+                    moves=_arm_moves(dofs))
                 trial.stages.append(out)
                 trial.evaluations += out.evaluations
                 trial.pose, trial.cost = pose, out.best_cost

@@ -11,7 +11,7 @@ from ..errors import InputError
 from ..export import EXPORT_UPS
 from ..progress import StageProgress
 from ..segment import METHODS
-from ..sequence import PART, TrackSettings, track_sequence
+from ..sequence import PART, RESULTS, TrackSettings, track_sequence
 from ..video import parse_video_args
 from ._common import (
     add_rig_args,
@@ -147,7 +147,7 @@ def run(args):
         progress.close()
         chunks = args.out / CHUNKS_FOLDER
         if args.chunks and chunks.is_dir() and any(
-                (d / PART).exists() or (d / "results.jsonl").exists() for d in chunks.iterdir()):
+                (d / PART).exists() or (d / RESULTS).exists() for d in chunks.iterdir()):
             print(f"glpose track: the finished chunks and frames are kept in "
                   f"{args.out / CHUNKS_FOLDER}; run the same command with --resume to "
                   "continue", file=sys.stderr)
