@@ -2,6 +2,7 @@
 
     python benchmarks/random_rigs.py [--poses 50] [--seed 0] [--method combined]
         [--scale 0.5] [--noise 1.5] [--particles 10] [--json FILE] [--only I,J,...]
+        [--body upper|seated]
 
 Nothing here is tuned to glpose's studio: for every pose (seeded by ``--seed`` and the pose
 number, so a second seed draws a different set of rigs, facings and poses)
@@ -15,6 +16,9 @@ number, so a second seed draws a different set of rigs, facings and poses)
 * **a seated pose** (:func:`sample_pose`) from one of eight families: near neutral, hands on
   the lap, hands on the knees, arms crossed, reaching forward, a hand at the face, leaning
   (with one of the arm families), and uniform within the anatomical bounds;
+* with ``--body seated``, **legs** (the seated body, :data:`glpose.skeleton.SEATED`): thighs
+  forward 60-115 degrees, apart -5 to 25, twisted -20 to 20, knees bent 45-120 degrees (each
+  leg drawn on its own), and the whole person, legs and feet, in every camera;
 * **silhouettes** rasterised on the CPU by the tests' rasteriser (``tests/_cpu_raster.py``, no
   GL, no code shared with the evaluator) from the level-2 subdivided skin, then damaged as in
   ``glpose demo`` (``--noise`` px of boundary noise, 3 holes, 6 specks).
@@ -42,16 +46,17 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from _cpu_raster import silhouette  # noqa: E402
 
-from glpose.body import PART_NAMES, BodyModel  # noqa: E402
+from glpose.body import BodyModel  # noqa: E402
 from glpose.calibration import Rig  # noqa: E402
 from glpose.camera import Camera, look_at  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.fitness import get_fitness  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.pipeline import fit_silhouettes, mpjpe  # noqa: E402
-from glpose.skeleton import DOF_BOUNDS_DEG, DOF_INDEX, JOINT_NAMES, N_DOF, Pose  # noqa: E402
+from glpose.skeleton import DOF_BOUNDS_DEG, N_DOF, SEATED, Pose  # noqa: E402
 from glpose.synthetic import damage_mask  # noqa: E402
 
+DOF_INDEX = SEATED.dof_index  # the paper's DOF keep their indices with legs
 UP = np.array([0.0, 0.0, 1.0])  # world up of every random scene
 SEAT = np.array([0.0, 0.0, 0.70])  # metres: the waist of the seated person, before jitter
 SIZES = ((640, 480), (800, 600), (1024, 768), (1280, 720), (1280, 960), (1920, 1080))
@@ -80,6 +85,21 @@ FAMILIES = ("neutral", "hands on lap", "hands on knees", "arms crossed", "reachi
 HAND_AT_FACE = {"alpha3": (50, 80), "beta3": (30, 60), "gamma3": (10, 35), "alpha4": (125, 145)}
 ARM_DOFS = {"alpha3": "alpha6", "beta3": "beta6", "gamma3": "gamma6", "alpha4": "alpha7",
             "alpha2": "alpha5", "gamma2": "gamma5"}
+
+
+LEGS = {"alpha8": (60, 115), "gamma8": (-5, 25), "beta8": (-20, 20), "alpha9": (45, 120)}
+RIGHT_LEG = {"alpha8": "alpha10", "gamma8": "gamma10", "beta8": "beta10", "alpha9": "alpha11"}
+
+
+def seated_legs(rng):
+    """The 8 leg angles (radians, :data:`glpose.skeleton.LEG_DOF_NAMES` order) of a seated
+    person, each leg drawn on its own from :data:`LEGS`."""
+    deg = _draw(rng, LEGS)
+    deg.update({RIGHT_LEG[k]: v for k, v in _draw(rng, LEGS).items()})
+    legs = np.zeros(SEATED.n_dof - N_DOF)
+    for name, value in deg.items():
+        legs[DOF_INDEX[name] - N_DOF] = np.radians(value)
+    return legs
 
 
 def _draw(rng, ranges):
@@ -169,6 +189,10 @@ def failure_cause(pose, truth, errors):
     worst = max(limbs, key=limbs.get)
     if limbs[worst] > 100:
         return f"arm ({worst} {limbs[worst]:.0f} mm)"
+    legs = {n: e for n, e in errors.items() if n.endswith(("knee", "ankle"))}
+    if legs and max(legs.values()) > 100:
+        worst = max(legs, key=legs.get)
+        return f"leg ({worst} {legs[worst]:.0f} mm)"
     name = max(errors, key=errors.get)
     return f"other ({name} {errors[name]:.0f} mm)"
 
@@ -178,6 +202,8 @@ def make_case(i, seed, model, noise):
     rng = np.random.default_rng([seed, i])
     family = FAMILIES[i % len(FAMILIES)]
     truth = sample_pose(rng, family)
+    if model.skeleton.has_legs:  # drawn after the upper body: its poses stay the same
+        truth = np.r_[truth, seated_legs(rng)]
     vertices = model.vertices(truth, TRUTH_LEVEL)[0]
     triangles = model.triangles_at(TRUTH_LEVEL) if hasattr(model, "triangles_at") else None
     if triangles is None:
@@ -201,9 +227,11 @@ def main():
     p.add_argument("--only", default=None, help="comma-separated pose numbers to run")
     p.add_argument("--draw-everything", action="store_true",
                    help="draw every triangle of every particle (Evaluator draw_fixed_once=False)")
+    p.add_argument("--body", choices=("upper", "seated"), default="upper",
+                   help="the paper's upper body (default) or the seated body with legs")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
-    model = BodyModel(up=UP)
+    model = BodyModel(up=UP, body=args.body)
     ctx = create_context()
     rows = []
     only = [int(k) for k in args.only.split(",")] if args.only else range(args.poses)
@@ -215,7 +243,7 @@ def main():
             ev.set_observed(masks)
             fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i,
                                         particles=args.particles)
-            m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], PART_NAMES))
+            m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
         error, per = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth))
@@ -247,7 +275,9 @@ def main():
     if args.json:
         args.json.write_text(json.dumps({"seed": args.seed, "method": args.method,
                                          "scale": args.scale, "noise": args.noise,
-                                         "joints": list(JOINT_NAMES), "rows": rows}, indent=1))
+                                         "body": args.body,
+                                         "joints": list(model.skeleton.joint_names),
+                                         "rows": rows}, indent=1))
 
 
 def report(rows):

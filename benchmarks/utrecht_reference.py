@@ -207,14 +207,16 @@ def cmd_held_out(args):
                         entry["ignore"] = True
                 calib.write_text(tomli_w.dumps(tables))
                 track_sequence(TrackSettings(calib=str(calib), masks=args.masks, up=UP,
-                                             frames=args.frames,
+                                             frames=args.frames, body=args.body,
+                                             shape=args.shape,
                                              fit_shape=args.fit_shape, no_crop=args.no_crop,
                                              no_overlay=True), str(run))
         rows = track_rows(run)
         frames = sorted(rows)
         shape_file = run / "shape.json"
-        shape = SubjectShape.load(shape_file) if shape_file.exists() else SubjectShape()
-        model = BodyModel(shape, up=UP)
+        shape = SubjectShape.load(shape_file) if shape_file.exists() else (
+            SubjectShape.load(args.shape) if args.shape else SubjectShape())
+        model = BodyModel(shape, up=UP, body=args.body)
         i = rig.names.index(held)
         for frame in frames:
             raw = [load_mask(mask_path(args.masks, c.name, frame), c) for c in rig]
@@ -244,24 +246,25 @@ def cmd_oracle(args):
     from glpose.body import BodyModel
     from glpose.calibration import load_rig
     from glpose.evaluator import Evaluator
-    from glpose.fitting import COMPASS, REFINEMENT, Fitter
+    from glpose.fitting import COMPASS, REFINEMENT, SEATED_COMPASS, SEATED_REFINEMENT, Fitter
     from glpose.hull import crop_to_upper_body
     from glpose.pipeline import MaskPreparation, fit_silhouettes, search_bounds
     from glpose.segment import load_mask, mask_path
     from glpose.shape import SubjectShape
-    from glpose.skeleton import JOINT_INDEX
+    from glpose.skeleton import SEATED, seated_legs
 
     points = {j: r["point"] / 1000.0 for j, r in reference()[args.frame].items()}
     rig = load_rig(DATA, units="mm")
     prepare = MaskPreparation(rig, UP)
     masks = prepare([load_mask(mask_path(args.masks, c.name, args.frame), c) for c in rig])
-    shape = SubjectShape(**{k: v * args.size
+    shape = SubjectShape(**{k: v * args.size * (args.head if k.startswith("head") else 1.0)
                             for k, v in dataclasses.asdict(SubjectShape()).items()})
-    if not args.no_crop:
+    seated = args.body == "seated"
+    if not args.no_crop and not seated:  # the seated body explains the legs: no crop
         masks, _ = crop_to_upper_body(prepare.rig, masks, shape, prepare.up, below=args.below)
-    model = BodyModel(shape, up=UP)
+    model = BodyModel(shape, up=UP, body=args.body)
     names = list(points)
-    rows = [JOINT_INDEX[j] for j in names]
+    rows = [SEATED.joint_index[j] for j in names]
     target = np.array([points[j] for j in names])
 
     def errors(pose):
@@ -274,16 +277,20 @@ def cmd_oracle(args):
         lo, hi = search_bounds(prepare.rig, masks, model)
         best = None
         for facing in np.radians([0.0, 90.0, 180.0, -90.0]):
-            x0 = np.clip(np.r_[target.mean(0), 0.0, facing, np.zeros(15)], lo, hi)
+            x0 = np.r_[target.mean(0), 0.0, facing, np.zeros(15)]
+            x0 = np.clip(np.r_[x0, seated_legs()] if seated else x0, lo, hi)
             fit = least_squares(
                 lambda x: (model.joint_positions(x[None])[0][rows] - target).ravel(),
                 x0, bounds=(lo, hi))
             best = fit if best is None or fit.cost < best.cost else best
         fitter = Fitter(ev, model, (lo, hi), fitness="xor", seed=0)
-        refined = fitter.run_stages(REFINEMENT + (COMPASS,), best.x)
+        stages = SEATED_REFINEMENT + (SEATED_COMPASS,) if seated else REFINEMENT + (COMPASS,)
+        refined = fitter.run_stages(stages, best.x)
         full, _, _ = fit_silhouettes(ev, model, prepare.rig, masks)
-        print(f"frame {args.frame}, default shape x{args.size}, "
-              + ("no crop" if args.no_crop else f"crop {args.below:+.2f} m below the waist"))
+        print(f"frame {args.frame}, {args.body} body, default shape x{args.size}"
+              + (f" (head x{args.head})" if args.head != 1 else "") + ", "
+              + ("no crop" if args.no_crop or seated
+                 else f"crop {args.below:+.2f} m below the waist"))
         print("pose                         xor cost   elbow and wrist errors (mm)")
         print(f"reference by IK              {fitter.costs(best.x[None], None)[0]:8.3f}   "
               f"{errors(best.x)}")
@@ -320,6 +327,12 @@ def main():
     o.add_argument("--below", type=float, default=0.12,
                    help="crop this far below the waist, metres (track's crop: 0.12)")
     o.add_argument("--no-crop", action="store_true")
+    o.add_argument("--head", type=float, default=1.0,
+                   help="the head's height and girth times this as well (a mask, a hat)")
+    for q in (h, o):
+        q.add_argument("--body", choices=("upper", "seated"), default="upper",
+                       help="the paper's upper body (default) or the seated body with legs")
+    h.add_argument("--shape", help="a shape JSON file for the fits (default: the average)")
     args = p.parse_args()
     if not DATA.is_dir():
         raise SystemExit(f"the Utrecht recording is not at {DATA}")

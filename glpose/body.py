@@ -26,13 +26,7 @@ from .errors import InputError
 from .fileio import check_writable, write_bytes_atomic, write_json
 from .resources import asset_path
 from .shape import SubjectShape
-from .skeleton import (
-    JOINT_INDEX,
-    JOINT_NAMES,
-    N_JOINTS,
-    Pose,
-    forward_kinematics,
-)
+from .skeleton import SEATED, SKELETONS, Pose, forward_kinematics, skeleton_for
 from .subdivision import limit_operator, subdivision_levels, topology_report, triangulate
 
 # Subdivision level used for fitting: 1,952 triangles with every vertex on the limit surface
@@ -52,6 +46,22 @@ PARTS = {
     "right_upper_arm": (("r_shoulder",), "torso"),
     "right_lower_arm": (("r_elbow", "r_wrist"), "right_upper_arm"),
 }
+# The seated body's legs (glpose.skeleton.SEATED): a shank holds its foot.
+LEG_PARTS = {
+    "left_thigh": (("l_hip",), "torso"),
+    "left_shank": (("l_knee", "l_ankle"), "left_thigh"),
+    "right_thigh": (("r_hip",), "torso"),
+    "right_shank": (("r_knee", "r_ankle"), "right_thigh"),
+}
+ALL_PARTS = {**PARTS, **LEG_PARTS}
+# The paper's joints are the first 12 of the seated body's, so one index serves both.
+JOINT_INDEX, JOINT_NAMES = SEATED.joint_index, SEATED.joint_names
+BODIES = {"upper": "body", "seated": "body_seated"}  # body -> its folder under assets/
+
+
+def parts_of(skeleton):
+    """The body parts of a skeleton: :data:`PARTS`, plus :data:`LEG_PARTS` with legs."""
+    return ALL_PARTS if skeleton.has_legs else PARTS
 
 
 def collapse_anchor(part, shape):
@@ -70,27 +80,33 @@ def collapse_anchor(part, shape):
         return f"clavicle_{side}", np.array([drop, 0.35 * shape.shoulder_width, 0.0])
     if part.endswith("lower_arm"):
         return ("l_elbow" if part.startswith("left") else "r_elbow"), np.zeros(3)
+    if part.endswith("thigh"):  # inside the pelvis, between the hip and the midline
+        side = 1.0 if part.startswith("left") else -1.0
+        return "root", np.array([side * 0.25 * shape.hip_width, -0.5 * shape.hip_drop, 0.0])
+    if part.endswith("shank"):
+        return ("l_knee" if part.startswith("left") else "r_knee"), np.zeros(3)
     raise ValueError(f"unknown body part {part!r}")
 
 
 PART_NAMES = tuple(PARTS)
-JOINT_PART = {j: part for part, (joints, _) in PARTS.items() for j in joints}
+JOINT_PART = {j: part for part, (joints, _) in ALL_PARTS.items() for j in joints}
 
 
-def _check_parts(parts):
-    unknown = sorted(set(parts) - set(PARTS))
+def _check_parts(parts, known=PARTS):
+    unknown = sorted(set(parts) - set(known))
     if unknown:
-        raise ValueError(f"unknown body parts {unknown}; parts: {', '.join(PART_NAMES)}")
+        raise ValueError(f"unknown body parts {unknown}; parts: {', '.join(known)}")
 
 
-def hidden_closure(visible):
+def hidden_closure(visible, parts=PARTS):
     """Parts that are hidden given the visible set: a part shows only when it and all its
-    ancestors are visible. Returns a tuple in :data:`PART_NAMES` order."""
-    visible = set(PART_NAMES if visible is None else visible)
-    _check_parts(visible)
+    ancestors are visible. Returns a tuple in the order of ``parts`` (default the paper's
+    :data:`PARTS`; :data:`ALL_PARTS` for the seated body)."""
+    visible = set(parts if visible is None else visible)
+    _check_parts(visible, parts)
     hidden = []
-    for part in PART_NAMES:  # parents come before children
-        parent = PARTS[part][1]
+    for part in parts:  # parents come before children
+        parent = parts[part][1]
         if part not in visible or (parent is not None and parent in hidden):
             hidden.append(part)
     return tuple(hidden)
@@ -101,8 +117,9 @@ def apply_visibility(transforms, visible=None, shape=None):
 
     Parameters
     ----------
-    transforms : (P, 12, 4, 4) float
-        World joint transforms from :func:`glpose.skeleton.forward_kinematics`.
+    transforms : (P, J, 4, 4) float
+        World joint transforms from :func:`glpose.skeleton.forward_kinematics`; J = 18
+        (the seated body) has the leg parts too.
     visible : iterable of str, optional
         Visible parts (default all); unknown names are an error.
     shape : SubjectShape, optional
@@ -110,22 +127,23 @@ def apply_visibility(transforms, visible=None, shape=None):
 
     Returns
     -------
-    (P, 12, 4, 4) float64
+    (P, J, 4, 4) float64
         A copy with every hidden joint's transform replaced by ``[[0, anchor], [0, 1]]``.
         A hidden subtree collapses onto the anchor of its topmost hidden part.
     """
     out = np.array(transforms, dtype=np.float64, copy=True)
-    hidden = hidden_closure(visible)
+    parts = ALL_PARTS if out.shape[1] == SEATED.n_joints else PARTS
+    hidden = hidden_closure(visible, parts)
     shape = shape or SubjectShape()
     for part in hidden:
-        parent = PARTS[part][1]
+        parent = parts[part][1]
         if parent in hidden:
             continue  # collapsed with its ancestor below
         anchor_joint, point = collapse_anchor(part, shape)
         anchor = transforms[:, JOINT_INDEX[anchor_joint]] @ np.append(point, 1.0)
         subtree = [part] + [p for p in hidden if descends(p, part)]
         for p in subtree:
-            for j in PARTS[p][0]:
+            for j in parts[p][0]:
                 out[:, JOINT_INDEX[j], :3, :3] = 0.0
                 out[:, JOINT_INDEX[j], :3, 3] = anchor[:, :3]
     return out
@@ -133,16 +151,17 @@ def apply_visibility(transforms, visible=None, shape=None):
 
 def descends(part, ancestor):
     """True if ``part`` hangs (directly or further down) from ``ancestor``."""
-    parent = PARTS[part][1]
+    parent = ALL_PARTS[part][1]
     while parent is not None:
         if parent == ancestor:
             return True
-        parent = PARTS[parent][1]
+        parent = ALL_PARTS[parent][1]
     return False
 
 
-def load_base_mesh(obj_path=None, binding_path=None):
-    """Read the base mesh (OBJ, quads) and its joint binding (JSON) from ``assets/body``.
+def load_base_mesh(obj_path=None, binding_path=None, body="upper"):
+    """Read the base mesh (OBJ, quads) and its joint binding (JSON) from ``assets/body``
+    (``body="seated"``: ``assets/body_seated``, with legs).
 
     Returns
     -------
@@ -154,8 +173,9 @@ def load_base_mesh(obj_path=None, binding_path=None):
     bind_pose : Pose
     reference_shape : SubjectShape
     """
-    obj_path = obj_path or asset_path("body", "base_mesh.obj")
-    binding_path = binding_path or asset_path("body", "binding.json")
+    obj_path = obj_path or asset_path(BODIES[body], "base_mesh.obj")
+    binding_path = binding_path or asset_path(BODIES[body], "binding.json")
+    skeleton = SKELETONS[body]
     vertices, faces = [], []
     with open(obj_path, encoding="utf-8") as f:
         for line_no, line in enumerate(f, 1):
@@ -175,14 +195,18 @@ def load_base_mesh(obj_path=None, binding_path=None):
         raise InputError(
             f"binds {len(names)} vertices but {obj_path} has {len(vertices)}", binding_path
         )
-    unknown = sorted(set(names) - set(JOINT_NAMES))
+    unknown = sorted(set(names) - set(skeleton.joint_names))
     if unknown:
-        raise InputError(f"unknown joints {unknown}", binding_path)
+        raise InputError(f"unknown joints {unknown} for the {body} body", binding_path)
+    bind_pose = Pose.from_dict(binding["bind_pose"]["dof"], binding_path)
+    if bind_pose.skeleton is not skeleton:
+        raise InputError(f"the bind pose has {len(bind_pose.vector)} DOF; the {body} body has "
+                         f"{skeleton.n_dof}", binding_path)
     return (
         np.array(vertices, dtype=np.float64),
         np.array(faces, dtype=np.int64),
         np.array([JOINT_INDEX[n] for n in names], dtype=np.int64),
-        Pose.from_dict(binding["bind_pose"]["dof"], binding_path),
+        bind_pose,
         SubjectShape.from_dict(binding["reference_shape"], binding_path),
     )
 
@@ -203,9 +227,16 @@ class BodyModel:
         Put every vertex of every level on the Catmull-Clark limit surface
         (:func:`glpose.subdivision.limit_operator`): a level is then a polygon inscribed in
         the one smooth skin, not a control polygon that shrinks towards it level by level.
+    body : {"upper", "seated"}
+        The paper's upper body (12 joints, 20 DOF; default) or the seated body with legs
+        and feet (18 joints, 28 DOF; :data:`glpose.skeleton.SEATED`). Poses must have the
+        body's number of DOF.
 
     Attributes
     ----------
+    skeleton : glpose.skeleton.Skeleton
+    parts : dict
+        The body's parts (:data:`PARTS` or :data:`ALL_PARTS`); ``part_names`` their names.
     faces : (F, 4) int64
         Base mesh quads.
     vertex_joint : (N,) int64
@@ -214,20 +245,27 @@ class BodyModel:
         Base vertices in their joint's frame for ``skin_shape`` (``shape`` unless reshaped), metres.
     """
 
-    def __init__(self, shape=None, up=(0.0, 0.0, 1.0), max_level=MAX_LEVEL, limit=True):
-        self.shape, self.limit = shape or SubjectShape(), bool(limit)
+    def __init__(self, shape=None, up=(0.0, 0.0, 1.0), max_level=MAX_LEVEL, limit=True,
+                 body="upper"):
+        if body not in BODIES:
+            raise ValueError(f"unknown body {body!r}; bodies: {', '.join(BODIES)}")
+        self.shape, self.limit, self.body = shape or SubjectShape(), bool(limit), body
+        self.skeleton = SKELETONS[body]
+        self.parts = parts_of(self.skeleton)
+        self.part_names = tuple(self.parts)
         self.up = np.asarray(up, dtype=np.float64)
-        bind_vertices, self.faces, self.vertex_joint, bind_pose, reference = load_base_mesh()
+        bind_vertices, self.faces, self.vertex_joint, bind_pose, reference = \
+            load_base_mesh(body=body)
         bind_T, _ = forward_kinematics(bind_pose.vector, reference, base=np.eye(3))
         inv = np.linalg.inv(bind_T)[self.vertex_joint]  # N x 4 x 4
         local = np.einsum("nab,nb->na", inv[:, :3, :3], bind_vertices) + inv[:, :3, 3]
-        for j, name in enumerate(JOINT_NAMES):
+        for j, name in enumerate(self.skeleton.joint_names):
             mask = self.vertex_joint == j
             if mask.any():
                 local[mask] = self.shape.local_scale(name, local[mask], reference)
         self.local_vertices = local
         self.skin_shape = self.shape  # the shape ``local_vertices`` and the blend weights are for
-        self._skin_scale = None  # (12, 3) per-joint scale of a reshaped view (:meth:`reshaped`)
+        self._skin_scale = None  # (J, 3) per-joint scale of a reshaped view (:meth:`reshaped`)
         self.levels = subdivision_levels(self.faces, len(local), max_level)
         self._blend = {}
 
@@ -235,8 +273,16 @@ class BodyModel:
     def n_base_vertices(self):
         return len(self.local_vertices)
 
+    @property
+    def n_joints(self):
+        return self.skeleton.n_joints
+
+    @property
+    def n_dof(self):
+        return self.skeleton.n_dof
+
     def blend_weights(self, level=DEFAULT_LEVEL, limit=None):
-        """Precomputed skinning of a level: ``u`` (K, 12, 4) float64 with
+        """Precomputed skinning of a level: ``u`` (K, J, 4) float64 with
         ``p_k = sum_j T_j @ u[k, j]`` (module docstring). ``u[k, j, 3]`` is the share of
         joint ``j`` in vertex ``k``; the shares of a vertex sum to 1. ``limit`` overrides
         :attr:`limit` (``blend_weights(0, limit=False)`` is the control cage itself, one
@@ -245,8 +291,8 @@ class BodyModel:
         if (level, limit) not in self._blend:
             S = self.surface_operator(level, limit)
             homogeneous = np.c_[self.local_vertices, np.ones(self.n_base_vertices)]
-            u = np.zeros((S.shape[0], N_JOINTS, 4))
-            for j in range(N_JOINTS):
+            u = np.zeros((S.shape[0], self.n_joints, 4))
+            for j in range(self.n_joints):
                 mask = self.vertex_joint == j
                 if mask.any():
                     u[:, j] = S[:, mask] @ homogeneous[mask]
@@ -298,24 +344,39 @@ class BodyModel:
         view.shape = shape
         one = np.ones((1, 3))
         view._skin_scale = np.array([shape.local_scale(name, one, base)[0]
-                                     for name in JOINT_NAMES])
+                                     for name in self.skeleton.joint_names])
         return view
 
+    def check_poses(self, poses):
+        """``poses`` as a float array (P, D) or (D,), checked to have this body's D DOF."""
+        poses = np.asarray(poses, dtype=np.float64)
+        if poses.ndim not in (1, 2) or poses.shape[-1] != self.n_dof:
+            other = ""
+            if poses.ndim in (1, 2):
+                try:
+                    other = f" (a pose of the {skeleton_for(poses.shape[-1]).name} body)"
+                except ValueError:
+                    pass
+            raise ValueError(f"the {self.body} body takes poses of {self.n_dof} DOF, got shape "
+                             f"{poses.shape}{other}")
+        return poses
+
     def joint_transforms(self, poses, visible=None):
-        """World joint transforms (P, 12, 4, 4) with hidden parts collapsed."""
-        T, _ = forward_kinematics(poses, self.shape, up=self.up)
+        """World joint transforms (P, J, 4, 4) with hidden parts collapsed."""
+        T, _ = forward_kinematics(self.check_poses(poses), self.shape, up=self.up)
         if T.ndim == 3:
             T = T[None]
         T = apply_visibility(T, visible, self.shape)
         if self._skin_scale is not None:  # T_j diag(s_j): the skin scale in the joint frame
-            hidden = hidden_closure(visible)
-            shown = [JOINT_INDEX[j] for p in PART_NAMES if p not in hidden for j in PARTS[p][0]]
+            hidden = hidden_closure(visible, self.parts)
+            shown = [JOINT_INDEX[j] for p in self.part_names if p not in hidden
+                     for j in self.parts[p][0]]
             T[:, shown, :3, :3] *= self._skin_scale[shown][None, :, None, :]
         return T
 
     def joint_positions(self, poses):
-        """World joint positions (P, 12, 3) or (12, 3), metres."""
-        return forward_kinematics(poses, self.shape, up=self.up)[1]
+        """World joint positions (P, J, 3) or (J, 3), metres."""
+        return forward_kinematics(self.check_poses(poses), self.shape, up=self.up)[1]
 
     def cage(self, poses, visible=None):
         """Posed base mesh vertices (P, N, 3), metres (eq. 5 for every skin point)."""
@@ -323,15 +384,16 @@ class BodyModel:
         return np.einsum("pnab,nb->pna", T[..., :3, :3], self.local_vertices) + T[..., :3, 3]
 
     def vertices(self, poses, level=DEFAULT_LEVEL, visible=None):
-        """Posed, subdivided vertices (P, K, 3) float64, metres, for poses (P, 20) or (20,)."""
+        """Posed, subdivided vertices (P, K, 3) float64, metres, for poses (P, D) or (D,)."""
         T = self.joint_transforms(poses, visible)
         return np.einsum("pjab,kjb->pka", T[:, :, :3, :], self.blend_weights(level))
 
     def vertex_parts(self, level=DEFAULT_LEVEL):
-        """Index into :data:`PART_NAMES` of the dominant part of each vertex (K,)."""
+        """Index into :attr:`part_names` of the dominant part of each vertex (K,)."""
         share = self.blend_weights(level)[:, :, 3]
-        part_of_joint = np.array([PART_NAMES.index(JOINT_PART[j]) for j in JOINT_NAMES])
-        totals = np.zeros((len(share), len(PART_NAMES)))
+        part_of_joint = np.array([self.part_names.index(JOINT_PART[j])
+                                  for j in self.skeleton.joint_names])
+        totals = np.zeros((len(share), len(self.part_names)))
         np.add.at(totals.T, part_of_joint, share.T)
         return totals.argmax(axis=1)
 
@@ -369,10 +431,12 @@ def export_mesh(path, vertices, faces, overwrite=False):
 
 
 def save_joints(path, positions, pose=None, overwrite=False):
-    """Write joint positions (12, 3) metres as ``{"units": "m", "joints": {name: [x, y, z]}}``."""
+    """Write joint positions (J, 3) metres (12 joints, or 18 with legs) as
+    ``{"units": "m", "joints": {name: [x, y, z]}}``."""
+    positions = np.asarray(positions)
     data = {
         "units": "m",
-        "joints": {n: [float(c) for c in p] for n, p in zip(JOINT_NAMES, np.asarray(positions))},
+        "joints": {n: [float(c) for c in p] for n, p in zip(JOINT_NAMES, positions)},
     }
     if pose is not None:
         data["dof"] = pose.to_dict()

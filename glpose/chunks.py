@@ -30,7 +30,7 @@ from .calibration import load_rig_checked, world_up
 from .config import CONFIG_FILE, config_text
 from .errors import InputError
 from .fileio import json_text, refuse_existing, write_text_atomic
-from .pipeline import MaskPreparation
+from .pipeline import MaskPreparation, check_fit_options
 from .sequence import (
     RESULTS,
     SHAPE_FILE,
@@ -136,6 +136,7 @@ def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="
 
     out = Path(out)
     _check_out(out)
+    check_fit_options(settings)
     if settings.save_masks:
         raise InputError("--save-masks cannot apply with --chunks (the chunks' shared frames "
                          "would be saved twice); save the masks with a plain glpose track run")
@@ -186,7 +187,7 @@ def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="
                          for t, p, r in zip(trials, parts, records)],
               "overlap": int(overlap), "boundaries": boundaries}
     model = BodyModel(SubjectShape.load(shape_path) if shape_path else SubjectShape(), up=up,
-                      max_level=settings.level)
+                      max_level=settings.level, body=settings.body)
     pinhole = MaskPreparation(rig, up).rig
     with _staged(out, overwrite) as stage:
         text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)

@@ -1,6 +1,7 @@
 """The GL silhouette evaluator: many poses x all cameras -> exact pixel counts (paper eq. 9).
 
-Per batch of P poses the CPU computes the (P, 12, 4, 4) joint transforms and uploads them
+Per batch of P poses the CPU computes the (P, J, 4, 4) joint transforms (J = 12, or 18 for the
+seated body with legs) and uploads them
 (the only per-batch upload besides a few bytes of counter resets); the rest stays on the GPU.
 The joint transforms and the cameras are uniform blocks, not storage buffers: every vertex
 reads them at indices that vary, and llvmpipe reads dynamically indexed storage buffers
@@ -68,7 +69,7 @@ def blend_table(u):
 
     Parameters
     ----------
-    u : (K, 12, 4) float
+    u : (K, J, 4) float
         ``BodyModel.blend_weights(level)``; joint ``j`` takes part in vertex ``k`` when
         ``u[k, j, 3] != 0``.
 
@@ -81,8 +82,8 @@ def blend_table(u):
         number of joints of any vertex.
     """
     u = np.asarray(u, dtype=np.float64)
-    if u.ndim != 3 or u.shape[1:] != (12, 4):
-        raise ValueError(f"blend weights must have shape (K, 12, 4), found {u.shape}")
+    if u.ndim != 3 or u.shape[2] != 4:
+        raise ValueError(f"blend weights must have shape (K, J, 4), found {u.shape}")
     used = u[:, :, 3] != 0
     M = max(int(used.sum(axis=1).max()), 1)
     joints = np.zeros((len(u), M), dtype=np.int32)
@@ -94,7 +95,7 @@ def blend_table(u):
     return joints, weights
 
 
-def triangle_joints(joints, weights, triangles, n_joints=12):
+def triangle_joints(joints, weights, triangles, n_joints):
     """Which joints each triangle's vertices follow.
 
     Parameters
@@ -122,10 +123,10 @@ def split_triangles(transforms, tri_joints):
 
     Parameters
     ----------
-    transforms : (P, 12, 4, 4) float
+    transforms : (P, J, 4, 4) float
         World joint transforms of the group's poses, hidden parts collapsed
         (:func:`glpose.body.apply_visibility`).
-    tri_joints : (T, 12) bool
+    tri_joints : (T, J) bool
         :func:`triangle_joints`.
 
     Returns
@@ -273,7 +274,8 @@ class Evaluator:
             raise ValueError("every base-mesh vertex must follow exactly one joint")
         triangles = model.triangles_at(self.level).astype(np.uint32)
         self.n_vertices, self.n_triangles = len(joints), len(triangles)
-        self._triangles, self._tri_joints = triangles, triangle_joints(joints, weights, triangles)
+        self._triangles = triangles
+        self._tri_joints = triangle_joints(joints, weights, triangles, model.n_joints)
         self._subsets = {}  # triangle mask bytes -> (vao, triangles) of that subset
         self._fixed = None  # (tiles per row, rows, depth, fbo, slots) of the fixed-part atlas
         self._fixed_keys = {}  # slot -> what its tiles hold (fixed triangles and transforms)
@@ -292,13 +294,15 @@ class Evaluator:
         self._joints = self._skinned = self._boxes = self._counts = self._slots = None
         ctx = activate(self.ctx)
         # the joint transforms are a uniform block (skin.comp): at most this many particles
-        self._max_chunk = max(int(info["GL_MAX_UNIFORM_BLOCK_SIZE"]) // (12 * 64), 1)
+        self.n_joints = model.n_joints
+        J = {"N_JOINTS": self.n_joints}
+        self._max_chunk = max(int(info["GL_MAX_UNIFORM_BLOCK_SIZE"]) // (self.n_joints * 64), 1)
         self._skin = load_program(ctx, compute="skin.comp",
                                   defines={"BLEND_SLOTS": joints.shape[1],
-                                           "MAX_CHUNK": self._max_chunk})
+                                           "MAX_CHUNK": self._max_chunk, **J})
         C = {"N_CAMERAS": len(self.cameras)}
         self._bounds = load_program(ctx, compute="bounds.comp",
-                                    defines={"MAX_CHUNK": self._max_chunk, **C})
+                                    defines={"MAX_CHUNK": self._max_chunk, **C, **J})
         self._count = load_program(ctx, compute="count.comp", defines=C)
         programs = [load_program(ctx, "silhouette.vert", "silhouette.frag", defines=C),
                     load_program(ctx, "silhouette.vert", "silhouette.frag",
@@ -372,7 +376,7 @@ class Evaluator:
         if chunk > self._chunk:
             self._free(self._joints, self._skinned, self._boxes, self._slots)
             # the whole declared uniform block, whatever the chunk
-            self._joints = self._new(ctx.buffer(reserve=self._max_chunk * 12 * 64))
+            self._joints = self._new(ctx.buffer(reserve=self._max_chunk * self.n_joints * 64))
             self._slots = self._new(ctx.buffer(reserve=chunk * 4))  # per particle
             self._skinned = self._new(ctx.buffer(reserve=chunk * self.n_vertices * 16))
             self._boxes = self._new(ctx.buffer(reserve=chunk * C * 16))
@@ -474,13 +478,13 @@ class Evaluator:
             :meth:`set_observed`).
         """
         t0 = time.perf_counter()
-        T = self.model.joint_transforms(_check_poses(poses), visible)
+        T = self.model.joint_transforms(_check_poses(poses, self.model), visible)
         counts, _ = self._run(T, write_mask=False)
         self.last_timings["kinematics"] = self._t_start - t0
         return counts[..., 0], counts[..., 1]
 
     def evaluate_transforms(self, transforms, groups=None):
-        """:meth:`evaluate` for world joint transforms (P, 12, 4, 4) float, metres, hidden
+        """:meth:`evaluate` for world joint transforms (P, J, 4, 4) float, metres, hidden
         parts already collapsed (:meth:`glpose.body.BodyModel.joint_transforms`).
 
         ``groups`` (sizes summing to P, in batch order) says which consecutive poses belong
@@ -511,15 +515,16 @@ class Evaluator:
         model_pixels, overlap_pixels : (P, C) int64
             Only with ``with_counts``.
         """
-        T = self.model.joint_transforms(_check_poses(poses), visible)
+        T = self.model.joint_transforms(_check_poses(poses, self.model), visible)
         counts, masks = self._run(T, write_mask=True)
         return (masks, counts[..., 0], counts[..., 1]) if with_counts else masks
 
     def _run(self, transforms, write_mask, groups=None):
         self._check_open()
         T = np.asarray(transforms, dtype=np.float64)
-        if T.ndim != 4 or T.shape[1:] != (12, 4, 4):
-            raise ValueError(f"joint transforms must have shape (P, 12, 4, 4), found {T.shape}")
+        J = self.n_joints
+        if T.ndim != 4 or T.shape[1:] != (J, 4, 4):
+            raise ValueError(f"joint transforms must have shape (P, {J}, 4, 4), found {T.shape}")
         P, C, (tw, th) = len(T), len(self.cameras), self.tile_size
         groups = [P] if groups is None else [int(g) for g in groups]
         if any(g < 0 for g in groups) or sum(groups) != P:
@@ -780,12 +785,10 @@ class Evaluator:
             out[i // C, i % C, : cam.height, : cam.width] = tile > 0
 
 
-def _check_poses(poses):
-    poses = np.asarray(getattr(poses, "vector", poses), dtype=np.float64)
+def _check_poses(poses, model):
+    poses = model.check_poses(getattr(poses, "vector", poses))
     if poses.ndim == 1:
         poses = poses[None]
-    if poses.ndim != 2 or poses.shape[1] != 20:
-        raise ValueError(f"poses must have shape (P, 20) or (20,), found {poses.shape}")
     if not np.isfinite(poses).all():
         raise ValueError("poses must be finite")
     return poses

@@ -14,12 +14,13 @@ axis, as in :func:`glpose.skeleton.base_rotation`.
 
 BVH layout
 ----------
-The BVH skeleton has the 12 joints of :data:`glpose.skeleton.JOINTS`, under their glpose
+The BVH skeleton has the 12 joints of :data:`glpose.skeleton.JOINTS` (18 with the seated
+body's legs, :data:`glpose.skeleton.SEATED`, whose poses have 28 DOF), under their glpose
 names and with the same parents; the three clavicle orientations are three sibling joints
 (``clavicle_neck``, ``clavicle_left``, ``clavicle_right``) with the same offset from the
 root. The leaves ``head_top``, ``l_wrist`` and ``r_wrist`` are full ``JOINT`` entries (three
 rotation channels, always zero) each ending in an ``End Site`` :data:`END_SITE_LENGTH`
-further along its incoming bone, so every one of the 12 joint positions is a named BVH
+further along its incoming bone, so every one of the joint positions is a named BVH
 joint that a reader can recover.
 
 Rest rotations are folded into the channels. Let ``C_j`` be joint ``j``'s rest orientation
@@ -51,12 +52,13 @@ from .body import DEFAULT_LEVEL, export_mesh
 from .fileio import write_bytes_atomic, write_text_atomic
 from .shape import SubjectShape
 from .skeleton import (
-    JOINT_NAMES,
     N_DOF,
     N_JOINTS,
-    PARENTS,
+    SEATED,
+    SKELETONS,
     forward_kinematics,
     joint_offsets,
+    skeleton_for,
 )
 
 UNIT_SCALE = {"m": 1.0, "cm": 100.0, "mm": 1000.0}  # BVH length units, per metre
@@ -64,7 +66,20 @@ END_SITE_LENGTH = 0.05  # End Site beyond each leaf joint along its bone, metres
 DEFAULT_FRAME_TIME = 1.0 / 25.0  # seconds per frame (25 fps video)
 MESH_FORMATS = ("obj", "ply", "glb")
 _GIMBAL_EPS = 1e-9  # |cos| of the middle Euler angle below which the twist is set to 0
-_CHILDREN = [[c for c in range(N_JOINTS) if PARENTS[c] == j] for j in range(N_JOINTS)]
+
+
+def _children(skeleton):
+    """Child joints of every joint of ``skeleton`` (in joint order)."""
+    return [[c for c in range(skeleton.n_joints) if skeleton.parents[c] == j]
+            for j in range(skeleton.n_joints)]
+
+
+def _joint_skeleton(n_joints):
+    """The skeleton with ``n_joints`` joints (12: the paper's; 18: the seated body)."""
+    for skeleton in SKELETONS.values():
+        if skeleton.n_joints == n_joints:
+            return skeleton
+    return None
 
 
 EXPORT_UPS = ("y", "z", "keep")
@@ -76,6 +91,14 @@ TRC_MARKERS = (("Hip", "root"), ("Neck", "clavicle_neck"), ("HeadBase", "head_ba
                ("Head", "head_top"), ("LShoulder", "l_shoulder"), ("LElbow", "l_elbow"),
                ("LWrist", "l_wrist"), ("RShoulder", "r_shoulder"), ("RElbow", "r_elbow"),
                ("RWrist", "r_wrist"))
+TRC_LEG_MARKERS = (("LHip", "l_hip"), ("LKnee", "l_knee"), ("LAnkle", "l_ankle"),
+                   ("RHip", "r_hip"), ("RKnee", "r_knee"), ("RAnkle", "r_ankle"))
+
+
+def trc_markers(n_joints=N_JOINTS):
+    """(marker, joint) pairs written for joint positions of ``n_joints`` joints: the
+    :data:`TRC_MARKERS`, and with the seated body's legs :data:`TRC_LEG_MARKERS` too."""
+    return TRC_MARKERS + (TRC_LEG_MARKERS if n_joints == SEATED.n_joints else ())
 
 
 def export_rotation(up, export_up="y"):
@@ -112,9 +135,9 @@ def _check_poses(poses, path=None):
     poses = np.asarray(poses, dtype=np.float64)
     if poses.ndim == 1:
         poses = poses[None]
-    if poses.ndim != 2 or poses.shape[1] != N_DOF or poses.shape[0] == 0:
-        raise ValueError(f"{where}poses must have shape (F, {N_DOF}) with F >= 1, got "
-                         f"{poses.shape}")
+    if poses.ndim != 2 or poses.shape[1] not in (N_DOF, SEATED.n_dof) or poses.shape[0] == 0:
+        raise ValueError(f"{where}poses must have shape (F, {N_DOF}) (or (F, {SEATED.n_dof}) "
+                         f"with legs) with F >= 1, got {poses.shape}")
     if not np.isfinite(poses).all():
         raise ValueError(f"{where}refusing to write non-finite poses (NaN or Infinity)")
     return poses
@@ -146,10 +169,12 @@ def euler_xzy_degrees(rotations):
     return np.degrees(np.stack([x, z, y], axis=-1))
 
 
-def bvh_rest_rotations():
-    """Rest orientation ``C_j`` (12, 3, 3) of every joint frame in the model frame
-    (the zero pose with an identity base); ``C_root = I``."""
-    T, _ = forward_kinematics(np.zeros(N_DOF), SubjectShape(), base=np.eye(3))  # any lengths
+def bvh_rest_rotations(skeleton=None):
+    """Rest orientation ``C_j`` (J, 3, 3) of every joint frame in the model frame
+    (the zero pose with an identity base); ``C_root = I``. Default the paper's skeleton."""
+    skeleton = skeleton or SKELETONS["upper"]
+    T, _ = forward_kinematics(np.zeros(skeleton.n_dof), SubjectShape(),
+                              base=np.eye(3))  # any lengths
     return T[:, :3, :3]
 
 
@@ -158,8 +183,8 @@ def bvh_channels(poses, shape, up=(0.0, 0.0, 1.0), axes=None):
 
     Parameters
     ----------
-    poses : (F, 20) array_like
-        Radians / metres, eq. 8 order.
+    poses : (F, D) array_like
+        Radians / metres, eq. 8 order (D = 20, or 28 with the seated body's legs).
     shape : glpose.shape.SubjectShape
     up : (3,) array_like
         World up direction (see :func:`glpose.skeleton.base_rotation`).
@@ -168,32 +193,35 @@ def bvh_channels(poses, shape, up=(0.0, 0.0, 1.0), axes=None):
 
     Returns
     -------
-    offsets : (12, 3) float64
+    offsets : (J, 3) float64
         BVH ``OFFSET`` of each joint in its parent's BVH frame, metres (root: zeros).
-    end_sites : (12, 3) float64
+    end_sites : (J, 3) float64
         ``End Site`` offset of each leaf joint, metres; zeros for inner joints.
     root_position : (F, 3) float64
         Root location, metres, world (or export) frame.
-    angles : (F, 12, 3) float64
+    angles : (F, J, 3) float64
         ``(Xrotation, Zrotation, Yrotation)`` of every joint, degrees.
     """
     poses = _check_poses(poses)
-    C = bvh_rest_rotations()
+    skeleton = skeleton_for(poses.shape[1])
+    parents, n_joints = skeleton.parents, skeleton.n_joints
+    C = bvh_rest_rotations(skeleton)
     W, X = forward_kinematics(poses, shape, up=up)
     if axes is not None:  # the whole motion turned into the export frame
         A = np.asarray(axes, dtype=np.float64)
         W = W.copy()
         W[..., :3, :3] = A @ W[..., :3, :3]
         X = X @ A.T
-    B = W[..., :3, :3] @ np.swapaxes(C, -1, -2)  # F x 12 x 3 x 3: B_j = W_j C_j^-1
+    B = W[..., :3, :3] @ np.swapaxes(C, -1, -2)  # F x J x 3 x 3: B_j = W_j C_j^-1
     Q = B.copy()
-    Q[:, 1:] = np.swapaxes(B[:, PARENTS[1:]], -1, -2) @ B[:, 1:]  # B_parent^-1 B_j
-    local = joint_offsets(shape)
-    offsets = np.zeros((N_JOINTS, 3))
-    offsets[1:] = np.einsum("jab,jb->ja", C[PARENTS[1:]], local[1:])
-    end_sites = np.zeros((N_JOINTS, 3))
-    for j in range(N_JOINTS):
-        if not _CHILDREN[j]:
+    Q[:, 1:] = np.swapaxes(B[:, parents[1:]], -1, -2) @ B[:, 1:]  # B_parent^-1 B_j
+    local = joint_offsets(shape, skeleton)
+    offsets = np.zeros((n_joints, 3))
+    offsets[1:] = np.einsum("jab,jb->ja", C[parents[1:]], local[1:])
+    end_sites = np.zeros((n_joints, 3))
+    children = _children(skeleton)
+    for j in range(n_joints):
+        if not children[j]:
             d = C[j] @ local[j]
             end_sites[j] = END_SITE_LENGTH * d / np.linalg.norm(d)
     return offsets, end_sites, X[:, 0].copy(), euler_xzy_degrees(Q)
@@ -204,20 +232,21 @@ def _fmt(values):
     return " ".join(f"{v:.6f}" for v in values)
 
 
-def _hierarchy(j, depth, offsets, end_sites, lines, order):
+def _hierarchy(j, depth, offsets, end_sites, lines, order, skeleton):
     """Append joint ``j``'s HIERARCHY block (and its subtree) to ``lines``, depth first."""
     pad = "\t" * depth
     order.append(j)
+    children = _children(skeleton)[j]
     if j == 0:
-        lines.append(f"ROOT {JOINT_NAMES[j]}")
+        lines.append(f"ROOT {skeleton.joint_names[j]}")
         channels = "CHANNELS 6 Xposition Yposition Zposition Xrotation Zrotation Yrotation"
     else:
-        lines.append(f"{pad}JOINT {JOINT_NAMES[j]}")
+        lines.append(f"{pad}JOINT {skeleton.joint_names[j]}")
         channels = "CHANNELS 3 Xrotation Zrotation Yrotation"
     lines.extend([f"{pad}{{", f"{pad}\tOFFSET {_fmt(offsets[j])}", f"{pad}\t{channels}"])
-    for c in _CHILDREN[j]:
-        _hierarchy(c, depth + 1, offsets, end_sites, lines, order)
-    if not _CHILDREN[j]:
+    for c in children:
+        _hierarchy(c, depth + 1, offsets, end_sites, lines, order, skeleton)
+    if not children:
         lines.extend([f"{pad}\tEnd Site", f"{pad}\t{{",
                       f"{pad}\t\tOFFSET {_fmt(end_sites[j])}", f"{pad}\t}}"])  # fmt: skip
     lines.append(f"{pad}}}")
@@ -231,8 +260,9 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
     ----------
     path : str or os.PathLike
         Output ``.bvh`` file; written atomically.
-    poses : (F, 20) or (20,) array_like, float
-        One pose per frame, eq. 8 order: root location in metres, angles in **radians**.
+    poses : (F, D) or (D,) array_like, float
+        One pose per frame, eq. 8 order: root location in metres, angles in **radians**
+        (D = 20; 28 with the seated body's legs, which then get their joints in the file).
     shape : glpose.shape.SubjectShape
         Limb lengths of the subject (the HIERARCHY offsets).
     up : (3,) array_like
@@ -256,12 +286,13 @@ def write_bvh(path, poses, shape, up=(0.0, 0.0, 1.0), frame_time=DEFAULT_FRAME_T
     frame_time = float(frame_time)
     if not np.isfinite(frame_time) or frame_time <= 0:
         raise ValueError(f"frame_time must be a positive number of seconds, got {frame_time}")
-    offsets, end_sites, root_position, angles = bvh_channels(_check_poses(poses, path), shape, up,
-                                                          axes)
+    poses = _check_poses(poses, path)
+    offsets, end_sites, root_position, angles = bvh_channels(poses, shape, up, axes)
     scale = UNIT_SCALE[units]
     lines = ["HIERARCHY"]
     order = []  # joints in file (depth-first) order: the order of the MOTION columns
-    _hierarchy(0, 0, offsets * scale, end_sites * scale, lines, order)
+    _hierarchy(0, 0, offsets * scale, end_sites * scale, lines, order,
+               skeleton_for(poses.shape[1]))
     n = len(root_position)
     lines += ["MOTION", f"Frames: {n}", f"Frame Time: {frame_time:.8f}"]
     motion = np.concatenate([root_position * scale, angles[:, order].reshape(n, -1)], axis=1)
@@ -276,9 +307,9 @@ def _check_joints(joint_positions, path):
     X = np.asarray(joint_positions, dtype=np.float64)
     if X.ndim == 2:
         X = X[None]
-    if X.ndim != 3 or X.shape[1:] != (N_JOINTS, 3) or len(X) == 0:
-        raise ValueError(f"joint_positions must have shape (F, {N_JOINTS}, 3) with F >= 1, got "
-                         f"{X.shape}")
+    if X.ndim != 3 or X.shape[2] != 3 or _joint_skeleton(X.shape[1]) is None or len(X) == 0:
+        raise ValueError(f"joint_positions must have shape (F, {N_JOINTS}, 3) (or "
+                         f"(F, {SEATED.n_joints}, 3) with legs) with F >= 1, got {X.shape}")
     if not np.isfinite(X).all():
         raise ValueError(f"{os.fspath(path)}: refusing to write non-finite joint positions "
                          "(NaN or Infinity)")
@@ -309,8 +340,9 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False,
     ----------
     path : str or os.PathLike
         Output ``.csv`` file; written atomically.
-    joint_positions : (F, 12, 3) or (12, 3) array_like, float
-        Joint positions, metres, in :data:`glpose.skeleton.JOINT_NAMES` order.
+    joint_positions : (F, J, 3) or (J, 3) array_like, float
+        Joint positions, metres, in skeleton order (J = 12: :data:`glpose.skeleton.JOINT_NAMES`;
+        18 with the seated body's legs after them).
     frame_indices : (F,) array_like of int, optional
         Frame number of each row (default ``0 .. F-1``).
     overwrite : bool
@@ -339,7 +371,8 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False,
         raise ValueError(f"times must be {len(X)} numbers, got {len(stamps)}")
     columns = {k: _check_column(v, len(X), f"column {k!r}") for k, v in (columns or {}).items()}
     header = ["frame"] + (["time_s"] if stamps else []) + [
-        f"{name}_{axis}" for name in JOINT_NAMES for axis in "xyz"] + list(columns)
+        f"{name}_{axis}" for name in _joint_skeleton(X.shape[1]).joint_names for axis in "xyz"
+    ] + list(columns)
     rows = [",".join(header)]
     for k, (i, x) in enumerate(zip(frames, X)):
         cells = [f"{v:.6f}" for v in x.ravel()] + [_cell(c[k]) for c in columns.values()]
@@ -350,8 +383,8 @@ def write_joints_csv(path, joint_positions, frame_indices=None, overwrite=False,
 
 
 def _markers(X):
-    """The :data:`TRC_MARKERS` positions (F, M, 3) of joint positions (F, 12, 3)."""
-    return X[:, [JOINT_NAMES.index(j) for _, j in TRC_MARKERS]]
+    """The :func:`trc_markers` positions (F, M, 3) of joint positions (F, J, 3)."""
+    return X[:, [SEATED.joint_index[j] for _, j in trc_markers(X.shape[1])]]
 
 
 def _check_rate(rate):
@@ -370,7 +403,7 @@ def write_trc(path, joint_positions, times, rate, units="mm", overwrite=False):
     NumMarkers Units OrigDataRate OrigDataStartFrame OrigNumFrames`` and their values, the
     ``Frame# Time`` and marker-name line, the ``X1 Y1 Z1 ...`` line, a blank line, then one
     tab-separated row per frame (``Frame#`` counts from 1). The markers are
-    :data:`TRC_MARKERS` (Pose2Sim's names where it has one). OpenSim refuses rows with
+    :func:`trc_markers` (Pose2Sim's names where it has one). OpenSim refuses rows with
     more columns than ``2 + 3 * NumMarkers``, so the file holds positions only; the
     per-part confidence is in ``joints.csv`` and ``results.jsonl``.
 
@@ -394,10 +427,11 @@ def write_trc(path, joint_positions, times, rate, units="mm", overwrite=False):
     """
     if units not in UNIT_SCALE:
         raise ValueError(f"unknown TRC units {units!r}; valid: {', '.join(UNIT_SCALE)}")
-    X = _markers(_check_joints(joint_positions, path)) * UNIT_SCALE[units]
+    joints = _check_joints(joint_positions, path)
+    X = _markers(joints) * UNIT_SCALE[units]
     times = _check_column(times, len(X), "times")
     rate = _check_rate(rate)
-    names = [m for m, _ in TRC_MARKERS]
+    names = [m for m, _ in trc_markers(joints.shape[1])]
     path = os.fspath(path)
     n, m = len(X), len(names)
     lines = [f"PathFileType\t4\t(X/Y/Z)\t{os.path.basename(path)}",
@@ -427,7 +461,7 @@ def c3d_screen_axes(up):
 def write_c3d(path, joint_positions, rate, first_frame=1, up=(0.0, 1.0, 0.0), overwrite=False):
     """Write joint positions as a C3D file through the ``c3d`` package (millimetres).
 
-    One point per :data:`TRC_MARKERS` entry, labelled with its name; residual 0 (a valid,
+    One point per :func:`trc_markers` entry, labelled with its name; residual 0 (a valid,
     reconstructed point) in every frame. ``POINT:X_SCREEN``/``Y_SCREEN`` declare the axes
     (:func:`c3d_screen_axes`: ``+X``/``+Y`` for a Y-up file, ``+X``/``+Z`` for Z-up), so C3D
     viewers show it upright.
@@ -456,9 +490,10 @@ def write_c3d(path, joint_positions, rate, first_frame=1, up=(0.0, 1.0, 0.0), ov
 
     import c3d
 
-    X = _markers(_check_joints(joint_positions, path)) * UNIT_SCALE["mm"]
+    joints = _check_joints(joint_positions, path)
+    X = _markers(joints) * UNIT_SCALE["mm"]
     writer = c3d.Writer(point_rate=_check_rate(rate), point_units="mm  ")
-    writer.set_point_labels([m for m, _ in TRC_MARKERS])
+    writer.set_point_labels([m for m, _ in trc_markers(joints.shape[1])])
     writer.set_start_frame(max(1, int(first_frame)))
     writer.set_screen_axis(*c3d_screen_axes(up))
     points = np.zeros((X.shape[1], 5), np.float32)  # x, y, z, residual, camera mask

@@ -22,7 +22,14 @@ from .errors import InputError
 from .evaluator import Evaluator
 from .fileio import check_writable, refuse_existing, write_json, write_png, write_text_atomic
 from .overlap import dump_paths, dump_pose
-from .pipeline import FitOptions, MaskPreparation, fit_silhouettes, load_masks, result_dict
+from .pipeline import (
+    FitOptions,
+    MaskPreparation,
+    check_fit_options,
+    fit_silhouettes,
+    load_masks,
+    result_dict,
+)
 from .plot import convergence_plot
 from .shape import SubjectShape
 
@@ -96,6 +103,7 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
         When the result cannot be written (a full disk): the exception carries the result as
         its ``result`` attribute, so the caller can still show it.
     """
+    check_fit_options(settings, crop=settings.crop)
     if settings.calib is None or settings.masks is None:
         raise InputError("FitSettings needs calib (a calibration) and masks (a folder of "
                          f"<camera>.png silhouettes); got calib={settings.calib!r}, "
@@ -112,7 +120,7 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
     prepare = MaskPreparation(rig, up, shape if settings.crop else None)
     masks = prepare(load_masks(settings.masks, rig))
     rig = prepare.rig
-    model = BodyModel(shape, up=up, max_level=settings.level)
+    model = BodyModel(shape, up=up, max_level=settings.level, body=settings.body)
     try:
         with Evaluator(model, rig, level=settings.level, scale=settings.scale) as ev:
             ev.set_observed(masks)

@@ -16,17 +16,16 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .body import PART_NAMES, PARTS, descends
+from .body import ALL_PARTS, JOINT_INDEX, PART_NAMES, descends
 from .fitness import POOR_PART_PRECISION, get_fitness, quality_report
 from .hull import SilhouetteTest
 from .optimisers import PSOOptimiser
 from .pso import PSOResult, run_swarms_batched
-from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINTS, N_DOF
+from .skeleton import DOF_NAMES, SEATED
 
+# The paper's DOF keep their indices in the seated body's vector, so its index serves both.
+DOF_INDEX = SEATED.dof_index
 BETA0 = DOF_INDEX["beta0"]  # the torso's facing: its twist about the spine (eq. 3)
-# Child joints of every joint (the bones hanging from it), for screening.
-CHILDREN = {i: [c for c, (_, parent) in enumerate(JOINTS) if parent == i]
-            for i in range(len(JOINTS))}
 
 
 @dataclass(frozen=True)
@@ -146,6 +145,18 @@ PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, preselect=0, pivot=(
 FULL = (Stage("full", DOF_NAMES, PART_NAMES, 60, "full"),)
 COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start=0.5,
                       init_sigma=0.03)
+# The seated body (beyond the paper): each leg is a sub-chain like an arm, fitted in the same
+# lockstep batches, the thigh (flexion, abduction) with the arms' upper arms from hull-screened
+# starts and the shank (the thigh's twist, knee flexion) with the forearms.
+LEG_STAGES = (
+    Stage("left thigh", ("alpha8", "gamma8"), ("left_thigh",), 20, "upper", screen=2000),
+    Stage("right thigh", ("alpha10", "gamma10"), ("right_thigh",), 20, "upper", screen=2000),
+    Stage("left shank", ("beta8", "alpha9"), ("left_shank",), 20, "lower", screen=500,
+          preselect=40),
+    Stage("right shank", ("beta10", "alpha11"), ("right_shank",), 20, "lower", screen=500,
+          preselect=40),
+)
+SEATED_HIERARCHICAL = HIERARCHICAL[:5] + LEG_STAGES[:2] + HIERARCHICAL[5:] + LEG_STAGES[2:]
 
 
 def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
@@ -161,13 +172,15 @@ def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
     torso with the head and arms kept in place, an upper-arm block moves the upper arm with
     the wrist kept in place. Without it a block can only move its descendants rigidly with
     it, which the already fitted limbs veto. Stage names and groups are prefixed with
-    ``label`` (a second pass gets another, so the two read apart in plots and results)."""
+    ``label`` (a second pass gets another, so the two read apart in plots and results).
+    "Every part" is every part the stages fit (the seated body's legs with its stages)."""
     out = []
+    whole = tuple(p for p in ALL_PARTS if any(p in s.parts for s in stages))
     for s in stages:
         below = [t for t in stages if any(descends(p, q) for p in t.parts for q in s.parts)]
-        hold = tuple(j for t in below for p in t.parts for j in PARTS[p][0])
+        hold = tuple(j for t in below for p in t.parts for j in ALL_PARTS[p][0])
         hold_by = tuple(n for t in below for n in t.dofs if n not in s.dofs)
-        out.append(replace(s, name=f"{label} {s.name}", parts=PART_NAMES, n_changes=n_changes,
+        out.append(replace(s, name=f"{label} {s.name}", parts=whole, n_changes=n_changes,
                            group=f"{label} {s.group}", w_start=0.5, init_sigma=sigma,
                            restarts=1, screen=0, preselect=0, hold=tuple(dict.fromkeys(hold)),
                            hold_by=tuple(dict.fromkeys(hold_by)), mirror=False,
@@ -177,6 +190,7 @@ def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
 
 
 REFINEMENT = refinement(HIERARCHICAL)
+SEATED_REFINEMENT = refinement(SEATED_HIERARCHICAL)
 
 
 class _NoSwarm:
@@ -233,6 +247,8 @@ _ARM_CHAINS = ((("alpha2", "gamma2"), ("alpha3", "gamma3", "beta3", "alpha4"),
                (("alpha5", "gamma5"), ("alpha6", "gamma6", "beta6", "alpha7"),
                 ("r_elbow", "r_wrist")))
 _TORSO_DOFS = ("root_x", "root_y", "root_z", "alpha0", "beta0", "gamma0")
+_LEG_CHAINS = ((("alpha8", "gamma8", "beta8", "alpha9"), ("l_knee", "l_ankle")),
+               (("alpha10", "gamma10", "beta10", "alpha11"), ("r_knee", "r_ankle")))
 
 
 def compass_moves(blocks=REFINEMENT):
@@ -240,25 +256,36 @@ def compass_moves(blocks=REFINEMENT):
     block's hold (a torso DOF holds the head, shoulders, elbows and wrists, the clavicles
     re-solved; an upper-arm DOF holds the elbow and wrist by the forearm); each clavicle DOF
     holding the elbow and wrist by the whole arm below it; and each torso DOF holding the
-    head top, elbows and wrists by the neck and arm DOF (the clavicles turn with the torso)."""
+    head top, elbows and wrists by the neck and arm DOF (the clavicles turn with the torso),
+    and, for blocks with legs, the knees and ankles by the leg DOF (a seated person who sinks
+    or leans keeps the feet where they are)."""
     moves = [replace(s, name=f"move {d}", dofs=(d,), pivot=()) for s in blocks for d in s.dofs]
+    whole = blocks[0].parts
     for clavicle, below, held in _ARM_CHAINS:
-        moves += [Stage(f"move {d} (arm held)", (d,), PART_NAMES, 10, "compass", hold=held,
+        moves += [Stage(f"move {d} (arm held)", (d,), whole, 10, "compass", hold=held,
                         hold_by=below) for d in clavicle]
     limbs = ("alpha1", "gamma1") + _ARM_CHAINS[0][1] + _ARM_CHAINS[1][1]
     hands = ("head_top",) + _ARM_CHAINS[0][2] + _ARM_CHAINS[1][2]
-    moves += [Stage(f"move {d} (hands held)", (d,), PART_NAMES, 10, "compass", hold=hands,
+    if any(d in s.dofs for s in blocks for d in _LEG_CHAINS[0][0]):
+        limbs += _LEG_CHAINS[0][0] + _LEG_CHAINS[1][0]
+        hands += _LEG_CHAINS[0][1] + _LEG_CHAINS[1][1]
+    moves += [Stage(f"move {d} (hands held)", (d,), whole, 10, "compass", hold=hands,
                     hold_by=limbs) for d in _TORSO_DOFS]
     return tuple(moves)
 
 
 COMPASS = CompassStage("compass", compass_moves())
+SEATED_COMPASS = CompassStage("compass", compass_moves(SEATED_REFINEMENT),
+                              parts=SEATED_REFINEMENT[0].parts)
 # Before the beam decides (REFINEMENT's first block), each facing hypothesis is polished with
 # a short compass: the arms fitted to a torso turned 20-40 degrees off can make the wrong
 # facing cost less than the right one until both are polished (random rigs, seed 1: 10 of 16
 # poses within 50 mm against 7 without it; seed 0: 11 of 16 either way).
 HYPOTHESIS_COMPASS = replace(COMPASS, name="compass hypothesis", group="compass hypothesis",
                              budget=300)
+SEATED_HYPOTHESIS_COMPASS = replace(SEATED_COMPASS, name=HYPOTHESIS_COMPASS.name,
+                                    group=HYPOTHESIS_COMPASS.group,
+                                    budget=HYPOTHESIS_COMPASS.budget)
 ARMS = (("left_upper_arm", "left_lower_arm"), ("right_upper_arm", "right_lower_arm"))
 
 
@@ -294,10 +321,10 @@ class ArmHypotheses(_NoSwarm):
 ARM_HYPOTHESES = ArmHypotheses()
 
 
-def _arm_moves(dofs):
-    """The :data:`COMPASS` moves of the DOF ``dofs`` (an arm's clavicle, upper arm and
-    elbow, or both arms')."""
-    return tuple(m for m in COMPASS.moves if m.dofs[0] in dofs)
+def _arm_moves(dofs, compass=COMPASS):
+    """The moves of ``compass`` (default :data:`COMPASS`) of the DOF ``dofs`` (an arm's
+    clavicle, upper arm and elbow, or both arms')."""
+    return tuple(m for m in compass.moves if m.dofs[0] in dofs)
 # The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
 # again for a failing arm, before a compass of that arm's moves.
 _ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
@@ -318,14 +345,29 @@ SCHEDULES = {
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
+# The seated body's schedules: the same with the leg stages, the whole-body stages over all
+# 28 DOF and 10 parts. The paper's experiments (paper-*) have no seated form.
+_SEATED_WHOLE = SEATED_REFINEMENT[0].parts
+SEATED_COMBINED_STEP = replace(COMBINED_STEP, dofs=SEATED.dof_names, parts=_SEATED_WHOLE)
+SEATED_ARM_HYPOTHESES = replace(ARM_HYPOTHESES, parts=_SEATED_WHOLE)
+SEATED_SCHEDULES = {
+    "hierarchical": SEATED_HIERARCHICAL,
+    "full": (replace(FULL[0], dofs=SEATED.dof_names, parts=_SEATED_WHOLE),),
+    "combined": SEATED_HIERARCHICAL + (SEATED_HYPOTHESIS_COMPASS,) + SEATED_REFINEMENT
+    + (replace(SEATED_COMBINED_STEP, n_changes=30), SEATED_ARM_HYPOTHESES, SEATED_COMPASS),
+}
+SCHEDULES_BY_BODY = {"upper": SCHEDULES, "seated": SEATED_SCHEDULES}
 
 
-def get_schedule(name):
-    """Stages of a named schedule; unknown names list the valid ones."""
+def get_schedule(name, body="upper"):
+    """Stages of a named schedule for a body (``"upper"``: the paper's; ``"seated"``: with
+    legs); unknown names list the valid ones."""
+    schedules = SCHEDULES_BY_BODY[body]
     try:
-        return SCHEDULES[name]
+        return schedules[name]
     except KeyError:
-        raise ValueError(f"unknown method {name!r}; valid: {', '.join(SCHEDULES)}") from None
+        raise ValueError(f"unknown method {name!r} for the {body} body; valid: "
+                         f"{', '.join(schedules)}") from None
 
 
 @dataclass
@@ -379,6 +421,14 @@ class Fitter:
                  progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET):
         self.evaluator, self.model = evaluator, model
         self.bounds = np.asarray(bounds, dtype=np.float64)
+        if self.bounds.shape != (2, model.n_dof):
+            raise ValueError(f"the {model.body} body's search bounds have shape "
+                             f"(2, {model.n_dof}), got {self.bounds.shape}")
+        self.whole = model.part_names  # every part: the whole-body evaluations
+        self.compass = SEATED_COMPASS if model.skeleton.has_legs else COMPASS
+        parents = model.skeleton.parents  # child joints of every joint, for screening
+        self.children = {i: [c for c, p in enumerate(parents) if p == i]
+                         for i in range(len(parents))}
         self.fitness_name = fitness
         self.fitness = get_fitness(fitness)
         self.n_particles = n_particles
@@ -474,8 +524,8 @@ class Fitter:
         keep = keep or self.n_particles
         X = self.rng.uniform(lo, hi, (max(stage.screen, keep), len(idx)))
         joints = self.model.joint_positions(self._place(stage, pose, X))  # (M, 12, 3)
-        bones = [(JOINT_INDEX[j], c) for part in stage.parts for j in PARTS[part][0]
-                 for c in CHILDREN[JOINT_INDEX[j]]]
+        bones = [(JOINT_INDEX[j], c) for part in stage.parts for j in ALL_PARTS[part][0]
+                 for c in self.children[JOINT_INDEX[j]]]
         t = np.array([0.25, 0.5, 0.75, 1.0])[None, :, None, None]
         a = joints[:, [j for j, _ in bones]][:, None]
         b = joints[:, [c for _, c in bones]][:, None]
@@ -603,7 +653,7 @@ class Fitter:
                     fitted |= {p for st in unit for p in st.parts}
             fitted |= {p for st in group for p in st.parts}
         pose[BETA0] = wrap_angle(pose[BETA0])
-        cost, (m, o) = self.costs_batch([(pose[None], PART_NAMES)], counts=True)
+        cost, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
         return FitResult(pose, float(cost[0]), results, self.evaluations - evals0,
                          time.perf_counter() - t0, (m[0], o[0]))
 
@@ -618,7 +668,7 @@ class Fitter:
         circle = span >= 2 * np.pi - 1e-9  # beta0: wrap instead of clipping at +-180 degrees
         step, floor = stage.step * span, stage.min_step * span
         evals0 = self.evaluations
-        cost = float(self.costs(pose[None], PART_NAMES)[0])
+        cost = float(self.costs(pose[None], self.whole)[0])
         trace, steps, iterations = [cost], [], 0
         while self.evaluations - evals0 < stage.budget:
             active = np.flatnonzero(step >= floor)
@@ -633,8 +683,8 @@ class Fitter:
                     tried.append(self._place(moves[k], pose, x[:, None]))
                     who += [(k, v) for v in x]
             steps.append(float(np.mean(step[active] / span[active])))
-            placed = np.concatenate(tried) if tried else np.empty((0, N_DOF))
-            costs = self.costs(placed, PART_NAMES) if tried else []
+            placed = np.concatenate(tried) if tried else np.empty((0, len(pose)))
+            costs = self.costs(placed, self.whole) if tried else []
             best = {}
             for (k, x), c, p in zip(who, costs, placed):
                 if c < cost and (k not in best or c < best[k][0]):
@@ -648,7 +698,7 @@ class Fitter:
                     joint = pose
                     for k in order:
                         joint = self._place(moves[k], joint, np.array([[best[k][1]]]))[0]
-                    c = float(self.costs(joint[None], PART_NAMES)[0])
+                    c = float(self.costs(joint[None], self.whole)[0])
                     if c < new_cost:
                         new_cost, new_pose = c, joint
                 step[order] *= stage.expand
@@ -667,7 +717,7 @@ class Fitter:
         """Fit with a named schedule (:data:`SCHEDULES`). ``start_pose`` (20,) gives the values
         of DOF not yet optimised (default: the centre of the bounds for the root, zero angles
         clipped to the bounds). The result carries its :meth:`assess` ``quality``."""
-        stages = get_schedule(method)
+        stages = get_schedule(method, self.model.body)
         if start_pose is None:
             start_pose = default_start(self.bounds)
         fit = self.run_stages(stages, start_pose, batched=batched)
@@ -699,7 +749,7 @@ class Fitter:
             pose, out = self._compass_within("facing compass", alternative, left(),
                                              cap=FACING_COMPASS_BUDGET)
             self._keep_if_better(fit, pose, out.best_cost, [out], {
-                "parts": sorted(PART_NAMES), "facing_deg": float(np.degrees(pose[BETA0])),
+                "parts": sorted(self.whole), "facing_deg": float(np.degrees(pose[BETA0])),
                 "evaluations": out.evaluations})
         parts = fit.quality["parts"]
         badness = {p: 2.0 if v is None else 1.0 - v for p, v in parts.items()
@@ -718,11 +768,11 @@ class Fitter:
                 continue  # a single arm may still fit
             attempts += 1
             trial = self._run_stages(stages, fit.pose, batched,
-                                     fitted=set(PART_NAMES) - arm_parts)
+                                     fitted=set(self.whole) - arm_parts)
             if left() > RESTART_COMPASS_MIN:
                 pose, out = self._compass_within(
                     "restart compass", trial.pose, left(),
-                    moves=_arm_moves(dofs))
+                    moves=_arm_moves(dofs, self.compass))
                 trial.stages.append(out)
                 trial.evaluations += out.evaluations
                 trial.pose, trial.cost = pose, out.best_cost
@@ -736,7 +786,7 @@ class Fitter:
         """Run an :class:`ArmHypotheses` stage from ``pose`` (20,): returns the pose and a
         :class:`~glpose.pso.PSOResult` record (its trace: the cost before and after)."""
         evals0 = self.evaluations
-        cost = float(self.costs(pose[None], PART_NAMES)[0])
+        cost = float(self.costs(pose[None], self.whole)[0])
         trace = [cost]
         grid = np.radians([(t, f) for t in stage.twists_deg for f in stage.flexions_deg])
         candidates, owner = [], []
@@ -748,7 +798,7 @@ class Fitter:
             candidates.append(c)
             owner += [a] * len(grid)
         candidates, owner = np.concatenate(candidates), np.array(owner)
-        costs = self.costs(candidates, PART_NAMES)
+        costs = self.costs(candidates, self.whole)
         joints = self.model.joint_positions(np.concatenate([pose[None], candidates]))
         for a, (clavicle, chain, (_, wrist)) in enumerate(_ARM_CHAINS):
             w = JOINT_INDEX[wrist]
@@ -757,7 +807,7 @@ class Fitter:
             if not len(pick):
                 continue
             start = candidates[pick[np.argmin(costs[pick])]]
-            moves = _arm_moves(clavicle + chain)
+            moves = _arm_moves(clavicle + chain, self.compass)
             trial, out = self._compass_within(
                 f"{stage.name} {'left' if a == 0 else 'right'}", start,
                 stage.budget + 2 * len(moves) + 1, moves=moves)
@@ -769,12 +819,13 @@ class Fitter:
                         np.full(len(trace), np.nan), stage=stage.name)
         return pose.copy(), out
 
-    def _compass_within(self, name, pose, left, moves=COMPASS.moves, cap=None):
+    def _compass_within(self, name, pose, left, moves=None, cap=None):
         """:meth:`_compass` of ``moves`` from ``pose`` that spends at most ``left``
         evaluations: its budget (at most ``cap``) leaves room for the one batch a compass
         may run past its budget."""
+        moves = self.compass.moves if moves is None else moves
         budget = left - 2 * len(moves) - 1
-        stage = replace(COMPASS, name=name, group=name, moves=moves,
+        stage = replace(self.compass, name=name, group=name, moves=moves,
                         budget=budget if cap is None else min(cap, budget))
         return self._compass(stage, pose)
 
@@ -786,7 +837,7 @@ class Fitter:
                              "kept": bool(kept)})
         if kept:  # an unchanged pose keeps its quality: no second assessment
             fit.pose, fit.cost = pose, float(cost)
-            _, (m, o) = self.costs_batch([(pose[None], PART_NAMES)], counts=True)
+            _, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
             fit.counts = (m[0], o[0])
             fit.stages = fit.stages + list(stages)
             fit.quality = self.assess(pose)
@@ -797,13 +848,14 @@ class Fitter:
         return sum(30 * self.n_particles + s.preselect for s in stages)
 
     def assess(self, pose):
-        """:func:`glpose.fitness.quality_report` of a pose (20,), in one batch of 1 + 6
-        evaluations: the whole body; the torso alone; and for every other part the body
-        without it (hiding a part hides the parts hanging from it), whose difference to the
-        whole body is what the part, with its children, adds to each camera's picture."""
-        others = [p for p in PART_NAMES if p != "torso"]
-        items = [(pose[None], PART_NAMES), (pose[None], ("torso",))]
-        items += [(pose[None], tuple(q for q in PART_NAMES if q != p)) for p in others]
+        """:func:`glpose.fitness.quality_report` of a pose (D,), in one batch of 1 + 6 (the
+        seated body: 1 + 10) evaluations: the whole body; the torso alone; and for every
+        other part the body without it (hiding a part hides the parts hanging from it),
+        whose difference to the whole body is what the part, with its children, adds to
+        each camera's picture."""
+        others = [p for p in self.whole if p != "torso"]
+        items = [(pose[None], self.whole), (pose[None], ("torso",))]
+        items += [(pose[None], tuple(q for q in self.whole if q != p)) for p in others]
         _, (m, o) = self.costs_batch(items, counts=True)
         names = [c.name for c in self.evaluator.cameras]
         part_m = np.concatenate([m[1:2], m[0] - m[2:]])
@@ -849,7 +901,7 @@ def wrap_angle(angle):
 
 
 def default_start(bounds):
-    """Start pose (20,): root at the centre of its box, every angle 0 clipped to its bounds."""
-    start = np.zeros(N_DOF)
+    """Start pose (D,): root at the centre of its box, every angle 0 clipped to its bounds."""
+    start = np.zeros(bounds.shape[1])
     start[:3] = 0.5 * (bounds[0, :3] + bounds[1, :3])
     return np.clip(start, bounds[0], bounds[1])

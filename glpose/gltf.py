@@ -2,9 +2,10 @@
 
 Layout
 ------
-Nodes ``0 .. 11`` are the joints of :data:`glpose.skeleton.JOINT_NAMES`, under their glpose
-names and parents; node 12 holds the skinned body mesh (one subdivision level, triangles,
-smooth normals); ``skins[0]`` lists the joints. One animation (``"motion"``) has a rotation
+Nodes ``0 .. J-1`` are the joints of the model's skeleton (J = 12, the joints of
+:data:`glpose.skeleton.JOINT_NAMES`; 18 with the seated body's legs), under their glpose names
+and parents; node J holds the skinned body mesh (one subdivision level, triangles, smooth
+normals); ``skins[0]`` lists the joints. One animation (``"motion"``) has a rotation
 channel (unit quaternions, ``(x, y, z, w)``) for every joint and a translation channel for
 the root, LINEAR, keyed at the frames' ``times`` (seconds from the start of the recording,
 so the first key need not be at 0). A child joint's translation is its constant bone offset
@@ -52,7 +53,7 @@ from .body import DEFAULT_LEVEL
 from .errors import InputError
 from .export import export_rotation
 from .fileio import json_text, write_bytes_atomic
-from .skeleton import JOINT_NAMES, N_DOF, N_JOINTS, PARENTS, forward_kinematics
+from .skeleton import N_DOF, SEATED, forward_kinematics
 
 BODY_COLOUR = (0.89, 0.42, 0.16, 1.0)  # linear RGBA base colour of the body: a warm orange
 MAX_INFLUENCES = 4  # joints per vertex in one JOINTS_0/WEIGHTS_0 set (what viewers support)
@@ -99,9 +100,9 @@ def _check_inputs(path, poses, times):
     poses = np.asarray(poses, dtype=np.float64)
     if poses.ndim == 1:
         poses = poses[None]
-    if poses.ndim != 2 or poses.shape[1] != N_DOF or len(poses) == 0:
-        raise ValueError(f"{path}: poses must have shape (F, {N_DOF}) with F >= 1, got "
-                         f"{poses.shape}")
+    if poses.ndim != 2 or poses.shape[1] not in (N_DOF, SEATED.n_dof) or len(poses) == 0:
+        raise ValueError(f"{path}: poses must have shape (F, {N_DOF}) (or (F, {SEATED.n_dof}) "
+                         f"with legs) with F >= 1, got {poses.shape}")
     if not np.isfinite(poses).all():
         raise ValueError(f"{path}: refusing to write non-finite poses (NaN or Infinity)")
     times = np.asarray(times, dtype=np.float64).reshape(-1)
@@ -186,7 +187,8 @@ def skin_binding(model, level, bind_pose, to_gltf, exact=True):
     K = len(u)
     joints = np.zeros((K, MAX_INFLUENCES), dtype=np.int64)
     weights = np.zeros((K, MAX_INFLUENCES))
-    entry_ibm, entry_joint, entry_vertex = list(ibm), list(range(N_JOINTS)), [-1] * N_JOINTS
+    n_joints = model.n_joints
+    entry_ibm, entry_joint, entry_vertex = list(ibm), list(range(n_joints)), [-1] * n_joints
     vh = np.c_[v, np.ones(K)]
     for k in range(K):
         for slot, j in enumerate(order[k, : counts[k]]):
@@ -250,7 +252,12 @@ def motion_gltf(model, poses, times, level=DEFAULT_LEVEL, to_gltf=None, exact=Tr
     """
     to_gltf = gltf_rotation(model.up) if to_gltf is None else _check_rotation(to_gltf)
     G = _homogeneous(to_gltf)
-    bind = np.zeros(N_DOF)
+    skeleton = model.skeleton
+    if poses.shape[1] != skeleton.n_dof:
+        raise ValueError(f"the {model.body} body's motion has poses of {skeleton.n_dof} DOF, got "
+                         f"{poses.shape[1]}")
+    names, parents, n_joints = skeleton.joint_names, skeleton.parents, skeleton.n_joints
+    bind = np.zeros(skeleton.n_dof)
     bind[:3] = poses[0, :3]
     positions, joints, weights, ibm, entry_joint, entry_vertex = skin_binding(
         model, level, bind, to_gltf, exact)
@@ -275,32 +282,32 @@ def motion_gltf(model, poses, times, level=DEFAULT_LEVEL, to_gltf=None, exact=Tr
     W, _ = forward_kinematics(poses, model.shape, up=model.up)  # F x 12 x 4 x 4
     W_gltf = G @ W
     local = W_gltf.copy()
-    local[:, 1:] = np.linalg.inv(W_gltf[:, PARENTS[1:]]) @ W_gltf[:, 1:]
+    local[:, 1:] = np.linalg.inv(W_gltf[:, parents[1:]]) @ W_gltf[:, 1:]
     bind_local = G @ F_bind
-    bind_local[1:] = np.linalg.inv(bind_local[PARENTS[1:]]) @ bind_local[1:]
-    mesh_node = N_JOINTS
-    helpers = np.arange(N_JOINTS, len(ibm))
+    bind_local[1:] = np.linalg.inv(bind_local[parents[1:]]) @ bind_local[1:]
+    mesh_node = n_joints
+    helpers = np.arange(n_joints, len(ibm))
     nodes = []
-    for j, name in enumerate(JOINT_NAMES):
+    for j, name in enumerate(names):
         quat = _quaternions(bind_local[j : j + 1, :3, :3])[0]
         node = {"name": name, "rotation": [float(x) for x in quat],
                 "translation": [float(x) for x in bind_local[j, :3, 3]]}
-        children = [c for c in range(N_JOINTS) if PARENTS[c] == j]
-        children += [int(mesh_node + 1 + (e - N_JOINTS)) for e in helpers if entry_joint[e] == j]
+        children = [c for c in range(n_joints) if parents[c] == j]
+        children += [int(mesh_node + 1 + (e - n_joints)) for e in helpers if entry_joint[e] == j]
         if children:
             node["children"] = children
         nodes.append(node)
     nodes.append({"name": "body", "mesh": 0, "skin": 0})
-    nodes += [{"name": f"{JOINT_NAMES[entry_joint[e]]}.skin_v{entry_vertex[e]}"}
+    nodes += [{"name": f"{names[entry_joint[e]]}.skin_v{entry_vertex[e]}"}
               for e in helpers]  # identity TRS: each moves exactly like its joint
-    skin_joints = list(range(N_JOINTS)) + [int(mesh_node + 1 + (e - N_JOINTS)) for e in helpers]
+    skin_joints = list(range(n_joints)) + [int(mesh_node + 1 + (e - n_joints)) for e in helpers]
 
     time_accessor = buf.add(times, _FLOAT, "SCALAR", bounds=True)
     samplers, channels = [], []
     root_t = buf.add(local[:, 0, :3, 3].astype(f32), _FLOAT, "VEC3")
     samplers.append({"input": time_accessor, "output": root_t, "interpolation": "LINEAR"})
     channels.append({"sampler": 0, "target": {"node": 0, "path": "translation"}})
-    for j in range(N_JOINTS):
+    for j in range(n_joints):
         q = buf.add(_quaternions(local[:, j, :3, :3]).astype(f32), _FLOAT, "VEC4")
         samplers.append({"input": time_accessor, "output": q, "interpolation": "LINEAR"})
         channels.append({"sampler": len(samplers) - 1, "target": {"node": j, "path": "rotation"}})

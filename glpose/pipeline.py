@@ -13,7 +13,7 @@ from .fitness import per_camera_report
 from .fitting import Fitter
 from .hull import SilhouetteTest, crop_to_upper_body, root_bounds
 from .segment import load_mask
-from .skeleton import JOINT_NAMES, Pose, dof_bounds
+from .skeleton import SEATED, Pose, dof_bounds
 
 
 @dataclasses.dataclass(kw_only=True)
@@ -22,7 +22,8 @@ class FitOptions:
     plain values: ``calib`` a calibration :func:`glpose.calibration.load_rig` reads (its
     ``units`` and image ``size`` when the file does not say), ``up`` a world direction
     (default the rig's, else +z), ``shape`` a shape JSON file (default an average adult), and
-    the fit itself: schedule ``method``, ``fitness``, swarm size ``particles``, ``seed``,
+    the fit itself: the ``body`` model (``"upper"``, the paper's 20 DOF; ``"seated"``, with
+    legs, 28 DOF), schedule ``method``, ``fitness``, swarm size ``particles``, ``seed``,
     evaluator ``scale`` and subdivision ``level``. :class:`glpose.fitframe.FitSettings` and
     :class:`glpose.sequence.TrackSettings` add what each command reads and writes."""
 
@@ -31,12 +32,33 @@ class FitOptions:
     size: tuple = None
     up: tuple = None
     shape: str = None
+    body: str = "upper"
     method: str = "combined"
     fitness: str = "xor"
     particles: int = 10
     seed: int = 0
     scale: float = 0.5
     level: int = DEFAULT_LEVEL
+
+
+def check_fit_options(options, crop=False):
+    """Refuse, before any work, fit options that contradict each other: a schedule the body
+    has no form of (the paper's experiments ``paper-*`` fit the paper's upper body only) and
+    a crop below the waist (``crop``) of the seated body, whose legs are what it explains.
+
+    Raises
+    ------
+    InputError
+    """
+    from .fitting import get_schedule
+
+    try:
+        get_schedule(options.method, options.body)
+    except (KeyError, ValueError) as exc:
+        raise InputError(f"--method/--body: {str(exc).strip(chr(39))}") from None
+    if crop and options.body != "upper":
+        raise InputError(f"--crop removes what lies below the waist, which the {options.body} "
+                         "body explains with its legs; leave --crop out")
 
 
 def load_masks(folder, rig):
@@ -61,11 +83,11 @@ def load_masks(folder, rig):
 
 
 def search_bounds(rig, masks, model):
-    """(2, 20) search box: the anatomical angle ranges (the torso's facing ``beta0`` over the
-    full circle: no assumption about where the cameras stand) and the root box from the
-    silhouettes' visual hull."""
+    """(2, D) search box of the model's skeleton: the anatomical angle ranges (the torso's
+    facing ``beta0`` over the full circle: no assumption about where the cameras stand) and
+    the root box from the silhouettes' visual hull."""
     lo, hi = root_bounds(rig, masks, model.shape, model.up)
-    return dof_bounds(lo, hi)
+    return dof_bounds(lo, hi, model.skeleton)
 
 
 def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xor",
@@ -102,7 +124,8 @@ def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale,
         "paper_fitness": float(-(np.asarray(o) / T).sum()),  # -E of eq. 9, as the paper reports
         "units": {"dof": "degrees; root_x/y/z in metres", "joints": "metres"},
         "dof": pose.to_dict(),
-        "joints": {n: [float(c) for c in p] for n, p in zip(JOINT_NAMES, joints)},
+        "body": model.body,
+        "joints": {n: [float(c) for c in p] for n, p in zip(model.skeleton.joint_names, joints)},
         "cameras": per_camera_report(rig.names, m, o, observed),
         "evaluations": int(fit.evaluations),
         "seconds": float(fit.seconds),
@@ -123,10 +146,10 @@ def mpjpe(joints, truth):
 
     Parameters
     ----------
-    joints, truth : (12, 3) metres
+    joints, truth : (J, 3) metres (12 joints, or 18 with the seated body's legs)
     """
     err = 1000.0 * np.linalg.norm(np.asarray(joints) - np.asarray(truth), axis=-1)
-    return float(err.mean()), {n: float(e) for n, e in zip(JOINT_NAMES, err)}
+    return float(err.mean()), {n: float(e) for n, e in zip(SEATED.joint_names, err)}
 
 
 class MaskPreparation:

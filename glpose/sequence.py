@@ -45,7 +45,7 @@ import cv2
 import numpy as np
 
 from . import __version__
-from .body import DEFAULT_LEVEL, PARTS, BodyModel
+from .body import DEFAULT_LEVEL, LEG_PARTS, PARTS, BodyModel
 from .calibration import load_rig_checked, world_up
 from .config import CONFIG_FILE, config_text
 from .errors import InputError
@@ -71,7 +71,7 @@ from .fileio import (
 )
 from .gltf import write_motion_glb
 from .overlap import contact_sheet, outline_image
-from .pipeline import FitOptions, MaskPreparation, result_dict, search_bounds
+from .pipeline import FitOptions, MaskPreparation, check_fit_options, result_dict, search_bounds
 from .plot import quality_plot
 from .segment import (
     Segmenter,
@@ -83,7 +83,7 @@ from .segment import (
 )
 from .shape import SubjectShape
 from .shapefit import ROUNDS, ShapeEstimator
-from .skeleton import PARENTS, Pose
+from .skeleton import SEATED, Pose
 from .tracking import SMOOTH_ORDER, Tracker, smooth_poses
 from .video import MultiCameraFrames, layout_paths
 from .viewer import viewer_cameras, write_viewer
@@ -135,7 +135,8 @@ class TrackSettings(FitOptions):
 # Settings a resumed run must share with the interrupted one: those that decide the fitted
 # poses, and save_masks (the finished frames' masks were saved, or not, by that run).
 RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up", "segment",
-                   "backdrop", "background", "frames", "no_crop", "shape", "method", "fitness",
+                   "backdrop", "background", "frames", "no_crop", "shape", "body", "method",
+                   "fitness",
                    "particles", "seed", "scale", "level", "save_masks", "fit_shape",
                    "shape_rounds", "fps")
 
@@ -500,7 +501,7 @@ def _check_out(out):
 def _overlay(camera, image, mask, joints):
     out = outline_image(mask, cv2.cvtColor(image, cv2.COLOR_BGR2RGB), camera.name)
     uv = np.round(camera.project(joints)).astype(int)
-    for j, parent in enumerate(PARENTS):
+    for j, parent in enumerate(SEATED.parents[: len(joints)]):  # the paper's joints come first
         if parent >= 0:
             cv2.line(out, tuple(uv[parent]), tuple(uv[j]), (255, 60, 60), 2, cv2.LINE_AA)
     return out
@@ -566,10 +567,11 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None, 
     """
     out = Path(out)
     _check_out(out)
+    check_fit_options(settings)
     rig = load_rig_checked(settings.calib, settings.units, settings.size)
     up = world_up(settings.up, rig)
     shape = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
-    model = BodyModel(shape, up=up, max_level=settings.level)
+    model = BodyModel(shape, up=up, max_level=settings.level, body=settings.body)
     source = FrameSource(settings, rig)
     try:
         return _run(settings, out, overwrite, resume, progress, rig, up, model, source, config)
@@ -597,12 +599,13 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
     refuse_existing([p for p in planned if not (reuse_shape and p.name == SHAPE_FILE)],
                     overwrite)
     if reuse_shape:  # the interrupted run's estimate: the recorded inputs digest checks it
-        model = BodyModel(SubjectShape.load(out / SHAPE_FILE), up=up, max_level=settings.level)
+        model = BodyModel(SubjectShape.load(out / SHAPE_FILE), up=up, max_level=settings.level,
+                          body=settings.body)
     elif settings.fit_shape:
         fit = estimate_shape(settings, rig, up, model.shape, source.indices, progress)
         os.makedirs(out, exist_ok=True)
         fit.shape.save(out / SHAPE_FILE, overwrite=overwrite)
-        model = BodyModel(fit.shape, up=up, max_level=settings.level)
+        model = BodyModel(fit.shape, up=up, max_level=settings.level, body=settings.body)
     recorded = result_settings(settings, rig, model.shape, source.files())
     part = PartFile.resume(part_path, recorded, rig.names) if leftover and resume else None
     try:
@@ -613,7 +616,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
             # a resumed run's frame in flight may have saved its masks: compared when saved
             for index in source.indices[len(done) + (part is not None):]:
                 refuse_existing([mask_path(settings.save_masks, c.name, index) for c in rig])
-        prepare = MaskPreparation(rig, up, None if settings.no_crop else model.shape)
+        prepare = MaskPreparation(rig, up, None if no_crop(settings) else model.shape)
         pinhole = prepare.rig
         undist = prepare.undistorters
         os.makedirs(out, exist_ok=True)
@@ -741,6 +744,12 @@ def _spread_masks(settings, rig, prepare, indices, n, what):
         source.close()
 
 
+def no_crop(settings):
+    """True where a track's silhouettes are not cropped below the waist: ``--no-crop``, or a
+    body with legs, which explains what lies there."""
+    return settings.no_crop or settings.body != "upper"
+
+
 def estimate_shape(settings, rig, up, start, indices, progress=None):
     """The subject's shape (:class:`glpose.shapefit.ShapeEstimator`) from ``settings.fit_shape``
     of the selected frame ``indices`` (:func:`spread_frames`), their silhouettes prepared as
@@ -758,7 +767,11 @@ def estimate_shape(settings, rig, up, start, indices, progress=None):
         For ``--segment mog2`` (its background model needs every frame, not a few spread
         over the sequence) or more than :data:`MAX_SHAPE_FRAMES` frames.
     """
-    prepare = MaskPreparation(rig, up, None if settings.no_crop else start)
+    if settings.body != "upper":
+        raise InputError(f"the shape estimate fits the paper's upper body; for the "
+                         f"{settings.body} body give the subject's shape with --shape "
+                         "(a shape JSON file, legs included)")
+    prepare = MaskPreparation(rig, up, None if no_crop(settings) else start)
     chosen, frames = _spread_masks(settings, rig, prepare, indices, settings.fit_shape,
                                    "shape estimation")
     model = BodyModel(start, up=up, max_level=settings.level)
@@ -816,8 +829,10 @@ def confidence_columns(rows):
     """Per-frame confidence of a fit, as columns ``{name: values}`` for ``joints.csv``: the
     ``quality`` of each row (:func:`glpose.fitness.quality_report`): ``quality_score`` (mean
     camera IoU), ``quality_recall``, ``poor`` (0/1) and ``<part>_precision`` for every body
-    part (empty where the part was hidden in every view and not judged)."""
-    parts = list(PARTS)
+    part (empty where the part was hidden in every view and not judged); the seated body's
+    leg parts where the rows have them."""
+    parts = list(PARTS) + [p for p in LEG_PARTS
+                           if any(p in ((r.get("quality") or {}).get("parts") or {}) for r in rows)]
     q = [r.get("quality") or {} for r in rows]
     columns = {"quality_score": [x.get("score") for x in q],
                "quality_recall": [x.get("recall") for x in q],

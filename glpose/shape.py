@@ -14,7 +14,7 @@ import numpy as np
 
 from .errors import InputError
 from .fileio import write_json
-from .skeleton import JOINT_NAMES, _finite, _read_json
+from .skeleton import SEATED, _finite, _read_json
 
 UNITS = {"m": 1.0, "metres": 1.0, "meters": 1.0, "cm": 0.01, "mm": 0.001}  # metres per unit
 PLAUSIBLE_METRES = (0.01, 3.0)  # metres: any human segment length or girth lies in this range
@@ -41,6 +41,13 @@ class SubjectShape:
     head_girth: float = 0.57
     upper_arm_girth: float = 0.29
     forearm_girth: float = 0.25
+    # the seated body's legs (glpose.skeleton.SEATED); the paper's body ignores them
+    hip_width: float = 0.18  # between the two hip joints
+    hip_drop: float = 0.09  # hip joints below the waist (root)
+    thigh_length: float = 0.43  # hip to knee
+    shank_length: float = 0.43  # knee to ankle
+    thigh_girth: float = 0.52
+    calf_girth: float = 0.36
 
     def __post_init__(self):
         for f in fields(self):
@@ -140,8 +147,12 @@ class SubjectShape:
             sy, sx = ratio["upper_arm_length"], np.full(len(local), ratio["upper_arm_girth"])
         elif joint.endswith(("_elbow", "_wrist")):
             sy, sx = ratio["forearm_length"], np.full(len(local), ratio["forearm_girth"])
+        elif joint.endswith("_hip"):
+            sy, sx = ratio["thigh_length"], np.full(len(local), ratio["thigh_girth"])
+        elif joint.endswith(("_knee", "_ankle")):
+            sy, sx = ratio["shank_length"], np.full(len(local), ratio["calf_girth"])
         else:
-            raise ValueError(f"unknown joint {joint!r}; joints: {', '.join(JOINT_NAMES)}")
+            raise ValueError(f"unknown joint {joint!r}; joints: {', '.join(SEATED.joint_names)}")
         if joint != "root":
             sz = sx
         return local * np.stack([sx, np.full(len(local), sy), sz], axis=1)

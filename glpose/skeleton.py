@@ -1,4 +1,5 @@
-"""The skeleton layer: 12 joints, 20 degrees of freedom (paper §V-A, eq. 3, Table I, eq. 8).
+"""The skeleton layer: 12 joints, 20 degrees of freedom (paper §V-A, eq. 3, Table I, eq. 8),
+and the seated body's legs beyond the paper (:data:`SEATED`: 18 joints, 28 DOF).
 
 Conventions (also in docs/ARCHITECTURE.md)
 ------------------------------------------
@@ -26,6 +27,15 @@ Left/right mirroring
     DOF has the same anatomical meaning on both sides (``alpha3``/``alpha6`` = shoulder
     flexion, ``gamma3``/``gamma6`` = abduction, ``beta3``/``beta6`` = internal rotation,
     ``alpha4``/``alpha7`` = elbow flexion).
+Legs (the seated body, :data:`SEATED`)
+    Six joints and eight DOF are appended after the paper's, so every index of the paper's
+    skeleton means the same in both: ``l_hip, l_knee, l_ankle, r_hip, r_knee, r_ankle``
+    (joints 12-17) and ``alpha8 beta8 gamma8`` (left hip: flexion, internal rotation,
+    abduction), ``alpha9`` (left knee flexion), ``alpha10 beta10 gamma10 alpha11`` (right),
+    DOF 20-27. A leg's frame at rest: ``y`` down the leg, ``x`` medial for the left leg,
+    ``z`` forward; ``alpha8 = 90`` puts the thigh forward, level (seated), and
+    ``alpha9 = 90`` then hangs the shank straight down. The right leg mirrors the left as the
+    arms do. A pose's length says which skeleton it belongs to (:func:`skeleton_for`).
 Units
     Angles are radians in arrays and degrees in files (pose JSON) and in
     :data:`DOF_BOUNDS_DEG`; the root location is in metres.
@@ -57,13 +67,8 @@ JOINTS = (
     ("r_elbow", 9),  # 10
     ("r_wrist", 10),  # 11
 )
-JOINT_NAMES = tuple(name for name, _ in JOINTS)
-PARENTS = np.array([parent for _, parent in JOINTS], dtype=np.int64)
-N_JOINTS = len(JOINTS)
-JOINT_INDEX = {name: i for i, name in enumerate(JOINT_NAMES)}
-
 # --- degrees of freedom (Table I, in the order of eq. 8) -----------------------------
-DOF_NAMES = (
+DOF_NAMES_UPPER = (
     "root_x", "root_y", "root_z",  # root location, metres (world frame)
     "alpha0", "beta0", "gamma0",  # root orientation: torso pitch, twist, side lean
     "alpha1", "gamma1",  # clavicle-neck: nod, side tilt
@@ -74,8 +79,21 @@ DOF_NAMES = (
     "alpha6", "beta6", "gamma6",  # right shoulder
     "alpha7",  # right elbow
 )  # fmt: skip
-N_DOF = len(DOF_NAMES)
-DOF_INDEX = {name: i for i, name in enumerate(DOF_NAMES)}
+# The seated body's legs, appended after the paper's joints and DOF (module docstring).
+LEG_JOINTS = (
+    ("l_hip", 0),  # 12
+    ("l_knee", 12),  # 13
+    ("l_ankle", 13),  # 14
+    ("r_hip", 0),  # 15
+    ("r_knee", 15),  # 16
+    ("r_ankle", 16),  # 17
+)
+LEG_DOF_NAMES = (
+    "alpha8", "beta8", "gamma8",  # left hip: flexion, internal rotation, abduction
+    "alpha9",  # left knee: flexion (hinge)
+    "alpha10", "beta10", "gamma10",  # right hip
+    "alpha11",  # right knee
+)  # fmt: skip
 # The paper's Greek names are accepted as aliases: "α4" == "alpha4".
 _GREEK = {"α": "alpha", "β": "beta", "γ": "gamma"}
 DOF_DESCRIPTIONS = {
@@ -99,6 +117,14 @@ DOF_DESCRIPTIONS = {
     "beta6": "right shoulder internal rotation",
     "gamma6": "right shoulder abduction",
     "alpha7": "right elbow flexion",
+    "alpha8": "left hip flexion, + thigh forward (90 = seated)",
+    "beta8": "left hip internal rotation (about the thigh), + knee's front inward",
+    "gamma8": "left hip abduction, + thigh out to the side",
+    "alpha9": "left knee flexion, 0 = straight",
+    "alpha10": "right hip flexion",
+    "beta10": "right hip internal rotation",
+    "gamma10": "right hip abduction",
+    "alpha11": "right knee flexion",
 }
 
 # Anatomically plausible ranges, degrees, for a seated person: the PSO search space.
@@ -122,41 +148,112 @@ DOF_BOUNDS_DEG = {
     "gamma6": (-20.0, 150.0),
     "alpha7": (0.0, 150.0),
 }
-ROTATION_DOFS = DOF_NAMES[3:]
-
-# Per joint: the DOF index driving (alpha, beta, gamma) and its sign; -1 = none.
-_JOINT_DOFS = {
-    "root": ((3, 1), (4, 1), (5, 1)),
-    "clavicle_neck": ((6, 1), (-1, 0), (7, 1)),
-    "clavicle_left": ((8, 1), (-1, 0), (9, 1)),
-    "l_shoulder": ((10, 1), (11, 1), (12, 1)),
-    "l_elbow": ((13, 1), (-1, 0), (-1, 0)),
-    "clavicle_right": ((14, 1), (-1, 0), (15, -1)),
-    "r_shoulder": ((16, 1), (17, -1), (18, -1)),
-    "r_elbow": ((19, 1), (-1, 0), (-1, 0)),
+LEG_BOUNDS_DEG = {
+    "alpha8": (-20.0, 130.0),
+    "beta8": (-60.0, 60.0),
+    "gamma8": (-30.0, 60.0),
+    "alpha9": (0.0, 150.0),
+    "alpha10": (-20.0, 130.0),
+    "beta10": (-60.0, 60.0),
+    "gamma10": (-30.0, 60.0),
+    "alpha11": (0.0, 150.0),
 }
-_DOF_OF = np.full((N_JOINTS, 3), N_DOF, dtype=np.int64)  # N_DOF indexes a zero column
-_DOF_SIGN = np.zeros((N_JOINTS, 3))
-for _name, _axes in _JOINT_DOFS.items():
-    for _k, (_idx, _sign) in enumerate(_axes):
-        if _idx >= 0:
-            _DOF_OF[JOINT_INDEX[_name], _k] = _idx
-            _DOF_SIGN[JOINT_INDEX[_name], _k] = _sign
+
+# Per joint: the DOF driving (alpha, beta, gamma) and its sign; None = none.
+_JOINT_DOFS = {
+    "root": (("alpha0", 1), ("beta0", 1), ("gamma0", 1)),
+    "clavicle_neck": (("alpha1", 1), None, ("gamma1", 1)),
+    "clavicle_left": (("alpha2", 1), None, ("gamma2", 1)),
+    "l_shoulder": (("alpha3", 1), ("beta3", 1), ("gamma3", 1)),
+    "l_elbow": (("alpha4", 1), None, None),
+    "clavicle_right": (("alpha5", 1), None, ("gamma5", -1)),
+    "r_shoulder": (("alpha6", 1), ("beta6", -1), ("gamma6", -1)),
+    "r_elbow": (("alpha7", 1), None, None),
+    "l_hip": (("alpha8", 1), ("beta8", 1), ("gamma8", 1)),
+    "l_knee": (("alpha9", -1), None, None),  # flexion swings the shank backwards
+    "r_hip": (("alpha10", 1), ("beta10", -1), ("gamma10", -1)),
+    "r_knee": (("alpha11", -1), None, None),
+}
+_HALF_TURN = np.pi / 2
+# Rest rotations (joint frame relative to parent frame at the zero pose); others identity.
+_REST_Z = {
+    "clavicle_left": -_HALF_TURN,  # y -> +x (outward)
+    "l_shoulder": -_HALF_TURN,  # y -> down the arm
+    "clavicle_right": _HALF_TURN,  # mirror images
+    "r_shoulder": _HALF_TURN,
+    "l_hip": 2 * _HALF_TURN,  # y -> down the leg, x -> medial, z stays forward
+    "r_hip": 2 * _HALF_TURN,  # its own mirror image
+}
 
 
-def canonical_dof_name(name):
+class Skeleton:
+    """A skeleton as data: joints with their parents, the DOF vector's names (eq. 8 order)
+    and bounds, which DOF turns which joint axis, and the rest rotations.
+
+    :data:`UPPER` is the paper's (12 joints, 20 DOF, Table I); :data:`SEATED` appends the
+    legs (18 joints, 28 DOF). The module constants (:data:`JOINT_NAMES`, :data:`N_DOF`, ...)
+    are :data:`UPPER`'s.
+    """
+
+    def __init__(self, name, joints, dof_names, bounds_deg):
+        self.name = name
+        self.joints = tuple(joints)
+        self.joint_names = tuple(n for n, _ in self.joints)
+        self.parents = np.array([p for _, p in self.joints], dtype=np.int64)
+        self.n_joints = len(self.joints)
+        self.joint_index = {n: i for i, n in enumerate(self.joint_names)}
+        self.dof_names = tuple(dof_names)
+        self.n_dof = len(self.dof_names)
+        self.dof_index = {n: i for i, n in enumerate(self.dof_names)}
+        self.bounds_deg = dict(bounds_deg)
+        # per joint and axis the DOF index and sign; n_dof indexes a zero column
+        self.dof_of = np.full((self.n_joints, 3), self.n_dof, dtype=np.int64)
+        self.dof_sign = np.zeros((self.n_joints, 3))
+        for joint, axes in _JOINT_DOFS.items():
+            if joint not in self.joint_index:
+                continue
+            for k, axis in enumerate(axes):
+                if axis is not None:
+                    self.dof_of[self.joint_index[joint], k] = self.dof_index[axis[0]]
+                    self.dof_sign[self.joint_index[joint], k] = axis[1]
+        self.rest = np.tile(np.eye(3), (self.n_joints, 1, 1))
+        for joint, angle in _REST_Z.items():
+            if joint in self.joint_index:
+                self.rest[self.joint_index[joint]] = rot_z(np.array(angle))
+
+    def __repr__(self):
+        return f"Skeleton({self.name!r}: {self.n_joints} joints, {self.n_dof} DOF)"
+
+    @property
+    def has_legs(self):
+        return "l_hip" in self.joint_index
+
+
+JOINT_NAMES = tuple(name for name, _ in JOINTS)
+PARENTS = np.array([parent for _, parent in JOINTS], dtype=np.int64)
+N_JOINTS = len(JOINTS)
+JOINT_INDEX = {name: i for i, name in enumerate(JOINT_NAMES)}
+DOF_NAMES = DOF_NAMES_UPPER
+N_DOF = len(DOF_NAMES)
+DOF_INDEX = {name: i for i, name in enumerate(DOF_NAMES)}
+ROTATION_DOFS = DOF_NAMES[3:]
+ALL_DOF_NAMES = DOF_NAMES_UPPER + LEG_DOF_NAMES
+
+
+def canonical_dof_name(name, names=ALL_DOF_NAMES):
     """Map a DOF name or its Greek alias (``"α4"``) to the ASCII name (``"alpha4"``).
 
     Raises
     ------
     KeyError
-        If the name is not one of :data:`DOF_NAMES`; the message lists the valid names.
+        If the name is not one of ``names`` (default: the seated body's, which hold the
+        paper's); the message lists the valid names.
     """
     ascii_name = name
     if name and name[0] in _GREEK:
         ascii_name = _GREEK[name[0]] + name[1:]
-    if ascii_name not in DOF_INDEX:
-        raise KeyError(f"unknown DOF name {name!r}; valid names: {', '.join(DOF_NAMES)}")
+    if ascii_name not in names:
+        raise KeyError(f"unknown DOF name {name!r}; valid names: {', '.join(names)}")
     return ascii_name
 
 
@@ -197,13 +294,26 @@ def euler_xzy(alpha, beta, gamma):
                     axis=-1).reshape(*ca.shape, 3, 3)
 
 
-_HALF_TURN = np.pi / 2
-# Rest rotations (joint frame relative to parent frame at the zero pose).
-_REST = np.tile(np.eye(3), (N_JOINTS, 1, 1))
-_REST[JOINT_INDEX["clavicle_left"]] = rot_z(np.array(-_HALF_TURN))  # y -> +x (outward)
-_REST[JOINT_INDEX["l_shoulder"]] = rot_z(np.array(-_HALF_TURN))  # y -> down the arm
-_REST[JOINT_INDEX["clavicle_right"]] = rot_z(np.array(_HALF_TURN))  # mirror images
-_REST[JOINT_INDEX["r_shoulder"]] = rot_z(np.array(_HALF_TURN))
+UPPER = Skeleton("upper", JOINTS, DOF_NAMES_UPPER, DOF_BOUNDS_DEG)
+SEATED = Skeleton("seated", JOINTS + LEG_JOINTS, ALL_DOF_NAMES,
+                  {**DOF_BOUNDS_DEG, **LEG_BOUNDS_DEG})
+SKELETONS = {"upper": UPPER, "seated": SEATED}
+
+
+def skeleton_for(n_dof):
+    """The skeleton whose DOF vector has ``n_dof`` entries (20: :data:`UPPER`, 28:
+    :data:`SEATED`).
+
+    Raises
+    ------
+    ValueError
+        For any other length.
+    """
+    for skeleton in SKELETONS.values():
+        if skeleton.n_dof == n_dof:
+            return skeleton
+    sizes = " or ".join(str(k.n_dof) for k in SKELETONS.values())
+    raise ValueError(f"a pose has {sizes} DOF, got {n_dof}")
 
 
 def base_rotation(up=(0.0, 0.0, 1.0)):
@@ -243,14 +353,17 @@ def _base_rotation(up):
     return align @ base_zup
 
 
-def joint_offsets(shape):
-    """Bone offsets (12, 3), metres: each joint's origin in its parent's frame.
+def joint_offsets(shape, skeleton=None):
+    """Bone offsets (J, 3), metres: each joint's origin in its parent's frame.
 
     Parameters
     ----------
     shape : glpose.shape.SubjectShape
+    skeleton : Skeleton, optional
+        Default :data:`UPPER` (J = 12); :data:`SEATED` adds the legs (J = 18).
     """
-    off = np.zeros((N_JOINTS, 3))
+    skeleton = skeleton or UPPER
+    off = np.zeros((skeleton.n_joints, 3))
     top = (0.0, shape.torso_length, 0.0)
     for name in ("clavicle_neck", "clavicle_left", "clavicle_right"):
         off[JOINT_INDEX[name]] = top
@@ -263,6 +376,14 @@ def joint_offsets(shape):
     for side in "lr":
         off[JOINT_INDEX[f"{side}_elbow"]] = (0.0, shape.upper_arm_length, 0.0)
         off[JOINT_INDEX[f"{side}_wrist"]] = (0.0, shape.forearm_length, 0.0)
+    if skeleton.has_legs:
+        index = skeleton.joint_index
+        # the hips sit below the waist (root frame), left at +x
+        off[index["l_hip"]] = (0.5 * shape.hip_width, -shape.hip_drop, 0.0)
+        off[index["r_hip"]] = (-0.5 * shape.hip_width, -shape.hip_drop, 0.0)
+        for side in "lr":
+            off[index[f"{side}_knee"]] = (0.0, shape.thigh_length, 0.0)
+            off[index[f"{side}_ankle"]] = (0.0, shape.shank_length, 0.0)
     return off
 
 
@@ -271,9 +392,10 @@ def forward_kinematics(poses, shape, up=(0.0, 0.0, 1.0), base=None):
 
     Parameters
     ----------
-    poses : (P, 20) or (20,) array_like, float
+    poses : (P, D) or (D,) array_like, float
         DOF vectors in the order of eq. 8 (:data:`DOF_NAMES`); root location in metres,
-        angles in **radians**.
+        angles in **radians**. D = 20 is the paper's skeleton, D = 28 the seated body with
+        legs (:func:`skeleton_for`).
     shape : glpose.shape.SubjectShape
         Fixed limb lengths.
     up : (3,) array_like
@@ -284,33 +406,40 @@ def forward_kinematics(poses, shape, up=(0.0, 0.0, 1.0), base=None):
 
     Returns
     -------
-    transforms : (P, 12, 4, 4) float64
-        World transform of every joint frame (joint -> world), in :data:`JOINT_NAMES` order.
-    positions : (P, 12, 3) float64
+    transforms : (P, J, 4, 4) float64
+        World transform of every joint frame (joint -> world), in the skeleton's joint
+        order (J = 12: :data:`JOINT_NAMES`; J = 18 with the legs).
+    positions : (P, J, 3) float64
         World positions of the joints, metres.
     """
     poses = np.asarray(poses, dtype=np.float64)
     single = poses.ndim == 1
     poses = np.atleast_2d(poses)
-    if poses.ndim != 2 or poses.shape[1] != N_DOF:
+    if poses.ndim != 2:
         raise ValueError(f"poses must have shape (P, {N_DOF}), got {poses.shape}")
-    n = poses.shape[0]
-    # 1. per-joint Euler angles (P x 12 x 3), mirrored signs on the right chain
+    try:
+        skeleton = skeleton_for(poses.shape[1])
+    except ValueError:
+        raise ValueError(f"poses must have shape (P, {N_DOF}) or (P, {SEATED.n_dof}), got "
+                         f"{poses.shape}") from None
+    n, n_joints = poses.shape[0], skeleton.n_joints
+    # 1. per-joint Euler angles (P x J x 3), mirrored signs on the right chain
     padded = np.concatenate([poses, np.zeros((n, 1))], axis=1)
-    angles = padded[:, _DOF_OF] * _DOF_SIGN
-    # 2. local rotations (P x 12 x 3 x 3): R_rest @ Rx(a) @ Rz(g) @ Ry(b)
-    local_rot = _REST @ euler_xzy(angles[..., 0], angles[..., 1], angles[..., 2])
+    angles = padded[:, skeleton.dof_of] * skeleton.dof_sign
+    # 2. local rotations (P x J x 3 x 3): R_rest @ Rx(a) @ Rz(g) @ Ry(b)
+    local_rot = skeleton.rest @ euler_xzy(angles[..., 0], angles[..., 1], angles[..., 2])
     base = base_rotation(up) if base is None else np.asarray(base, dtype=np.float64)
     local_rot[:, 0] = base @ local_rot[:, 0]
-    local = np.zeros((n, N_JOINTS, 4, 4))
+    local = np.zeros((n, n_joints, 4, 4))
     local[..., :3, :3] = local_rot
-    local[..., :3, 3] = joint_offsets(shape)
+    local[..., :3, 3] = joint_offsets(shape, skeleton)
     local[..., 3, 3] = 1.0
     local[:, 0, :3, 3] = poses[:, :3]
     # 3. chain down the tree (loop over joints, never over particles)
     world = np.empty_like(local)
-    for j in range(N_JOINTS):
-        world[:, j] = local[:, j] if PARENTS[j] < 0 else world[:, PARENTS[j]] @ local[:, j]
+    parents = skeleton.parents
+    for j in range(n_joints):
+        world[:, j] = local[:, j] if parents[j] < 0 else world[:, parents[j]] @ local[:, j]
     positions = world[..., :3, 3].copy()
     if single:
         return world[0], positions[0]
@@ -328,38 +457,57 @@ class Pose:
 
     Attributes
     ----------
-    vector : (20,) float64
-        root location (metres) then 17 angles (radians), eq. 8 order.
+    vector : (20,) or (28,) float64
+        root location (metres) then 17 angles (radians), eq. 8 order; the seated body's
+        pose has 8 leg angles after them (:data:`SEATED`).
     """
 
     vector: np.ndarray
 
     def __post_init__(self):
         self.vector = np.array(self.vector, dtype=np.float64).reshape(-1)
-        if self.vector.shape != (N_DOF,):
-            raise ValueError(f"a pose has {N_DOF} DOF, got {self.vector.shape[0]}")
+        skeleton_for(len(self.vector))  # 20 or 28 DOF
         if not np.isfinite(self.vector).all():
             raise ValueError("pose values must be finite")
 
+    @property
+    def skeleton(self):
+        """:data:`UPPER` or :data:`SEATED`, by the vector's length."""
+        return skeleton_for(len(self.vector))
+
     @classmethod
-    def zeros(cls):
-        return cls(np.zeros(N_DOF))
+    def zeros(cls, skeleton=None):
+        return cls(np.zeros((skeleton or UPPER).n_dof))
+
+    def _index(self, name):
+        names = self.skeleton.dof_names
+        return self.skeleton.dof_index[canonical_dof_name(name, names)]
 
     def __getitem__(self, name):
-        i = DOF_INDEX[canonical_dof_name(name)]
+        i = self._index(name)
         return float(self.vector[i] if i < 3 else np.degrees(self.vector[i]))
 
     def __setitem__(self, name, value):
-        i = DOF_INDEX[canonical_dof_name(name)]
+        i = self._index(name)
         self.vector[i] = value if i < 3 else np.radians(value)
 
     def to_dict(self):
         """``{name: value}`` with angles in degrees and the root in metres."""
-        return {name: self[name] for name in DOF_NAMES}
+        return {name: self[name] for name in self.skeleton.dof_names}
+
+    def with_legs(self, legs=None):
+        """This pose on the seated body (:data:`SEATED`): the same 20 DOF, then the legs'
+        ``legs`` (8 radians; default :func:`seated_legs`). A seated pose is returned as a
+        copy with its own legs unless ``legs`` is given."""
+        legs = seated_legs() if legs is None and len(self.vector) == N_DOF else legs
+        if legs is None:
+            return Pose(self.vector)
+        return Pose(np.r_[self.vector[:N_DOF], np.asarray(legs, dtype=np.float64)])
 
     @classmethod
     def from_dict(cls, dof, path=None):
-        """Build a pose from ``{name: value}`` (degrees / metres); all 20 names required.
+        """Build a pose from ``{name: value}`` (degrees / metres); all 20 names required,
+        or all 28 of the seated body when any leg DOF is given.
 
         Raises
         ------
@@ -369,14 +517,20 @@ class Pose:
         if not isinstance(dof, dict):
             raise InputError(f'"dof" must be an object of name: value, got '
                              f'{type(dof).__name__}', path)
-        pose = cls.zeros()
+        try:
+            legs = any(canonical_dof_name(k) in LEG_DOF_NAMES for k in dof
+                       if isinstance(k, str))
+        except KeyError:
+            legs = False
+        pose = cls.zeros(SEATED if legs else UPPER)
+        names = pose.skeleton.dof_names
         seen = set()
         for key, value in dof.items():
             try:
-                name = canonical_dof_name(key)
+                name = canonical_dof_name(key, names)
             except KeyError:
                 raise InputError(
-                    f"unknown DOF name {key!r}; valid names: {', '.join(DOF_NAMES)}", path
+                    f"unknown DOF name {key!r}; valid names: {', '.join(names)}", path
                 ) from None
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise InputError(f"DOF {key!r} must be a number, got {value!r}", path)
@@ -384,11 +538,11 @@ class Pose:
                 raise InputError(f"DOF {key!r} is not finite ({value!r})", path)
             pose[name] = float(value)
             seen.add(name)
-        missing = [n for n in DOF_NAMES if n not in seen]
+        missing = [n for n in names if n not in seen]
         if missing:
             raise InputError(
                 f"missing DOF {', '.join(missing)}; a pose file lists all of: "
-                f"{', '.join(DOF_NAMES)}",
+                f"{', '.join(names)}",
                 path,
             )
         return pose
@@ -419,19 +573,30 @@ def neutral_seated_pose(root=(0.0, 0.0, 0.70)):
     return pose
 
 
-def dof_bounds(root_low, root_high):
-    """Search bounds (2, 20) in radians/metres: the anatomical angle ranges plus a box for
+def seated_legs():
+    """The legs of a person sitting on a chair, radians in :data:`LEG_DOF_NAMES` order:
+    thighs forward and level, slightly apart, shanks hanging straight down."""
+    values = {"alpha8": 90.0, "gamma8": 6.0, "alpha9": 90.0,
+              "alpha10": 90.0, "gamma10": 6.0, "alpha11": 90.0}
+    return np.radians([values.get(name, 0.0) for name in LEG_DOF_NAMES])
+
+
+def dof_bounds(root_low, root_high, skeleton=None):
+    """Search bounds (2, D) in radians/metres: the anatomical angle ranges plus a box for
     the root location.
 
     Parameters
     ----------
     root_low, root_high : (3,) array_like
         Lower and upper corner of the root location box, metres.
+    skeleton : Skeleton, optional
+        Default :data:`UPPER` (D = 20); :data:`SEATED` adds the legs' ranges (D = 28).
     """
-    bounds = np.zeros((2, N_DOF))
+    skeleton = skeleton or UPPER
+    bounds = np.zeros((2, skeleton.n_dof))
     bounds[0, :3], bounds[1, :3] = root_low, root_high
-    for name, (lo, hi) in DOF_BOUNDS_DEG.items():
-        bounds[:, DOF_INDEX[name]] = np.radians([lo, hi])
+    for name, (lo, hi) in skeleton.bounds_deg.items():
+        bounds[:, skeleton.dof_index[name]] = np.radians([lo, hi])
     if not (bounds[0] <= bounds[1]).all():
         raise ValueError("root_low must not exceed root_high")
     return bounds

@@ -28,24 +28,29 @@ import time
 
 import numpy as np
 
-from .fitting import COMBINED_STEP, COMPASS, Fitter
+from .fitting import COMBINED_STEP, COMPASS, SEATED_COMBINED_STEP, SEATED_COMPASS, Fitter
 from .pipeline import fit_silhouettes, search_bounds
-from .skeleton import DOF_NAMES
 
 TRACK_BOX_ROOT = 0.06  # metres: half-size of the root search box around the previous frame
 TRACK_BOX_ANGLE = np.radians(15.0)  # radians: half-size of the angle search box
 # The local fit around the previous pose (module docstring): no hull screens (their uniform
 # candidates would throw away the previous pose; a frame that needs them is re-fitted from
 # scratch instead).
-TRACK_STAGES = (dataclasses.replace(COMBINED_STEP, n_changes=20),
-                dataclasses.replace(COMPASS, name="track compass", group="track compass",
-                                    budget=250, step=0.02))
+def track_stages(step, compass):
+    """The local fit around the previous pose: the 20-D (28-D) PSO step, then the compass."""
+    return (dataclasses.replace(step, n_changes=20),
+            dataclasses.replace(compass, name="track compass", group="track compass",
+                                budget=250, step=0.02))
+
+
+TRACK_STAGES = track_stages(COMBINED_STEP, COMPASS)
+SEATED_TRACK_STAGES = track_stages(SEATED_COMBINED_STEP, SEATED_COMPASS)  # with legs
 REINIT_RATIO = 0.85  # re-fit from scratch below this share of the reference mean IoU
 
 
 def tracking_bounds(previous, global_bounds, root=TRACK_BOX_ROOT, angle=TRACK_BOX_ANGLE):
-    """(2, 20) box around ``previous`` (20,), clipped to ``global_bounds`` (2, 20)."""
-    half = np.r_[np.full(3, root), np.full(len(DOF_NAMES) - 3, angle)]
+    """(2, D) box around ``previous`` (D,), clipped to ``global_bounds`` (2, D)."""
+    half = np.r_[np.full(3, root), np.full(len(previous) - 3, angle)]
     lo = np.maximum(previous - half, global_bounds[0])
     hi = np.minimum(previous + half, global_bounds[1])
     return np.stack([lo, np.maximum(hi, lo)])
@@ -117,7 +122,8 @@ class Tracker:
             bounds = tracking_bounds(self.previous, global_bounds)
             fitter = Fitter(self.evaluator, self.model, bounds, self.fitness, self.particles,
                             seed, self.progress)
-            fit = fitter.run_stages(TRACK_STAGES, np.clip(self.previous, bounds[0], bounds[1]))
+            stages = SEATED_TRACK_STAGES if self.model.skeleton.has_legs else TRACK_STAGES
+            fit = fitter.run_stages(stages, np.clip(self.previous, bounds[0], bounds[1]))
             fit.quality = fitter.assess(fit.pose)
             fit.seconds = time.perf_counter() - t0
             iou = mean_iou(*fit.counts, self.evaluator.observed_pixels)
@@ -140,7 +146,7 @@ SMOOTH_ORDER = 4  # Butterworth order (Pose2Sim's default; run twice by filtfilt
 
 
 def smooth_poses(poses, cutoff_hz, rate_hz, order=SMOOTH_ORDER):
-    """Zero-phase low-pass Butterworth filter of DOF vectors (F, 20) over time.
+    """Zero-phase low-pass Butterworth filter of DOF vectors (F, D) over time.
 
     ``scipy.signal.butter`` designs the filter (second-order sections) and
     ``scipy.signal.sosfiltfilt`` runs it forwards and backwards, so nothing lags (the
@@ -152,7 +158,7 @@ def smooth_poses(poses, cutoff_hz, rate_hz, order=SMOOTH_ORDER):
 
     Parameters
     ----------
-    poses : (F, 20) array_like
+    poses : (F, D) array_like
         Radians / metres, eq. 8 order, frames equally spaced in time.
     cutoff_hz : float
         Cutoff frequency, Hz; below the Nyquist frequency ``rate_hz / 2``.
@@ -162,7 +168,7 @@ def smooth_poses(poses, cutoff_hz, rate_hz, order=SMOOTH_ORDER):
 
     Returns
     -------
-    (F, 20) float64
+    (F, D) float64
     """
     from scipy.signal import butter, sosfiltfilt
 

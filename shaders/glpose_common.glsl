@@ -5,7 +5,7 @@
 // bottom-left, pixel centres at half-integers). Instances are numbered within a chunk as
 // i = particle * n_cameras + camera.
 
-#define BINDING_JOINTS 0       // uniform block, (P, 12) mat4: the chunk's world joint transforms
+#define BINDING_JOINTS 0       // uniform block, (P, N_JOINTS) mat4: the chunk's world joint transforms
 #define BINDING_BLEND_JOINT 1  // (K * BLEND_SLOTS) int: joint of each blend slot
 #define BINDING_BLEND_U 2      // (K * BLEND_SLOTS) vec4: blend vector u_kj of each slot
 #define BINDING_SKINNED 3      // (P * K) vec4: posed subdivided vertices, world, w = 1
@@ -16,7 +16,9 @@
 #define BINDING_CAGE 8         // (N) vec4: base-mesh vertex in its joint's frame, w = 1
 #define BINDING_FIXED_SLOT 9   // (P) int: fixed-part slot of each particle of the chunk, -1 none
 
+#ifndef N_JOINTS  // joints of the body model (12: the paper's; 18 with legs), set by the loader
 #define N_JOINTS 12
+#endif
 
 // Per-camera and per-particle records that every invocation reads are uniform blocks, not
 // storage buffers: llvmpipe reads dynamically indexed storage buffers several times slower.

@@ -80,6 +80,30 @@ def test_schedules_are_data_with_table_two_stages():
     assert get_schedule("paper-combined")[:-1] == paper
 
 
+def test_the_seated_schedules_add_the_legs_to_every_step():
+    """The seated body's schedules: the paper's stages with each leg a sub-chain batched with
+    the arms, every leg DOF exactly once in the hierarchy, and the whole-body steps (the
+    refinement, the 28-D step, the compass) over every part and DOF; no paper-* form."""
+    from glpose.body import ALL_PARTS
+    from glpose.fitting import LEG_STAGES, SEATED_COMPASS, SEATED_HIERARCHICAL
+    from glpose.skeleton import SEATED
+
+    assert [s for s in SEATED_HIERARCHICAL if s not in LEG_STAGES] == list(HIERARCHICAL)
+    assert sorted(d for s in SEATED_HIERARCHICAL for d in s.dofs) == sorted(SEATED.dof_names)
+    groups = [s.group for s in SEATED_HIERARCHICAL]
+    assert groups == sorted(groups, key=groups.index)  # a group's stages are contiguous
+    assert {s.group for s in LEG_STAGES} == {"upper", "lower"}  # batched with the arms
+    combined = get_schedule("combined", "seated")
+    assert combined[-1] == SEATED_COMPASS and set(SEATED_COMPASS.dofs) == set(SEATED.dof_names)
+    assert set(combined[-3].dofs) == set(SEATED.dof_names) and combined[-3].w_start == 0.5
+    assert all(s.parts == tuple(ALL_PARTS) for s in combined[len(SEATED_HIERARCHICAL) + 1 : -3])
+    torso = next(m for m in SEATED_COMPASS.moves if m.name == "move root_z (hands held)")
+    assert {"l_ankle", "r_knee", "l_wrist"} <= set(torso.hold)  # the feet stay as well
+    assert {"alpha9", "gamma10"} <= set(torso.hold_by)
+    with pytest.raises(ValueError, match="paper-combined.*seated body"):
+        get_schedule("paper-combined", "seated")
+
+
 def test_root_bounds_from_silhouettes_contain_the_root(gl_session, model, rig, truth):
     rng = np.random.default_rng(3)
     poses = np.repeat(truth.vector[None], 4, axis=0)
@@ -564,7 +588,7 @@ def test_both_arms_restart_fits_its_own_budget():
     from glpose.fitting import ARM_RESTART, FIT_BUDGET, RESTART_BUDGET, RESTART_COMPASS_MIN
     from glpose.skeleton import dof_bounds
 
-    fitter = Fitter(None, None, dof_bounds(np.zeros(3), np.ones(3)))
+    fitter = Fitter(None, BodyModel(max_level=1), dof_bounds(np.zeros(3), np.ones(3)))
     both = fitter._cost_estimate(ARM_RESTART)
     assert both + 4 * RESTART_COMPASS_MIN <= RESTART_BUDGET
     one = fitter._cost_estimate([s for s in ARM_RESTART if s.name.startswith("restart left")])

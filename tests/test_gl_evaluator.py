@@ -206,7 +206,7 @@ def test_split_triangles_moving_fixed_and_degenerate(model):
     joint that differs between the poses; degenerate ones follow hidden joints only."""
     joints, weights = blend_table(model.blend_weights(DEFAULT_LEVEL))
     triangles = model.triangles_at(DEFAULT_LEVEL)
-    tri_joints = triangle_joints(joints, weights, triangles)
+    tri_joints = triangle_joints(joints, weights, triangles, model.n_joints)
     assert tri_joints.any(axis=1).all()
     base = random_poses(1, seed=44)[0]
     left_arm = [JOINT_INDEX[j] for j in ("l_shoulder", "l_elbow", "l_wrist")]
@@ -330,8 +330,10 @@ def test_blend_table_and_atlas_layout(model):
 
 
 def test_input_errors(gl_ctx, evaluator):
-    with pytest.raises(ValueError, match=r"\(P, 20\)"):
+    with pytest.raises(ValueError, match=r"takes poses of 20 DOF, got shape \(3, 19\)"):
         evaluator.evaluate(np.zeros((3, 19)))
+    with pytest.raises(ValueError, match=r"takes poses of 20 DOF.*\(a pose of the seated body\)"):
+        evaluator.evaluate(np.zeros((3, 28)))
     with pytest.raises(ValueError, match="finite"):
         evaluator.evaluate(np.full(20, np.nan))
     with pytest.raises(ValueError, match="missing \\['top'\\]"):

@@ -2,15 +2,20 @@
 
 Run once by a developer (the package never generates the mesh at import time):
 
-    python tools/make_base_mesh.py [--out assets/body]
+    python tools/make_base_mesh.py                  # the paper's upper body -> assets/body
+    python tools/make_base_mesh.py --body seated    # with legs -> assets/body_seated
 
 Construction ("box modelling"): the torso is a rounded box with a 4 x 5 x 2 quad grid
 (across x height x depth); the neck and head are extruded ring by ring from the middle 2x2
 patch of its top, each arm from a 2x2 patch at the top of a side. Extrusion keeps the mesh
 all-quad, closed and manifold. Limb rings are placed in their joint's local frame in the
 bind pose (arms abducted 60 deg, elbows straight), so each ring follows the bone; every
-vertex is bound to exactly one joint (eq. 4). Writes ``base_mesh.obj`` (model frame, metres,
-bind pose) and ``binding.json`` (joint per vertex, bind pose, reference shape).
+vertex is bound to exactly one joint (eq. 4). The seated body adds each leg as its own closed
+tube (thigh and shank, rings bound to the hip, knee and ankle, capped at both ends; its top
+inside the pelvis) and each foot as a closed tube forward from the ankle, so the upper body's
+mesh is unchanged and every component stays all-quad, closed and manifold. Writes
+``base_mesh.obj`` (model frame, metres, bind pose) and ``binding.json`` (joint per vertex,
+bind pose, reference shape).
 """
 
 import argparse
@@ -23,7 +28,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run from a checkout
 
 from glpose.shape import SubjectShape
-from glpose.skeleton import DOF_NAMES, JOINT_INDEX, JOINT_NAMES, Pose, forward_kinematics
+from glpose.skeleton import SEATED, SKELETONS, Pose, forward_kinematics
+
+JOINT_INDEX, JOINT_NAMES = SEATED.joint_index, SEATED.joint_names  # the upper body's are a prefix
 
 NX, NY, NZ = 4, 5, 2  # torso grid: across, up, depth
 # torso levels: height y, half width a, half depth b, forward offset dz (metres, model frame)
@@ -59,7 +66,27 @@ ARM = [  # left arm; the right one is its mirror image (x negated in the local f
     ("l_wrist", -0.015, 0.032, 0.023, 0.0, 0.0),
 ]
 ARM_CAP = ("l_wrist", 0.012)
-BIND_POSE = {"gamma3": 60.0, "gamma6": 60.0}
+BIND_POSE = {"gamma3": 60.0, "gamma6": 60.0}  # the legs hang straight down
+# left leg rings in the leg joints' frames (y down the leg, x medial, z forward); the top
+# one lies inside the pelvis. The right leg is its mirror image.
+LEG = [
+    ("l_hip", -0.030, 0.080, 0.085, 0.0, 0.000),
+    ("l_hip", 0.100, 0.085, 0.088, 0.0, 0.000),
+    ("l_hip", 0.260, 0.068, 0.070, 0.0, 0.000),
+    ("l_knee", -0.030, 0.054, 0.054, 0.0, 0.000),
+    ("l_knee", 0.100, 0.052, 0.058, 0.0, -0.012),  # the calf bulges backwards
+    ("l_knee", 0.280, 0.036, 0.040, 0.0, -0.005),
+    ("l_ankle", -0.010, 0.033, 0.038, 0.0, 0.000),
+]
+LEG_CAPS = (("l_hip", -0.060), ("l_ankle", 0.025))
+# left foot rings along the ankle frame's forward z: (forward z, half width x, half height,
+# centre x, centre y (down)); capped behind the heel and in front of the toes
+FOOT = [
+    (-0.050, 0.040, 0.040, 0.000, 0.045),
+    (0.050, 0.046, 0.035, 0.005, 0.055),
+    (0.150, 0.046, 0.024, 0.010, 0.068),
+]
+FOOT_CAPS = (-0.075, 0.190)
 
 
 class QuadBuilder:
@@ -181,9 +208,63 @@ def _limb(builder, region, rings, cap, bind_T, mirror=False):
         builder.joint[v] = JOINT_INDEX[cap_joint]
 
 
-def build(shape=None):
+def _tube(builder, joints, points, caps, bind_T):
+    """A closed all-quad tube: rings of 8 points, each cap a 2x2 patch round a centre.
+
+    ``joints`` names each ring's joint (and the caps' joints as its first and last),
+    ``points`` (R, 8, 3) the rings in those joints' frames, ``caps`` the two cap centres
+    (2, 3) in the first and last joint's frames. The quads face outwards."""
+    first = len(builder.faces)
+
+    def world(joint, p):
+        T = bind_T[JOINT_INDEX[joint]]
+        return T[:3, :3] @ np.asarray(p, float) + T[:3, 3]
+
+    rings = [[builder.add(world(j, p), j) for p in ring] for j, ring in zip(joints, points)]
+    for a, b in zip(rings, rings[1:]):
+        for m in range(8):
+            builder.faces.append([a[m], a[(m + 1) % 8], b[(m + 1) % 8], b[m]])
+    for ring, joint, centre, flip in ((rings[0], joints[0], caps[0], True),
+                                      (rings[-1], joints[-1], caps[1], False)):
+        c = builder.add(world(joint, centre), joint)
+        for i in range(4):
+            quad = [c, ring[2 * i], ring[2 * i + 1], ring[(2 * i + 2) % 8]]
+            builder.faces.append(quad[::-1] if flip else quad)
+    # orient outwards: the signed volume of the closed tube must be positive
+    v = np.array(builder.v)
+    volume = sum(np.dot(v[a], np.cross(v[b], v[c])) + np.dot(v[a], np.cross(v[c], v[d]))
+                 for a, b, c, d in builder.faces[first:])
+    if volume < 0:
+        builder.faces[first:] = [q[::-1] for q in builder.faces[first:]]
+
+
+def _legs(builder, bind_T):
+    """Both legs and feet as separate closed tubes (module docstring)."""
+    phi = 2 * np.pi * np.arange(8) / 8
+    for side, sx in (("l", 1.0), ("r", -1.0)):
+        def name(joint):
+            return joint.replace("l_", f"{side}_", 1)
+
+        joints = [name(j) for j, *_ in LEG]
+        points = [np.stack([sx * cx + rx / RING_SHRINK * np.cos(phi), np.full(8, y),
+                            cz + rz / RING_SHRINK * np.sin(phi)], axis=1)
+                  for _, y, rx, rz, cx, cz in LEG]
+        caps = [(sx * LEG[0][4], LEG_CAPS[0][1], LEG[0][5]),
+                (sx * LEG[-1][4], LEG_CAPS[1][1], LEG[-1][5])]
+        _tube(builder, joints, points, caps, bind_T)
+        ankle = name("l_ankle")
+        points = [np.stack([sx * (cx + rx / RING_SHRINK * np.cos(phi)),
+                            cy + ry / RING_SHRINK * np.sin(phi), np.full(8, z)], axis=1)
+                  for z, rx, ry, cx, cy in FOOT]
+        caps = [(sx * FOOT[0][3], FOOT[0][4], FOOT_CAPS[0]),
+                (sx * FOOT[-1][3], FOOT[-1][4], FOOT_CAPS[1])]
+        _tube(builder, [ankle] * len(FOOT), points, caps, bind_T)
+
+
+def build(shape=None, body="upper"):
     shape = shape or SubjectShape()
-    pose = Pose.zeros()
+    skeleton = SKELETONS[body]
+    pose = Pose.zeros(skeleton)
     for name, value in BIND_POSE.items():
         pose[name] = value
     bind_T, _ = forward_kinematics(pose.vector, shape, base=np.eye(3))
@@ -205,11 +286,13 @@ def build(shape=None):
     right = [(j.replace("l_", "r_").replace("_left", "_right"), *rest) for j, *rest in ARM]
     _limb(b, right_region, right, ("r_wrist", ARM_CAP[1]), bind_T, mirror=True)
     b.compact()
+    if skeleton.has_legs:
+        _legs(b, bind_T)
     return np.array(b.v), np.array(b.faces), np.array(b.joint), pose, shape
 
 
-def write(out):
-    vertices, faces, joint, pose, shape = build()
+def write(out, body="upper"):
+    vertices, faces, joint, pose, shape = build(body=body)
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "base_mesh.obj", "w") as f:
         f.write("# glpose base mesh: model frame (x left, y up, z forward), metres, bind pose\n")
@@ -220,9 +303,9 @@ def write(out):
             f.write(f"f {q[0]} {q[1]} {q[2]} {q[3]}\n")
     binding = {
         "description": "joint of every base-mesh vertex (eq. 4), in OBJ vertex order",
-        "joints": list(JOINT_NAMES),
+        "joints": list(SKELETONS[body].joint_names),
         "vertex_joint": [JOINT_NAMES[j] for j in joint],
-        "bind_pose": {"dof": {n: pose[n] for n in DOF_NAMES}},
+        "bind_pose": {"dof": pose.to_dict()},
         "reference_shape": shape.to_dict(),
     }
     (out / "binding.json").write_text(json.dumps(binding, indent=1) + "\n")
@@ -231,5 +314,11 @@ def write(out):
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=Path(__file__).parents[1] / "assets" / "body")
-    write(parser.parse_args().out)
+    parser.add_argument("--body", choices=sorted(SKELETONS), default="upper",
+                        help="the paper's upper body (default) or the seated body with legs")
+    parser.add_argument("--out", type=Path,
+                        help="default assets/body (upper) or assets/body_seated (seated)")
+    args = parser.parse_args()
+    assets = Path(__file__).parents[1] / "assets"
+    default = assets / ("body" if args.body == "upper" else f"body_{args.body}")
+    write(args.out or default, args.body)

@@ -5,7 +5,7 @@ import logging
 import sys
 from pathlib import Path
 
-from ..body import DEFAULT_LEVEL, MAX_LEVEL
+from ..body import BODIES, DEFAULT_LEVEL, MAX_LEVEL
 from ..config import add_config_arg
 from ..fileio import json_text
 from ..fitframe import FitSettings, fit_masks
@@ -37,6 +37,11 @@ def add_fit_args(p, method=True):
                        "result, other forearms for each arm and a compass search (default "
                        "combined); paper-* run Table II "
                        "as printed, without the torso pivot and the hull-screened arm starts")
+    p.add_argument("--body", choices=tuple(BODIES), default="upper",
+                   help="body model: the paper's upper body, waist up (20 DOF; default), or "
+                   "the seated body with thighs, shanks and feet (28 DOF), which explains the "
+                   "legs of a seated person instead of cropping them away; its schedules "
+                   "are hierarchical, full and combined")
     p.add_argument("--fitness", choices=tuple(FITNESSES), default="xor",
                    help="paper = eq. 9 overlap only; xor = also penalises model pixels outside "
                    "the silhouette (default); iou")

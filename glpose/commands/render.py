@@ -9,7 +9,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..body import DEFAULT_LEVEL, MAX_LEVEL, PART_NAMES, BodyModel
+from ..body import ALL_PARTS, DEFAULT_LEVEL, LEG_PARTS, MAX_LEVEL, PART_NAMES, BodyModel
 from ..camera import MAX_IMAGE_SIDE
 from ..errors import InputError
 from ..evaluator import Evaluator
@@ -44,8 +44,9 @@ def add_parser(sub):
                    help=f"subdivision level drawn (default {DEFAULT_LEVEL})")
     p.add_argument("--scale", type=scale_float, default=1.0,
                    help="resolution scale of the output, e.g. 0.5 (default 1)")
-    p.add_argument("--visible", nargs="+", choices=PART_NAMES, metavar="PART",
-                   help=f"body parts drawn (default all: {', '.join(PART_NAMES)})")
+    p.add_argument("--visible", nargs="+", choices=tuple(ALL_PARTS), metavar="PART",
+                   help=f"body parts drawn (default all: {', '.join(PART_NAMES)}, and "
+                   f"{', '.join(LEG_PARTS)} for a pose with legs)")
     p.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder")
     p.add_argument("--observed", type=Path, metavar="DIR",
                    help="folder of observed masks <camera>.png: also write overlap dumps")
@@ -77,7 +78,8 @@ def read_image(path, grey=False):
 def run(args):
     rig = load_rig_arg(args)
     pose = load_pose_arg(args.pose)
-    model = BodyModel(load_shape_arg(args), up=world_up(args, rig), max_level=args.level)
+    model = BodyModel(load_shape_arg(args), up=world_up(args, rig), max_level=args.level,
+                      body=pose.skeleton.name)  # a pose with legs draws the seated body
     names = rig.names
     silhouettes = [args.out / f"{n}.png" for n in names]
     dumps = (dump_paths(args.out, names, images=args.images is not None)
