@@ -156,6 +156,9 @@ LEG_STAGES = (
     Stage("right shank", ("beta10", "alpha11"), ("right_shank",), 20, "lower", screen=500,
           preselect=40),
 )
+# (Tried and not kept: the torso stages seeing seated thighs as well, on the thought that a
+# torso with its lap points the way it faces. On random rigs, seed 0, the first 7 poses: 2
+# within 50 mm against 5 without.)
 SEATED_HIERARCHICAL = HIERARCHICAL[:5] + LEG_STAGES[:2] + HIERARCHICAL[5:] + LEG_STAGES[2:]
 
 

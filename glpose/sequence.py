@@ -767,10 +767,6 @@ def estimate_shape(settings, rig, up, start, indices, progress=None):
         For ``--segment mog2`` (its background model needs every frame, not a few spread
         over the sequence) or more than :data:`MAX_SHAPE_FRAMES` frames.
     """
-    if settings.body != "upper":
-        raise InputError(f"the shape estimate fits the paper's upper body; for the "
-                         f"{settings.body} body give the subject's shape with --shape "
-                         "(a shape JSON file, legs included)")
     prepare = MaskPreparation(rig, up, None if no_crop(settings) else start)
     chosen, frames = _spread_masks(settings, rig, prepare, indices, settings.fit_shape,
                                    "shape estimation")
@@ -801,6 +797,7 @@ def shape_from_sequence(settings, out, report=None, overwrite=False, progress=No
                          f"at most {MAX_SHAPE_FRAMES}: pick frames with different poses, e.g. "
                          f"--frames 0::{-(-len(indices) // MAX_SHAPE_FRAMES)} over these")
     settings = dataclasses.replace(settings, fit_shape=len(indices))
+    check_fit_options(settings)
     fit = estimate_shape(settings, rig, up, start, indices, progress)
     fit.shape.save(out, overwrite=overwrite)
     if report is not None:
