@@ -298,3 +298,24 @@ def test_track_the_seated_body_writes_its_legs_everywhere(gl_session, tmp_path):
     shaped = argv[:-1] + [str(tmp_path / "shaped"), "--fit-shape", "2"]
     assert main(shaped) == 2 and not (tmp_path / "shaped" / "shape.json").exists()
 
+
+
+def test_model_command_poses_the_seated_body(tmp_path):
+    from glpose.cli import main
+
+    joints, mesh = tmp_path / "joints.json", tmp_path / "body.obj"
+    assert main(["model", "--body", "seated", "--level", "1", "--export", str(mesh),
+                 "--joints", str(joints)]) == 0
+    data = json.loads(joints.read_text())
+    assert list(data["joints"]) == list(SEATED.joint_names) and len(data["dof"]) == 28
+    assert data["dof"]["alpha8"] == pytest.approx(90.0)  # the neutral pose, sitting
+    knee, hip = np.array(data["joints"]["l_knee"]), np.array(data["joints"]["l_hip"])
+    assert np.linalg.norm(knee - hip) == pytest.approx(SHAPE.thigh_length)
+    written = trimesh.load(mesh, process=False)
+    assert written.is_watertight and len(written.split(only_watertight=True)) == 5
+    pose = tmp_path / "seated.json"
+    Pose.load(joints).save(pose)  # the joints file carries the pose
+    assert main(["model", "--pose", str(pose), "--export", str(tmp_path / "b.obj")]) == 0
+    assert main(["model", "--pose", str(pose), "--body", "upper",
+                 "--export", str(tmp_path / "c.obj")]) == 2  # a pose with legs, no legs
+    assert not (tmp_path / "c.obj").exists()
