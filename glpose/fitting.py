@@ -333,8 +333,14 @@ def _arm_moves(dofs, compass=COMPASS):
 _ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
 ARM_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}")
                     for s in _ARM_STAGES)
+LEGS = (("left_thigh", "left_shank"), ("right_thigh", "right_shank"))
+LEG_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}")
+                    for s in LEG_STAGES)  # the seated body's legs, as the arms
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
+# The seated body's fit costs about 10,000 before any recovery (its four leg stages, the
+# 28-D steps): the same recovery budget on top of that.
+SEATED_FIT_BUDGET = 12500
 RESTART_COMPASS_MIN = 100  # the least budget worth a compass after an arm restart
 FACING_COMPASS_BUDGET = 800  # a poor fit's other facing hypothesis: its compass ...
 FACING_COMPASS_MIN = 300  # ... runs if at least this much of the budget is left
@@ -730,20 +736,26 @@ class Fitter:
         return fit
 
     def recover(self, fit, batched=True):
-        """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms with a part
-        outside the silhouettes or hidden in every camera (or, when none is singled out, both
-        arms) are fitted again from fresh hull-screened starts with the rest of the body in
-        place and visible (:data:`ARM_RESTART`), then polished by the compass moves of those
-        arms (:class:`CompassStage`, with what is left of the budget), at most
-        :attr:`restart_budget` evaluations in all and no more than keeps the whole fit within
-        :data:`FIT_BUDGET`. When both arms do not fit in that budget, each flagged arm is
-        tried alone, the worst first. The new pose is kept if its whole-body cost is lower.
+        """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms (and the seated
+        body's legs) with a part outside the silhouettes or hidden in every camera (or, when
+        none is singled out, both arms) are fitted again from fresh hull-screened starts with
+        the rest of the body in place and visible (:data:`ARM_RESTART`, :data:`LEG_RESTART`),
+        then polished by the compass moves of those limbs (:class:`CompassStage`, with what
+        is left of the budget), at most :attr:`restart_budget` evaluations in all and no more
+        than keeps the whole fit within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`). When
+        both limbs do not fit in that budget, each flagged limb is tried alone, the worst
+        first. The new pose is kept if its whole-body cost is lower.
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
         """
         t0, evals0 = time.perf_counter(), self.evaluations
+        seated = self.model.skeleton.has_legs
+        budget = SEATED_FIT_BUDGET if seated else FIT_BUDGET
+        limbs = ARMS + (LEGS if seated else ())
+        limb_stages = _ARM_STAGES + (LEG_STAGES if seated else ())
+        restart = ARM_RESTART + (LEG_RESTART if seated else ())
 
         def left():  # evaluations this recovery may still spend
-            return min(self.restart_budget, FIT_BUDGET - fit.evaluations) - (
+            return min(self.restart_budget, budget - fit.evaluations) - (
                 self.evaluations - evals0)
 
         for alternative in fit.alternatives:  # the facing the beam did not keep, polished
@@ -757,7 +769,7 @@ class Fitter:
         parts = fit.quality["parts"]
         badness = {p: 2.0 if v is None else 1.0 - v for p, v in parts.items()
                    if p != "torso" and (v is None or v < POOR_PART_PRECISION)}
-        flagged = [arm for arm in ARMS if badness.keys() & set(arm)] or list(ARMS)
+        flagged = [limb for limb in limbs if badness.keys() & set(limb)] or list(ARMS)
         flagged.sort(key=lambda arm: -max(badness.get(p, 0.0) for p in arm))
         tries = [flagged] + ([[arm] for arm in flagged] if len(flagged) > 1 else [flagged])
         attempts = 0
@@ -765,8 +777,8 @@ class Fitter:
             if attempts == 2 or not fit.quality["poor"]:
                 break
             arm_parts = {p for arm in sides for p in arm}
-            dofs = {n for s in _ARM_STAGES if set(s.parts) <= arm_parts for n in s.dofs}
-            stages = tuple(s for s in ARM_RESTART if set(s.dofs) <= dofs)
+            dofs = {n for s in limb_stages if set(s.parts) <= arm_parts for n in s.dofs}
+            stages = tuple(s for s in restart if set(s.dofs) <= dofs)
             if self._cost_estimate(stages) + RESTART_COMPASS_MIN > left():
                 continue  # a single arm may still fit
             attempts += 1

@@ -319,3 +319,36 @@ def test_model_command_poses_the_seated_body(tmp_path):
     assert main(["model", "--pose", str(pose), "--body", "upper",
                  "--export", str(tmp_path / "c.obj")]) == 2  # a pose with legs, no legs
     assert not (tmp_path / "c.obj").exists()
+
+
+@pytest.mark.gl
+def test_a_failing_leg_is_flagged_and_restarted(gl_ctx):
+    """A seated fit whose left thigh points away from the silhouettes is poor by its own
+    quality figure; recover() fits that leg again (and only that leg) and puts it back."""
+    from glpose.evaluator import Evaluator
+    from glpose.fitting import FitResult, Fitter
+    from glpose.hull import SilhouetteTest
+    from glpose.pipeline import search_bounds
+
+    rig, model = ring_rig(), BodyModel(up=(0, 0, 1), body="seated", max_level=1)
+    truth = seated_truth().vector
+    with Evaluator(model, rig, ctx=gl_ctx, level=1) as ev:
+        masks = [m[: c.height, : c.width] for m, c in zip(ev.render_masks(truth)[0], rig)]
+    wrong = truth.copy()
+    wrong[SEATED.dof_index["alpha8"]] -= np.radians(100)  # the thigh straight down
+    wrong[SEATED.dof_index["gamma8"]] += np.radians(40)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_ctx) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=3,
+                        hull=SilhouetteTest(rig, masks))
+        bad = fitter.assess(wrong)
+        assert bad["poor"] and bad["parts"]["left_thigh"] < 0.7
+        cost = float(fitter.costs(wrong[None], model.part_names)[0])
+        fit = fitter.recover(FitResult(wrong.copy(), cost, quality=bad))
+    assert fit.restarts[0]["parts"] == ["left_shank", "left_thigh"]
+    assert fit.restarts[0]["kept"] and fit.cost < cost
+    fitted, want = model.joint_positions(fit.pose), model.joint_positions(truth)
+    for name in ("l_knee", "l_ankle"):
+        assert np.linalg.norm(fitted[J[name]] - want[J[name]]) < 0.05
+    right = [SEATED.dof_index[n] for n in ("alpha10", "beta10", "gamma10", "alpha11")]
+    assert np.allclose(fit.pose[right], wrong[right])  # the good leg was left alone
