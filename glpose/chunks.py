@@ -8,7 +8,7 @@ dies, resumed when interrupted) tracked into ``OUT/.chunks/chunk_NNN/`` with
 :func:`glpose.sequence.track_sequence`, so each starts with a full fit of its first frame.
 
 Stitching: on each pair of neighbours' shared frames the two tracks are compared by the
-mean distance of their 12 joints (mm, the *agreement*), and the sequence switches from the
+mean distance of their joints (mm, the *agreement*), and the sequence switches from the
 earlier chunk to the later one after the shared frame where they agree best. The outputs are
 those of ``glpose track`` from the stitched rows (each row records its ``chunk``), except the
 overlay videos and sheet, plus ``chunks.json``: every chunk's frames, status and seconds and

@@ -464,7 +464,7 @@ class Evaluator:
 
         Parameters
         ----------
-        poses : (P, 20) or (20,) array_like of float, or Pose
+        poses : (P, D) or (D,) array_like of float, or Pose
             Eq. 8 vectors: root location in metres, angles in radians.
         visible : iterable of str, optional
             Visible body parts (:data:`glpose.body.PART_NAMES`); hidden ones add no pixels.

@@ -526,7 +526,7 @@ def write_mesh_sequence(folder, model, poses, level=DEFAULT_LEVEL, fmt="obj", ov
         Output folder; created if missing.
     model : glpose.body.BodyModel
         Body model (shape and world up).
-    poses : (F, 20) or (20,) array_like, float
+    poses : (F, D) or (D,) array_like, float
         Radians / metres, eq. 8 order.
     level : int
         Subdivision level (0 .. ``model.levels`` - 1).

@@ -396,7 +396,7 @@ class FitResult:
     hypotheses: list = field(default_factory=list)
     quality: dict = None
     restarts: list = field(default_factory=list)
-    alternatives: list = field(default_factory=list)  # poses (20,) of the hypotheses not kept
+    alternatives: list = field(default_factory=list)  # poses (D,) of the hypotheses not kept
 
 
 class Fitter:
@@ -408,7 +408,7 @@ class Fitter:
         With observed silhouettes set; provides ``evaluate_transforms(T) -> (model, overlap)``
         and ``observed_pixels``.
     model : glpose.body.BodyModel
-    bounds : (2, 20) float
+    bounds : (2, D) float
         Search box (radians, metres), e.g. :func:`glpose.skeleton.dof_bounds`.
     fitness : str
         Name in :data:`glpose.fitness.FITNESSES`.
@@ -450,7 +450,7 @@ class Fitter:
 
     # --- objective -------------------------------------------------------------------
     def costs(self, poses, visible):
-        """Costs (P,) of full poses (P, 20) with the given visible parts."""
+        """Costs (P,) of full poses (P, D) with the given visible parts."""
         return self.costs_batch([(poses, visible)])[0]
 
     def costs_batch(self, items, counts=False):
@@ -546,7 +546,7 @@ class Fitter:
         return X[order[:keep]]
 
     def _place(self, stage, pose, X):
-        """Full poses (M, 20) with the stage's DOF at ``X`` (M, d) and the others from
+        """Full poses (M, D) with the stage's DOF at ``X`` (M, d) and the others from
         ``pose``; with a ``pivot``, the root location shifted to keep the pivot in place."""
         poses = np.repeat(pose[None], len(X), axis=0)
         poses[:, [DOF_INDEX[n] for n in stage.dofs]] = X
@@ -576,7 +576,7 @@ class Fitter:
         return costs
 
     def run_stages(self, stages, start_pose, batched=True, fitted=()):
-        """Run ``stages`` from ``start_pose`` (20,) with the parts ``fitted`` already fitted
+        """Run ``stages`` from ``start_pose`` (D,) with the parts ``fitted`` already fitted
         (visible from the start); returns a :class:`FitResult`. A ``mirror`` stage starts a
         beam of two facing hypotheses (:meth:`run_beam`)."""
         for k, stage in enumerate(stages):
@@ -667,7 +667,7 @@ class Fitter:
                          time.perf_counter() - t0, (m[0], o[0]))
 
     def _compass(self, stage, pose):
-        """Run a :class:`CompassStage` from ``pose`` (20,); returns the pose and a
+        """Run a :class:`CompassStage` from ``pose`` (D,); returns the pose and a
         :class:`~glpose.pso.PSOResult` record of the run (``w_trace``: the mean step, as a
         fraction of each range, that each iteration tried)."""
         moves = stage.moves
@@ -723,7 +723,7 @@ class Fitter:
         return pose, out
 
     def fit(self, method="combined", start_pose=None, batched=True):
-        """Fit with a named schedule (:data:`SCHEDULES`). ``start_pose`` (20,) gives the values
+        """Fit with a named schedule (:data:`SCHEDULES`). ``start_pose`` (D,) gives the values
         of DOF not yet optimised (default: the centre of the bounds for the root, zero angles
         clipped to the bounds). The result carries its :meth:`assess` ``quality``."""
         stages = get_schedule(method, self.model.body)
@@ -798,7 +798,7 @@ class Fitter:
         return fit
 
     def _arm_hypotheses(self, stage, pose):
-        """Run an :class:`ArmHypotheses` stage from ``pose`` (20,): returns the pose and a
+        """Run an :class:`ArmHypotheses` stage from ``pose`` (D,): returns the pose and a
         :class:`~glpose.pso.PSOResult` record (its trace: the cost before and after)."""
         evals0 = self.evaluations
         cost = float(self.costs(pose[None], self.whole)[0])
@@ -881,12 +881,12 @@ class Fitter:
 
 def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1e-4,
                 damping=1e-4):
-    """Re-solve the DOF ``dofs`` of ``poses`` (M, 20) so that the world positions of
+    """Re-solve the DOF ``dofs`` of ``poses`` (M, D) so that the world positions of
     ``joints`` come as close as they can to ``target`` (len(joints), 3), in metres.
 
     Damped Gauss-Newton (Levenberg-Marquardt with a fixed damping) on the joint-position
     residual, batched over the M poses: forward-difference Jacobians of ``step`` rad (m),
-    ``iterations`` steps, the DOF clipped to ``bounds`` (2, 20) after each. Joints the DOF
+    ``iterations`` steps, the DOF clipped to ``bounds`` (2, D) after each. Joints the DOF
     cannot reach (a fixed bone length, a joint above them) keep their residual; the least
     squares solution spreads it. Only forward kinematics, no fitness evaluations. Returns
     the updated copy of ``poses``.

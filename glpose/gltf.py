@@ -143,7 +143,7 @@ def skin_binding(model, level, bind_pose, to_gltf, exact=True):
     model : glpose.body.BodyModel
     level : int
         Subdivision level.
-    bind_pose : (20,) array_like
+    bind_pose : (D,) array_like
         The bind pose, radians / metres, eq. 8 order.
     to_gltf : (3, 3) array_like
         Rotation from the world frame to the glTF frame (module docstring).
@@ -379,7 +379,7 @@ def write_motion_glb(path, model, poses, times, level=DEFAULT_LEVEL, to_gltf=Non
         Output ``.glb`` file; written atomically.
     model : glpose.body.BodyModel
         Body model: shape, world up and skin.
-    poses : (F, 20) or (20,) array_like, float
+    poses : (F, D) or (D,) array_like, float
         One pose per frame, eq. 8 order: root location in metres (world frame), angles in
         **radians**.
     times : (F,) array_like, float

@@ -231,7 +231,7 @@ def dump_pose(evaluator, pose, out_dir, observed=None, images=None, visible=None
     Parameters
     ----------
     evaluator : glpose.evaluator.Evaluator
-    pose : (20,) array_like or Pose
+    pose : (D,) array_like or Pose
         Eq. 8 vector (metres, radians).
     out_dir : str or os.PathLike
     observed : dict of str to (h, w) array or sequence in rig order, optional

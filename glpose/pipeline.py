@@ -104,7 +104,7 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     -------
     fit : glpose.fitting.FitResult
     counts : (model (C,), overlap (C,)) pixel counts of the final pose, all parts visible
-    bounds : (2, 20) the search box used
+    bounds : (2, D) the search box used
     """
     bounds = search_bounds(rig, masks, model) if bounds is None else bounds
     fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles, seed=seed,

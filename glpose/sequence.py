@@ -83,7 +83,7 @@ from .segment import (
 )
 from .shape import SubjectShape
 from .shapefit import ROUNDS, ShapeEstimator
-from .skeleton import SEATED, Pose
+from .skeleton import N_DOF, SEATED, SKELETONS, Pose
 from .tracking import SMOOTH_ORDER, Tracker, smooth_poses
 from .video import MultiCameraFrames, layout_paths
 from .viewer import viewer_cameras, write_viewer
@@ -169,14 +169,15 @@ def result_settings(settings, rig=None, shape=None, files=()):
     return out
 
 
-def _check_row(row, names):
-    """True if ``row`` has what :meth:`glpose.tracking.Tracker.restore` and the exports use."""
+def _check_row(row, names, n_dof=N_DOF):
+    """True if ``row`` has what :meth:`glpose.tracking.Tracker.restore` and the exports use
+    (a pose vector of ``n_dof``: 20, or 28 for the seated body)."""
     try:
         vector = np.asarray(row["pose_vector"], dtype=np.float64)
         for n in names:  # the pixel counts the reference IoU is recomputed from
             for k in ("model_pixels", "overlap_pixels", "silhouette_pixels"):
                 int(row["cameras"][n][k])
-        return (vector.shape == (20,) and bool(np.isfinite(vector).all())
+        return (vector.shape == (n_dof,) and bool(np.isfinite(vector).all())
                 and isinstance(row["reinitialised"], bool) and isinstance(row["frame"], int))
     except (KeyError, TypeError, ValueError, IndexError):
         return False
@@ -240,8 +241,9 @@ class PartFile:
                                  "with the same options and files, or remove it to start "
                                  "again", path)
             rows = lines[1:]
+            n_dof = SKELETONS[settings.get("body") or "upper"].n_dof
             for k, row in enumerate(rows):
-                if not _check_row(row, names):
+                if not _check_row(row, names, n_dof):
                     raise InputError(f"line {k + 2} is not a result row of this rig", path)
             os.ftruncate(fd, sum(len(raw) + 1 for raw in complete))
         except BaseException:

@@ -21,7 +21,7 @@ def camera_images(model, rig, poses, ctx=None):
     model : glpose.body.BodyModel
         With ``max_level >= SYNTHETIC_LEVEL``.
     rig : glpose.calibration.Rig or sequence of Camera
-    poses : (P, 20) or (20,) array_like
+    poses : (P, D) or (D,) array_like
     ctx : moderngl.Context, optional
 
     Returns

@@ -239,7 +239,7 @@ def test_the_evaluator_draws_the_seated_body_as_an_independent_rasteriser_does(g
 
 
 @pytest.mark.gl
-def test_track_the_seated_body_writes_its_legs_everywhere(gl_session, tmp_path):
+def test_track_the_seated_body_writes_its_legs_everywhere(gl_session, tmp_path, monkeypatch):
     """``glpose track --body seated`` on rendered masks: the fitted legs where they are, and
     every motion file with the leg joints (BVH read back by the bvh package, glTF by
     pygltflib and the node transforms composed here)."""
@@ -288,6 +288,25 @@ def test_track_the_seated_body_writes_its_legs_everywhere(gl_session, tmp_path):
     for name in ("l_knee", "r_ankle"):
         np.testing.assert_allclose(world[0, index[name], :3, 3],
                                    [float(first[f"{name}_{a}"]) for a in "xyz"], atol=1e-5)
+    # interrupted after its first frame and resumed: the rows of the uninterrupted run
+    from glpose import tracking
+
+    real = tracking.Tracker.fit_frame
+
+    def fit_frame(self, frame_masks, *args):
+        if self.frames_done == 1:
+            raise KeyboardInterrupt
+        return real(self, frame_masks, *args)
+
+    again = argv[:-1] + [str(tmp_path / "again")]
+    monkeypatch.setattr(tracking.Tracker, "fit_frame", fit_frame)
+    assert main(again) == 130
+    monkeypatch.setattr(tracking.Tracker, "fit_frame", real)
+    assert (tmp_path / "again" / "results.jsonl.part").exists()
+    assert main(again + ["--resume"]) == 0
+    resumed = [json.loads(line) for line in
+               (tmp_path / "again" / "results.jsonl").read_text().splitlines()]
+    assert [r["pose_vector"] for r in resumed] == [r["pose_vector"] for r in rows]
     # the paper's experiments and a crop have no seated form: refused before any work
     assert main(argv[:-1] + [str(tmp_path / "paper"), "--method", "paper-combined"]) == 2
     assert not (tmp_path / "paper").exists()

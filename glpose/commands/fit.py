@@ -27,9 +27,10 @@ from ._common import (
 SCALES = (1.0, 0.5, 0.25)
 
 
-def add_fit_args(p, method=True):
+def add_fit_args(p, method=True, body=True):
     """The fitting options; ``method=False`` leaves out ``--method`` (for a command whose
-    schedule is fixed)."""
+    schedule is fixed), ``body=False`` leaves out ``--body`` (for a command of the paper's
+    upper body only: ``demo``, whose embedded data is the upper body's, and ``shape``)."""
     if method:
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
                        help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
@@ -37,11 +38,12 @@ def add_fit_args(p, method=True):
                        "result, other forearms for each arm and a compass search (default "
                        "combined); paper-* run Table II "
                        "as printed, without the torso pivot and the hull-screened arm starts")
-    p.add_argument("--body", choices=tuple(BODIES), default="upper",
-                   help="body model: the paper's upper body, waist up (20 DOF; default), or "
-                   "the seated body with thighs, shanks and feet (28 DOF), which explains the "
-                   "legs of a seated person instead of cropping them away; its schedules "
-                   "are hierarchical, full and combined")
+    if body:
+        p.add_argument("--body", choices=tuple(BODIES), default="upper",
+                       help="body model: the paper's upper body, waist up (20 DOF; default), "
+                       "or the seated body with thighs, shanks and feet (28 DOF), which "
+                       "explains the legs of a seated person instead of cropping them away; "
+                       "its schedules are hierarchical, full and combined")
     p.add_argument("--fitness", choices=tuple(FITNESSES), default="xor",
                    help="paper = eq. 9 overlap only; xor = also penalises model pixels outside "
                    "the silhouette (default); iou")
