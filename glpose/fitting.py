@@ -158,7 +158,9 @@ LEG_STAGES = (
 )
 # (Tried and not kept: the torso stages seeing seated thighs as well, on the thought that a
 # torso with its lap points the way it faces. On random rigs, seed 0, the first 7 poses: 2
-# within 50 mm against 5 without.)
+# within 50 mm against 5 without; only the location stage seeing them, the legs starting
+# seated: the same 2 of 7, and 3 of the first 8 of seed 1 as without. The thighs drawn at a
+# seated default pull the root towards where they fit, not where the waist is.)
 SEATED_HIERARCHICAL = HIERARCHICAL[:5] + LEG_STAGES[:2] + HIERARCHICAL[5:] + LEG_STAGES[2:]
 
 
