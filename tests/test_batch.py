@@ -327,26 +327,17 @@ def test_an_interrupted_batch_keeps_finished_frames_and_resumes(recordings, tmp_
     keep their finished frames, and the same command again resumes them to the sequential
     runs' results."""
     import signal
-    import subprocess
-    import time
+
+    from test_resume import cli, finished_lines, interrupt_when
 
     root, config, _, reference = recordings
     out = tmp_path / "out"
     argv = ["batch", str(root), "--out", str(out), "--config", str(config), "--workers", "2",
             "--quiet"]
-    repo = str(Path(__file__).resolve().parents[1])
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([repo, os.environ.get("PYTHONPATH", "")])}
-    process = subprocess.Popen([sys.executable, "-m", "glpose", *argv], env=env, text=True,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     parts = [out / name / PART for name in GOOD]
-    t0 = time.monotonic()
-    while not all(p.is_file() and p.read_bytes().count(b"\n") >= 2 for p in parts):
-        assert process.poll() is None, process.communicate()
-        assert time.monotonic() - t0 < 300, "frame 0 never finished"
-        time.sleep(0.1)
-    process.send_signal(signal.SIGINT)
-    _, err = process.communicate(timeout=120)
-    assert process.returncode == 130 and "run the same command again" in err, err
+    code, err = interrupt_when(cli(*argv), lambda: all(finished_lines(p) >= 2 for p in parts),
+                               signal.SIGINT, stop_timeout=120)
+    assert code == 130 and "run the same command again" in err, err
     for name in GOOD:
         assert (out / name / PART).is_file() and not (out / name / "results.jsonl").exists()
         assert not [p.name for p in (out / name).iterdir() if p.name.startswith(".")]

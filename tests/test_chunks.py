@@ -120,11 +120,9 @@ def test_an_interrupted_chunked_track_resumes_to_the_same_rows(sequence, tmp_pat
     """SIGINT to ``glpose track --chunks 2`` once both chunks have a finished frame: the
     chunks keep their finished frames in ``OUT/.chunks``, and the same command with
     ``--resume`` ends with the rows of an uninterrupted chunked run."""
-    import os
     import signal
-    import subprocess
-    import sys
-    import time
+
+    from test_resume import cli, finished_lines, interrupt_when
 
     base, settings, _, _ = sequence
     reference, _, _ = track_chunked(settings, tmp_path / "reference", chunks=2, overlap=3,
@@ -133,19 +131,10 @@ def test_an_interrupted_chunked_track_resumes_to_the_same_rows(sequence, tmp_pat
     argv = ["track", "--calib", str(STUDIO), "--masks", str(base / "masks"), "--scale", "0.25",
             "--particles", "5", "--fps", "25", "--no-overlay", "--quiet", "--chunks", "2",
             "--overlap", "3", "--workers", "2", "--out", str(out)]
-    repo = str(Path(__file__).resolve().parents[1])
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([repo, os.environ.get("PYTHONPATH", "")])}
-    process = subprocess.Popen([sys.executable, "-m", "glpose", *argv], env=env, text=True,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     parts = [out / CHUNKS_FOLDER / f"chunk_{c:03d}" / "results.jsonl.part" for c in (0, 1)]
-    t0 = time.monotonic()
-    while not all(p.is_file() and p.read_bytes().count(b"\n") >= 2 for p in parts):
-        assert process.poll() is None, process.communicate()
-        assert time.monotonic() - t0 < 300, "no chunk finished a frame"
-        time.sleep(0.1)
-    process.send_signal(signal.SIGINT)
-    _, err = process.communicate(timeout=120)
-    assert process.returncode == 130, err
+    code, err = interrupt_when(cli(*argv), lambda: all(finished_lines(p) >= 2 for p in parts),
+                               signal.SIGINT, stop_timeout=120)
+    assert code == 130, err
     assert all(p.is_file() for p in parts) and not (out / "results.jsonl").exists()
     assert main(argv + ["--resume"]) == 0
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]

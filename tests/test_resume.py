@@ -63,8 +63,10 @@ def cli(*argv):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def interrupt_when(process, ready, sig, timeout=300):
-    """Send ``sig`` once ``ready()`` is true; returns (exit code, stderr)."""
+def interrupt_when(process, ready, sig, timeout=300, stop_timeout=None):
+    """Send ``sig`` once ``ready()`` is true (within ``timeout`` seconds), then wait for the
+    process to stop (within ``stop_timeout``, default ``timeout``); returns (exit code,
+    stderr)."""
     t0 = time.monotonic()
     while not ready():
         if process.poll() is not None:
@@ -74,7 +76,7 @@ def interrupt_when(process, ready, sig, timeout=300):
             raise AssertionError("never became ready")
         time.sleep(0.05)
     process.send_signal(sig)
-    _, err = process.communicate(timeout=timeout)
+    _, err = process.communicate(timeout=timeout if stop_timeout is None else stop_timeout)
     return process.returncode, err
 
 
