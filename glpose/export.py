@@ -68,12 +68,6 @@ MESH_FORMATS = ("obj", "ply", "glb")
 _GIMBAL_EPS = 1e-9  # |cos| of the middle Euler angle below which the twist is set to 0
 
 
-def _children(skeleton):
-    """Child joints of every joint of ``skeleton`` (in joint order)."""
-    return [[c for c in range(skeleton.n_joints) if skeleton.parents[c] == j]
-            for j in range(skeleton.n_joints)]
-
-
 def _joint_skeleton(n_joints):
     """The skeleton with ``n_joints`` joints (12: the paper's; 18: the seated body)."""
     for skeleton in SKELETONS.values():
@@ -219,7 +213,7 @@ def bvh_channels(poses, shape, up=(0.0, 0.0, 1.0), axes=None):
     offsets = np.zeros((n_joints, 3))
     offsets[1:] = np.einsum("jab,jb->ja", C[parents[1:]], local[1:])
     end_sites = np.zeros((n_joints, 3))
-    children = _children(skeleton)
+    children = skeleton.children
     for j in range(n_joints):
         if not children[j]:
             d = C[j] @ local[j]
@@ -236,7 +230,7 @@ def _hierarchy(j, depth, offsets, end_sites, lines, order, skeleton):
     """Append joint ``j``'s HIERARCHY block (and its subtree) to ``lines``, depth first."""
     pad = "\t" * depth
     order.append(j)
-    children = _children(skeleton)[j]
+    children = skeleton.children[j]
     if j == 0:
         lines.append(f"ROOT {skeleton.joint_names[j]}")
         channels = "CHANNELS 6 Xposition Yposition Zposition Xrotation Zrotation Yrotation"

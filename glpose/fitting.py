@@ -437,9 +437,6 @@ class Fitter:
                              f"(2, {model.n_dof}), got {self.bounds.shape}")
         self.whole = model.part_names  # every part: the whole-body evaluations
         self.compass = SEATED_COMPASS if model.skeleton.has_legs else COMPASS
-        parents = model.skeleton.parents  # child joints of every joint, for screening
-        self.children = {i: [c for c, p in enumerate(parents) if p == i]
-                         for i in range(len(parents))}
         self.fitness_name = fitness
         self.fitness = get_fitness(fitness)
         self.n_particles = n_particles
@@ -536,7 +533,7 @@ class Fitter:
         X = self.rng.uniform(lo, hi, (max(stage.screen, keep), len(idx)))
         joints = self.model.joint_positions(self._place(stage, pose, X))  # (M, 12, 3)
         bones = [(JOINT_INDEX[j], c) for part in stage.parts for j in ALL_PARTS[part][0]
-                 for c in self.children[JOINT_INDEX[j]]]
+                 for c in self.model.skeleton.children[JOINT_INDEX[j]]]
         t = np.array([0.25, 0.5, 0.75, 1.0])[None, :, None, None]
         a = joints[:, [j for j, _ in bones]][:, None]
         b = joints[:, [c for _, c in bones]][:, None]

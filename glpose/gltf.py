@@ -292,7 +292,7 @@ def motion_gltf(model, poses, times, level=DEFAULT_LEVEL, to_gltf=None, exact=Tr
         quat = _quaternions(bind_local[j : j + 1, :3, :3])[0]
         node = {"name": name, "rotation": [float(x) for x in quat],
                 "translation": [float(x) for x in bind_local[j, :3, 3]]}
-        children = [c for c in range(n_joints) if parents[c] == j]
+        children = list(skeleton.children[j])
         children += [int(mesh_node + 1 + (e - n_joints)) for e in helpers if entry_joint[e] == j]
         if children:
             node["children"] = children

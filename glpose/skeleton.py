@@ -201,6 +201,9 @@ class Skeleton:
         self.joint_names = tuple(n for n, _ in self.joints)
         self.parents = np.array([p for _, p in self.joints], dtype=np.int64)
         self.n_joints = len(self.joints)
+        # the child joints of every joint (the bones hanging from it), in joint order
+        self.children = tuple(tuple(c for c in range(self.n_joints) if self.parents[c] == j)
+                              for j in range(self.n_joints))
         self.joint_index = {n: i for i, n in enumerate(self.joint_names)}
         self.dof_names = tuple(dof_names)
         self.n_dof = len(self.dof_names)
