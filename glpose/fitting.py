@@ -743,7 +743,11 @@ class Fitter:
         is left of the budget), at most :attr:`restart_budget` evaluations in all and no more
         than keeps the whole fit within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`). When
         both limbs do not fit in that budget, each flagged limb is tried alone, the worst
-        first. The new pose is kept if its whole-body cost is lower.
+        first. Then, if the fit is still poor, the facing hypothesis the beam did not keep
+        (``fit.alternatives``) is polished by the compass with what is left (at most
+        :data:`FACING_COMPASS_BUDGET`): on random rigs it was rarely kept, where the arm
+        restarts it used to go before were starved of budget. Each new pose is kept if its
+        whole-body cost is lower.
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
         """
         t0, evals0 = time.perf_counter(), self.evaluations
@@ -757,14 +761,6 @@ class Fitter:
             return min(self.restart_budget, budget - fit.evaluations) - (
                 self.evaluations - evals0)
 
-        for alternative in fit.alternatives:  # the facing the beam did not keep, polished
-            if not fit.quality["poor"] or left() < FACING_COMPASS_MIN:
-                break
-            pose, out = self._compass_within("facing compass", alternative, left(),
-                                             cap=FACING_COMPASS_BUDGET)
-            self._keep_if_better(fit, pose, out.best_cost, [out], {
-                "parts": sorted(self.whole), "facing_deg": float(np.degrees(pose[BETA0])),
-                "evaluations": out.evaluations})
         parts = fit.quality["parts"]
         badness = {p: 2.0 if v is None else 1.0 - v for p, v in parts.items()
                    if p != "torso" and (v is None or v < POOR_PART_PRECISION)}
@@ -792,6 +788,14 @@ class Fitter:
                 trial.pose, trial.cost = pose, out.best_cost
             self._keep_if_better(fit, trial.pose, trial.cost, trial.stages, {
                 "parts": sorted(arm_parts), "evaluations": trial.evaluations})
+        for alternative in fit.alternatives:  # the facing the beam did not keep, polished
+            if not fit.quality["poor"] or left() < FACING_COMPASS_MIN:
+                break
+            pose, out = self._compass_within("facing compass", alternative, left(),
+                                             cap=FACING_COMPASS_BUDGET)
+            self._keep_if_better(fit, pose, out.best_cost, [out], {
+                "parts": sorted(self.whole), "facing_deg": float(np.degrees(pose[BETA0])),
+                "evaluations": out.evaluations})
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit

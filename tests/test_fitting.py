@@ -551,9 +551,9 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
 
 
 def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, rig, truth):
-    """A poor fit whose torso faces backwards: recover() polishes the beam's other hypothesis
-    (a rough pose facing the right way) with the compass and keeps it, for its lower cost,
-    before it would restart any arm."""
+    """A poor fit whose torso faces backwards: after the arm restarts (which cannot turn the
+    torso), recover() polishes the beam's other hypothesis (a rough pose facing the right
+    way) with the compass and keeps it, for its lower cost."""
     from glpose.fitting import FitResult
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
@@ -566,13 +566,14 @@ def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, ri
     with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
         ev.set_observed(masks)
         fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=2,
-                        hull=SilhouetteTest(rig, masks))
+                        hull=SilhouetteTest(rig, masks), restart_budget=5000)
         bad = fitter.assess(wrong)
         assert bad["poor"]
         cost = float(fitter.costs(wrong[None], PART_NAMES)[0])
         fit = fitter.recover(FitResult(wrong.copy(), cost, quality=bad, alternatives=[rough]))
-    first = fit.restarts[0]
-    assert "facing_deg" in first and first["kept"] and first["cost_after"] < cost
+    *arms, facing = fit.restarts  # the arms are tried first, the other facing last
+    assert arms and all("facing_deg" not in r for r in arms)
+    assert "facing_deg" in facing and facing["kept"] and facing["cost_after"] < cost
     assert not fit.quality["poor"]
     turn = np.degrees(np.angle(np.exp(1j * (fit.pose[beta0] - truth.vector[beta0]))))
     assert abs(turn) < 8
