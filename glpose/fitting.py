@@ -561,6 +561,35 @@ class Fitter:
                                 [DOF_INDEX[n] for n in stage.hold_by], self.bounds)
         return poses
 
+    def _place_many(self, tried, pose):
+        """:meth:`_place` of several stages' values from the same ``pose``: ``tried`` is a
+        list of ``(stage, X)``; returns the list of their full poses. The stages that hold
+        the same joints by the same DOF (a compass's moves of one refinement block, or its
+        torso moves with the hands held) are re-solved in one :func:`hold_joints` call:
+        each pose's solve is its own, so the poses are those of one :meth:`_place` per
+        stage, at a few forward-kinematics calls instead of a few per stage (on the
+        evaluator's small batches of the tracker's compass, the solves of one stage at a
+        time took about a fifth of each tracked frame)."""
+        placed, holds = [], {}
+        for stage, X in tried:
+            if stage.pivot:  # the pivot shifts the root before the hold: one at a time
+                placed.append(self._place(stage, pose, X))
+                continue
+            poses = np.repeat(pose[None], len(X), axis=0)
+            poses[:, [DOF_INDEX[n] for n in stage.dofs]] = X
+            if stage.hold:
+                holds.setdefault((stage.hold, stage.hold_by), []).append(len(placed))
+            placed.append(poses)
+        for (hold, hold_by), members in holds.items():
+            joints = [JOINT_INDEX[j] for j in hold]
+            target = self.model.joint_positions(pose)[joints]
+            solved = hold_joints(self.model, np.concatenate([placed[i] for i in members]),
+                                 joints, target, [DOF_INDEX[n] for n in hold_by], self.bounds)
+            bounds = np.cumsum([0] + [len(placed[i]) for i in members])
+            for i, a, b in zip(members, bounds[:-1], bounds[1:]):
+                placed[i] = solved[a:b]
+        return placed
+
     def _evaluate_swarms(self, items, pose, swarms, visible, names, stages):
         """Costs of the active swarms' positions ``items`` [(i, X_i)], in one batch."""
         evaluated = [(self._place(stages[i], pose, X), visible[i]) for i, X in items]
@@ -688,10 +717,11 @@ class Fitter:
                 x = wrap_angle(x) if circle[k] else np.clip(x, lo[k], hi[k])
                 x = x[x != pose[dof[k]]]
                 if len(x):
-                    tried.append(self._place(moves[k], pose, x[:, None]))
+                    tried.append((moves[k], x[:, None]))
                     who += [(k, v) for v in x]
             steps.append(float(np.mean(step[active] / span[active])))
-            placed = np.concatenate(tried) if tried else np.empty((0, len(pose)))
+            placed = (np.concatenate(self._place_many(tried, pose)) if tried
+                      else np.empty((0, len(pose))))
             costs = self.costs(placed, self.whole) if tried else []
             best = {}
             for (k, x), c, p in zip(who, costs, placed):

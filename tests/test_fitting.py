@@ -625,3 +625,24 @@ def test_a_ghost_blob_above_the_head_does_not_lift_the_root_box(gl_session, mode
     lo, hi = root_bounds(rig, haunted, model.shape, rig.up)
     assert np.all(truth.vector[:3] >= lo) and np.all(truth.vector[:3] <= hi)
     assert hi[2] - lo[2] < 0.35
+
+
+@pytest.mark.parametrize("body", ["upper", "seated"])
+def test_compass_moves_placed_together_equal_one_at_a_time(body):
+    """Fitter._place_many solves the holds of the compass's moves that share one in a single
+    hold_joints call: every pose must be bit for bit what _place gives for its move alone."""
+    from glpose.fitting import SEATED_COMPASS
+    from glpose.skeleton import dof_bounds
+
+    model = BodyModel(body=body, max_level=1)
+    bounds = dof_bounds(np.zeros(3), np.ones(3), skeleton=model.skeleton)
+    fitter = Fitter(None, model, bounds)
+    moves = (COMPASS if body == "upper" else SEATED_COMPASS).moves
+    assert len({(m.hold, m.hold_by) for m in moves if m.hold}) < sum(bool(m.hold) for m in moves)
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        pose = rng.uniform(bounds[0], bounds[1])
+        tried = [(m, rng.uniform(-0.5, 0.5, (2, 1))) for m in moves]
+        together = fitter._place_many(tried, pose)
+        for (move, x), poses in zip(tried, together):
+            assert np.array_equal(poses, fitter._place(move, pose, x)), move.name
