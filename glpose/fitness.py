@@ -67,10 +67,14 @@ def per_camera_report(names, model, overlap, observed):
 
 # Below these a fit is flagged poor (quality_report). Chosen on the first 16 poses of
 # benchmarks/random_rigs.py --seed 0, where the good fits (every joint within 50 mm) had mean
-# IoU 0.907-0.934; the second seed is the check on unseen rigs.
+# IoU 0.907-0.934; the second seed is the check on unseen rigs. The part precision was 0.70
+# until both seeds' 50 poses were counted: the good fits' lowest part precision was 0.82 on
+# either seed, while 5 failures (an arm 108-607 mm off) had a part at 0.75-0.79 and went
+# unflagged. At 0.80, chosen on seed 0 (6 -> 8 of 14 failures flagged) and checked on seed 1
+# (13 -> 16 of 21), no good fit of either seed is flagged.
 POOR_MEAN_IOU = 0.85  # mean over cameras of overlap / union
 POOR_CAMERA_IOU = 0.60  # the worst camera's IoU
-POOR_PART_PRECISION = 0.70  # share of a body part's model pixels inside the silhouette
+POOR_PART_PRECISION = 0.80  # share of a body part's model pixels inside the silhouette
 MIN_PART_SHARE = 0.01  # parts adding less than this share of the body's pixels are not judged
 
 

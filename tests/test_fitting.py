@@ -176,7 +176,9 @@ def test_fit_command_writes_result_and_dumps(gl_session, model, rig, truth, tmp_
     assert not quality["poor"] and quality["score"] > 0.8 and set(quality["parts"]) == set(
         PART_NAMES)
     assert [h["kept"] for h in result["facing_hypotheses"]].count(True) == 1
-    assert result["restarts"] == []
+    for r in result["restarts"]:  # a hierarchical fit at 160 x 120 may get an arm restarted
+        assert {"parts", "evaluations", "cost_before", "cost_after", "kept"} <= set(r)
+        assert r["kept"] == (r["cost_after"] < r["cost_before"])
     assert (tmp_path / "dump" / "convergence.png").exists()
     assert (tmp_path / "dump" / "overlap_sheet.png").exists()
     assert main(argv) == 2  # never overwrites without --overwrite
