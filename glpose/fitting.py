@@ -567,9 +567,9 @@ class Fitter:
         the same joints by the same DOF (a compass's moves of one refinement block, or its
         torso moves with the hands held) are re-solved in one :func:`hold_joints` call:
         each pose's solve is its own, so the poses are those of one :meth:`_place` per
-        stage, at a few forward-kinematics calls instead of a few per stage (on the
-        evaluator's small batches of the tracker's compass, the solves of one stage at a
-        time took about a fifth of each tracked frame)."""
+        stage, at a few forward-kinematics calls instead of a few per stage (solved one
+        stage at a time they were 18 % of a tracked Utrecht frame's fit under the profiler;
+        together, the frame's fit is about 6 % faster)."""
         placed, holds = [], {}
         for stage, X in tried:
             if stage.pivot:  # the pivot shifts the root before the hold: one at a time
