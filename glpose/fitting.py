@@ -546,45 +546,39 @@ class Fitter:
 
     def _place(self, stage, pose, X):
         """Full poses (M, D) with the stage's DOF at ``X`` (M, d) and the others from
-        ``pose``; with a ``pivot``, the root location shifted to keep the pivot in place."""
-        poses = np.repeat(pose[None], len(X), axis=0)
-        poses[:, [DOF_INDEX[n] for n in stage.dofs]] = X
-        if stage.pivot:
-            pivot = [JOINT_INDEX[j] for j in stage.pivot]
-            before = self.model.joint_positions(pose)[pivot].mean(axis=0)
-            after = self.model.joint_positions(poses)[:, pivot].mean(axis=1)
-            poses[:, :3] = np.clip(poses[:, :3] + before - after, *self.bounds[:, :3])
-        if stage.hold:
-            joints = [JOINT_INDEX[j] for j in stage.hold]
-            target = self.model.joint_positions(pose)[joints]
-            poses = hold_joints(self.model, poses, joints, target,
-                                [DOF_INDEX[n] for n in stage.hold_by], self.bounds)
-        return poses
+        ``pose``; with a ``pivot``, the root location shifted to keep the pivot in place;
+        with a ``hold``, the ``hold_by`` DOF re-solved to keep the held joints in place."""
+        return self._place_many([(stage, X)], pose)[0]
 
     def _place_many(self, tried, pose):
         """:meth:`_place` of several stages' values from the same ``pose``: ``tried`` is a
         list of ``(stage, X)``; returns the list of their full poses. The stages that hold
         the same joints by the same DOF (a compass's moves of one refinement block, or its
         torso moves with the hands held) are re-solved in one :func:`hold_joints` call:
-        each pose's solve is its own, so the poses are those of one :meth:`_place` per
-        stage, at a few forward-kinematics calls instead of a few per stage (solved one
-        stage at a time they were 18 % of a tracked Utrecht frame's fit under the profiler;
-        together, the frame's fit is about 6 % faster)."""
+        each pose's solve is its own, so the poses are those of one stage at a time, at a
+        few forward-kinematics calls instead of a few per stage (solved one stage at a time
+        they were 18 % of a tracked Utrecht frame's fit under the profiler; together, the
+        frame's fit is about 6 % faster)."""
         placed, holds = [], {}
+        at_pose = None  # joint positions of ``pose``: the pivots' and the holds' reference
         for stage, X in tried:
-            if stage.pivot:  # the pivot shifts the root before the hold: one at a time
-                placed.append(self._place(stage, pose, X))
-                continue
             poses = np.repeat(pose[None], len(X), axis=0)
             poses[:, [DOF_INDEX[n] for n in stage.dofs]] = X
+            if stage.pivot or stage.hold:
+                at_pose = self.model.joint_positions(pose) if at_pose is None else at_pose
+            if stage.pivot:  # before the hold: the held joints follow the shifted root
+                pivot = [JOINT_INDEX[j] for j in stage.pivot]
+                after = self.model.joint_positions(poses)[:, pivot].mean(axis=1)
+                poses[:, :3] = np.clip(poses[:, :3] + at_pose[pivot].mean(axis=0) - after,
+                                       *self.bounds[:, :3])
             if stage.hold:
                 holds.setdefault((stage.hold, stage.hold_by), []).append(len(placed))
             placed.append(poses)
         for (hold, hold_by), members in holds.items():
             joints = [JOINT_INDEX[j] for j in hold]
-            target = self.model.joint_positions(pose)[joints]
             solved = hold_joints(self.model, np.concatenate([placed[i] for i in members]),
-                                 joints, target, [DOF_INDEX[n] for n in hold_by], self.bounds)
+                                 joints, at_pose[joints], [DOF_INDEX[n] for n in hold_by],
+                                 self.bounds)
             bounds = np.cumsum([0] + [len(placed[i]) for i in members])
             for i, a, b in zip(members, bounds[:-1], bounds[1:]):
                 placed[i] = solved[a:b]

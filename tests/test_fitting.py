@@ -632,8 +632,9 @@ def test_a_ghost_blob_above_the_head_does_not_lift_the_root_box(gl_session, mode
 @pytest.mark.parametrize("body", ["upper", "seated"])
 def test_compass_moves_placed_together_equal_one_at_a_time(body):
     """Fitter._place_many solves the holds of the compass's moves that share one in a single
-    hold_joints call: every pose must be bit for bit what _place gives for its move alone."""
-    from glpose.fitting import SEATED_COMPASS
+    hold_joints call: every pose must be bit for bit what _place gives for its move alone,
+    and what hold_joints gives for that move's poses alone."""
+    from glpose.fitting import SEATED_COMPASS, hold_joints
     from glpose.skeleton import dof_bounds
 
     model = BodyModel(body=body, max_level=1)
@@ -648,3 +649,10 @@ def test_compass_moves_placed_together_equal_one_at_a_time(body):
         together = fitter._place_many(tried, pose)
         for (move, x), poses in zip(tried, together):
             assert np.array_equal(poses, fitter._place(move, pose, x)), move.name
+            alone = np.repeat(pose[None], len(x), axis=0)
+            alone[:, [model.skeleton.dof_index[n] for n in move.dofs]] = x
+            if move.hold:
+                joints = [model.skeleton.joint_index[j] for j in move.hold]
+                alone = hold_joints(model, alone, joints, model.joint_positions(pose)[joints],
+                                    [model.skeleton.dof_index[n] for n in move.hold_by], bounds)
+            assert np.array_equal(poses, alone), move.name

@@ -318,7 +318,6 @@ def test_track_the_seated_body_writes_its_legs_everywhere(gl_session, tmp_path, 
     assert main(shaped) == 2 and not (tmp_path / "shaped" / "shape.json").exists()
 
 
-
 def test_model_command_poses_the_seated_body(tmp_path):
     from glpose.cli import main
 
