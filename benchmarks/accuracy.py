@@ -2,7 +2,7 @@
 
     python benchmarks/accuracy.py [--poses 20] [--methods full,hierarchical,combined]
         [--fitness paper,xor] [--cma] [--noise] [--focal] [--scale 0.5] [--seed 0]
-        [--json FILE]
+        [--coarse] [--json FILE]
 
 Poses: ``--poses`` seeded draws from :func:`sample_seated_poses` (documented there). Each pose
 is rendered in the default studio rig at 640x480 by glpose, damaged as in ``glpose demo``
@@ -14,7 +14,7 @@ hull screens, preselected forearms, torso pivot and refinement holds; CMA-ES sta
 stage from its first start position, the current pose or the screen's best candidate, with
 sigma = 0.3 of the range, 0.05 for the refinement and combined steps); ``--noise`` and
 ``--focal`` report how ``combined`` degrades with segmentation noise and with a 1% error in
-the focal lengths.
+the focal lengths. ``--coarse`` fits as ``glpose fit --coarse`` does.
 """
 
 import argparse
@@ -35,7 +35,7 @@ from glpose.fitting import Fitter  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.hull import SilhouetteTest  # noqa: E402
 from glpose.optimisers import CMAOptimiser  # noqa: E402
-from glpose.pipeline import mpjpe, search_bounds  # noqa: E402
+from glpose.pipeline import coarse_evaluator, mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
 from glpose.skeleton import DOF_INDEX, N_DOF  # noqa: E402
 from glpose.synthetic import camera_images, damage_mask  # noqa: E402
@@ -85,6 +85,9 @@ def main():
                    help="fit pose i with seed SEED + i (the poses and their damage stay the same)")
     p.add_argument("--draw-everything", action="store_true",
                    help="draw every triangle of every particle (Evaluator draw_fixed_once=False)")
+    p.add_argument("--coarse", action="store_true",
+                   help="combined's coarse stages one level down at half the scale "
+                   "(glpose fit --coarse)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     rig = load_rig(asset_path("rigs", "studio.toml"))
@@ -107,10 +110,14 @@ def main():
                 masks = masks_for(i, noise)
                 ev.set_observed(masks)
                 bounds = search_bounds(fit_rig, masks, model)
-                fitter = Fitter(ev, model, bounds, fitness=fitness, seed=args.seed + i,
-                                hull=SilhouetteTest(fit_rig, masks))
                 t0 = time.perf_counter()
+                # as fit_silhouettes: combined's coarse stages one level down, half the scale
+                coarse = coarse_evaluator(ev, masks, method) if args.coarse else None
+                fitter = Fitter(ev, model, bounds, fitness=fitness, seed=args.seed + i,
+                                hull=SilhouetteTest(fit_rig, masks), coarse=coarse)
                 fit = fitter.fit(method)
+                if coarse is not None:
+                    coarse.release()
                 if driver == "cma":  # the same schedule with CMA-ES, PSO's budget per stage
                     budgets = {r.stage: r.evaluations for r in fit.stages}
                     cma = Fitter(ev, model, bounds, fitness=fitness, seed=args.seed + i,

@@ -2,7 +2,7 @@
 
     python benchmarks/random_rigs.py [--poses 50] [--seed 0] [--method combined]
         [--scale 0.5] [--noise 1.5] [--particles 10] [--json FILE] [--only I,J,...]
-        [--body upper|seated]
+        [--body upper|seated] [--coarse]
 
 Nothing here is tuned to glpose's studio: for every pose (seeded by ``--seed`` and the pose
 number, so a second seed draws a different set of rigs, facings and poses)
@@ -24,12 +24,13 @@ number, so a second seed draws a different set of rigs, facings and poses)
   ``glpose demo`` (``--noise`` px of boundary noise, 3 holes, 6 specks).
 
 Each pose is fitted exactly as ``glpose fit`` fits it (:func:`glpose.pipeline.fit_silhouettes`,
-default options). Reported: mean and median MPJPE (mm), the share of poses with every joint
-within 50 mm, evaluations and seconds per pose, and every failure (worst joint > 50 mm) with its
-cause (:func:`failure_cause`) and its kind: ``search`` when the true pose costs less than the
-fit (the optimiser missed it), ``cost`` when the fit costs less (the fitness itself prefers the
-wrong pose, and no search can fix it). Where the fit reports a quality figure
-(``FitResult.quality``), how well its ``poor`` flag separates the failures from the good fits.
+default options; ``--coarse`` as ``glpose fit --coarse``). Reported: mean and median
+MPJPE (mm), the share of poses with every joint within 50 mm, evaluations and seconds per
+pose, and every failure (worst joint > 50 mm) with its cause (:func:`failure_cause`) and its
+kind: ``search`` when the true pose costs less than the fit (the optimiser missed it), ``cost``
+when the fit costs less (the fitness itself prefers the wrong pose, and no search can fix it).
+Where the fit reports a quality figure (``FitResult.quality``), how well its ``poor`` flag
+separates the failures from the good fits.
 """
 
 import argparse
@@ -229,6 +230,9 @@ def main():
                    help="draw every triangle of every particle (Evaluator draw_fixed_once=False)")
     p.add_argument("--body", choices=("upper", "seated"), default="upper",
                    help="the paper's upper body (default) or the seated body with legs")
+    p.add_argument("--coarse", action="store_true",
+                   help="combined's coarse stages one level down at half the scale "
+                   "(glpose fit --coarse)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     model = BodyModel(up=UP, body=args.body)
@@ -242,7 +246,7 @@ def main():
                        draw_fixed_once=not args.draw_everything) as ev:
             ev.set_observed(masks)
             fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i,
-                                        particles=args.particles)
+                                        particles=args.particles, coarse=args.coarse)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
@@ -256,7 +260,9 @@ def main():
                "mpjpe_mm": error, "worst_joint_mm": worst, "joint_errors_mm": per,
                "fit_dof": Pose(fit.pose).to_dict(), "truth_dof": Pose(truth).to_dict(),
                "hypotheses": fit.hypotheses, "restarts": fit.restarts,
-               "evaluations": int(fit.evaluations), "seconds": seconds, "cost": fit.cost,
+               "evaluations": int(fit.evaluations),
+               "coarse_evaluations": int(fit.coarse_evaluations), "seconds": seconds,
+               "cost": fit.cost,
                "quality": quality,
                "truth_cost": truth_cost,
                "cause": failure_cause(fit.pose, truth, per) if worst > 50 else None}
@@ -275,6 +281,7 @@ def main():
     if args.json:
         args.json.write_text(json.dumps({"seed": args.seed, "method": args.method,
                                          "scale": args.scale, "noise": args.noise,
+                                         "coarse": args.coarse,
                                          "body": args.body,
                                          "joints": list(model.skeleton.joint_names),
                                          "rows": rows}, indent=1))

@@ -60,6 +60,13 @@ DRAWS_PER_CHUNK = 16  # instanced draws per chunk, each flushed: binning overlap
 FIXED_SLOTS = 8  # groups per batch whose fixed parts are drawn once (fixed-part atlas tiles / C)
 FIXED_MEMORY_LIMIT = 64 * 2**20  # bytes of the fixed-part atlas's depth buffer
 FIXED_DEPTH = 0.5  # depth of every fixed-part fragment (the fixed atlas is cleared to 1)
+COARSE_MIN_ROWS = 120  # the coarse fidelity halves the scale only while every image keeps these
+# The coarse fidelity's level-0 skin lies this share of the way from its limit points (which
+# span a polyhedron inside the limit surface) to the control cage (outside it): its
+# silhouettes then cover what level 1's cover. Measured on 6 random poses, studio rig, 1/4
+# scale, against level-3 silhouettes: area ratio 0.949 at the limit points, 0.992 at 0.3,
+# 1.007 at 0.4; IoU 0.947, 0.975 and 0.974 (level 1: 0.980, 0.980).
+COARSE_CAGE_SHARE = 0.3
 _GL_CLIP_DISTANCE0 = 0x3000
 _N_CLIP = 5  # clip distances written by silhouette.vert
 
@@ -209,6 +216,11 @@ class Evaluator:
     draw_fixed_once : bool
         Draw the parts that do not move within a group of poses once per group, not once per
         pose (see "Drawing only what moves" below); False draws every triangle of every pose.
+    cage_share : float
+        Draw each skin vertex this share of the way from where the model puts it (the limit
+        surface, for a model with ``limit``) to its place on the subdivided control mesh
+        (0: where the model puts it). :meth:`coarser` uses :data:`COARSE_CAGE_SHARE` at
+        level 0.
 
     Attributes
     ----------
@@ -254,12 +266,14 @@ class Evaluator:
     """
 
     def __init__(self, model, rig, level=DEFAULT_LEVEL, scale=1.0, ctx=None, max_tiles=None,
-                 memory_limit=ATLAS_MEMORY_LIMIT, cull=True, draw_fixed_once=True):
+                 memory_limit=ATLAS_MEMORY_LIMIT, cull=True, draw_fixed_once=True,
+                 cage_share=0.0):
         self.model, self.level, self.scale, self.cull = model, int(level), float(scale), cull
         self.draw_fixed_once = bool(draw_fixed_once)
         rig = list(rig)
         if not rig:
             raise ValueError("the rig has no cameras")
+        self._rig = rig  # the cameras as given (coarser)
         self.cameras = [cam.undistorted().scaled(scale) for cam in rig]
         if any(np.any(cam.dist != 0) for cam in rig):
             log.warning("the GL evaluator ignores lens distortion: use undistorted masks")
@@ -267,7 +281,12 @@ class Evaluator:
             raise ValueError(f"max_tiles must be a positive integer, found {max_tiles}")
         self.max_tiles, self.memory_limit = max_tiles, int(memory_limit)
         self.tile_size = (max(c.width for c in self.cameras), max(c.height for c in self.cameras))
-        joints, weights = blend_table(model.blend_weights(self.level))
+        self.cage_share = float(cage_share)
+        u = model.blend_weights(self.level)
+        if self.cage_share:
+            u = ((1.0 - self.cage_share) * u
+                 + self.cage_share * model.blend_weights(self.level, limit=False))
+        joints, weights = blend_table(u)
         # the control cage, one joint per vertex: its hull holds the skin (bounds.comp)
         cage_joint, cage = blend_table(model.blend_weights(0, limit=False))
         if cage_joint.shape[1] != 1:
@@ -405,6 +424,29 @@ class Evaluator:
             release_programs(self.ctx)
             self.ctx.release()
         self.ctx = None
+
+    def coarser(self, masks):
+        """An evaluator of the same rig at the coarse fidelity (:func:`coarse_fidelity`),
+        on the same context, with the same options and with ``masks`` (as for
+        :meth:`set_observed`, the silhouettes this one observes) observed; None where there
+        is no coarser fidelity. At level 0 its skin lies :data:`COARSE_CAGE_SHARE` of the
+        way from the limit points to the cage. The caller releases it."""
+        self._check_open()
+        fidelity = coarse_fidelity(self.level, self.scale, self._rig)
+        if fidelity is None:
+            return None
+        level, scale = fidelity
+        share = COARSE_CAGE_SHARE if level == 0 and self.model.limit else 0.0
+        out = Evaluator(self.model, self._rig, level=level, scale=scale, ctx=self.ctx,
+                        max_tiles=self.max_tiles, memory_limit=self.memory_limit,
+                        cull=self.cull, draw_fixed_once=self.draw_fixed_once,
+                        cage_share=share)
+        try:
+            out.set_observed(masks)
+        except BaseException:
+            out.release()
+            raise
+        return out
 
     def __enter__(self):
         return self
@@ -783,6 +825,25 @@ class Evaluator:
             x0, y0, cam = (i % per_row) * tw, (i // per_row) * th, self.cameras[i % C]
             tile = image[y0 : y0 + cam.height, x0 : x0 + cam.width][::-1]
             out[i // C, i % C, : cam.height, : cam.width] = tile > 0
+
+
+def coarse_fidelity(level, scale, rig):
+    """``(level, scale)`` of the coarse stages (``glpose.fitting.coarse_stages``) for an
+    evaluator drawing subdivision ``level`` at resolution ``scale`` of the cameras ``rig``:
+    one level down (not below the base mesh) at half the scale, the scale kept where half of
+    it would leave an image fewer than :data:`COARSE_MIN_ROWS` rows; None where that is
+    the fidelity itself (level 0 at a scale that cannot halve).
+
+    On llvmpipe the triangles set up per view are what a batch costs, so the level is what
+    pays; at level 1 half the scale gained nothing, at level 0 it did (ARCHITECTURE.md,
+    "Coarse to fine")."""
+    coarse_level = max(int(level) - 1, 0)
+    half = float(scale) / 2.0
+    rows = min(cam.height for cam in rig) * half
+    coarse_scale = half if rows >= COARSE_MIN_ROWS else float(scale)
+    if (coarse_level, coarse_scale) == (int(level), float(scale)):
+        return None
+    return coarse_level, coarse_scale
 
 
 def _check_poses(poses, model):

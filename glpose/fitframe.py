@@ -127,7 +127,8 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
             fit, counts, _ = fit_silhouettes(ev, model, rig, masks, settings.method,
                                              settings.fitness, settings.particles,
                                              settings.seed, progress,
-                                             batched=not settings.sequential)
+                                             batched=not settings.sequential,
+                                             coarse=settings.coarse)
             if progress is not None:
                 progress.close()
             result = result_dict(fit, model, rig, counts, ev.observed_pixels, settings.method,

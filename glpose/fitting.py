@@ -12,6 +12,7 @@ are hidden (§VI-D). In sequential mode a stage also sees the siblings fitted be
 """
 
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -86,6 +87,10 @@ class Stage:
         stage (or at the end of the schedule): a beam of two, not a prior on the facing.
     decide : bool
         Keep the best hypothesis of the beam before this stage runs (see ``mirror``).
+    coarse : bool
+        Evaluated at the coarse fidelity: on the Fitter's ``coarse`` evaluator, one
+        subdivision level down at half the resolution scale (beyond the paper; see
+        :func:`coarse_stages`), where the Fitter has one; otherwise like any stage.
     """
 
     name: str
@@ -103,6 +108,7 @@ class Stage:
     hold_by: tuple = ()
     mirror: bool = False
     decide: bool = False
+    coarse: bool = False
 
 
 # N per stage: the paper samples the 4-DOF upper-arm stages more densely (§VI-D); we use
@@ -207,6 +213,7 @@ class _NoSwarm:
     decide = False
     screen = 0
     preselect = 0
+    coarse = False
 
 
 @dataclass(frozen=True)
@@ -241,6 +248,7 @@ class CompassStage(_NoSwarm):
     expand: float = 1.5
     group: str = "compass"
     parts: tuple = PART_NAMES
+    coarse: bool = False
 
     @property
     def dofs(self):
@@ -317,6 +325,7 @@ class ArmHypotheses(_NoSwarm):
     budget: int = 100
     group: str = "arm hypotheses"
     parts: tuple = PART_NAMES
+    coarse: bool = False
 
     @property
     def dofs(self):
@@ -333,11 +342,11 @@ def _arm_moves(dofs, compass=COMPASS):
 # The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
 # again for a failing arm, before a compass of that arm's moves.
 _ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
-ARM_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}")
-                    for s in _ARM_STAGES)
+ARM_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}",
+                            coarse=True) for s in _ARM_STAGES)
 LEGS = (("left_thigh", "left_shank"), ("right_thigh", "right_shank"))
-LEG_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}")
-                    for s in LEG_STAGES)  # the seated body's legs, as the arms
+LEG_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}",
+                            coarse=True) for s in LEG_STAGES)  # the seated body's legs, as the arms
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
 # The seated body's fit costs about 10,000 before any recovery (its four leg stages, the
@@ -346,13 +355,34 @@ SEATED_FIT_BUDGET = 12500
 RESTART_COMPASS_MIN = 100  # the least budget worth a compass after an arm restart
 FACING_COMPASS_BUDGET = 800  # a poor fit's other facing hypothesis: its compass ...
 FACING_COMPASS_MIN = 300  # ... runs if at least this much of the budget is left
+
+
+def coarse_stages(stages):
+    """``stages`` marked to run at the coarse fidelity (``Stage.coarse``; beyond the paper):
+    on the Fitter's ``coarse`` evaluator where it has one (``glpose fit --coarse``), else at
+    its evaluator's fidelity like any stage.
+
+    On llvmpipe a batch's time goes mostly into setting up triangles on one thread (measured
+    with ``glpose bench`` and perf: about 145 ns per triangle and view), so the fidelity that
+    pays is the subdivision level, with the resolution: level 0 at half the scale evaluates
+    about 3.6 times faster than level 1 (the demo: 0.48 against 1.74 ms per evaluation),
+    where half the scale at level 1 gains nothing. ``combined`` marks every stage but the
+    last compass, which then polishes the pose at the fidelity asked for; every cost the
+    schedule compares across stages (the beam's decision, a restart kept or not, the
+    result's cost and quality) is taken at that fidelity (:class:`Fitter`). It is not the
+    default: on random rigs it fails more poses (ARCHITECTURE.md, "Coarse to fine")."""
+    return tuple(replace(s, coarse=True) for s in stages)
+
+
 SCHEDULES = {
     "hierarchical": HIERARCHICAL,
     "full": FULL,
     # each facing hypothesis polished before the beam decides, one refinement pass, the 20-D
-    # step with N = 30, other forearms for each arm, then the held compass search
-    "combined": HIERARCHICAL + (HYPOTHESIS_COMPASS,) + REFINEMENT
-    + (replace(COMBINED_STEP, n_changes=30), ARM_HYPOTHESES, COMPASS),
+    # step with N = 30, other forearms for each arm (all marked coarse: coarse_stages), then
+    # the held compass search
+    "combined": coarse_stages(HIERARCHICAL + (HYPOTHESIS_COMPASS,) + REFINEMENT
+                              + (replace(COMBINED_STEP, n_changes=30), ARM_HYPOTHESES))
+    + (COMPASS,),
     "paper-hierarchical": PAPER_HIERARCHICAL,
     "paper-combined": PAPER_HIERARCHICAL + (COMBINED_STEP,),
 }
@@ -364,8 +394,11 @@ SEATED_ARM_HYPOTHESES = replace(ARM_HYPOTHESES, parts=_SEATED_WHOLE)
 SEATED_SCHEDULES = {
     "hierarchical": SEATED_HIERARCHICAL,
     "full": (replace(FULL[0], dofs=SEATED.dof_names, parts=_SEATED_WHOLE),),
-    "combined": SEATED_HIERARCHICAL + (SEATED_HYPOTHESIS_COMPASS,) + SEATED_REFINEMENT
-    + (replace(SEATED_COMBINED_STEP, n_changes=30), SEATED_ARM_HYPOTHESES, SEATED_COMPASS),
+    "combined": coarse_stages(SEATED_HIERARCHICAL + (SEATED_HYPOTHESIS_COMPASS,)
+                              + SEATED_REFINEMENT
+                              + (replace(SEATED_COMBINED_STEP, n_changes=30),
+                                 SEATED_ARM_HYPOTHESES))
+    + (SEATED_COMPASS,),
 }
 SCHEDULES_BY_BODY = {"upper": SCHEDULES, "seated": SEATED_SCHEDULES}
 
@@ -387,7 +420,9 @@ class FitResult:
     the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible, the
     facing ``hypotheses`` of the beam (:meth:`Fitter.run_beam`) and the poses of those not kept
     (``alternatives``, where the beam decided), the ``quality`` figure (:meth:`Fitter.assess`)
-    and what :meth:`Fitter.recover` tried (``restarts``)."""
+    and what :meth:`Fitter.recover` tried (``restarts``). ``cost``, ``counts`` and
+    ``quality`` are at the fidelity asked for (the Fitter's ``evaluator``), whatever
+    fidelity the stages ran at."""
 
     pose: np.ndarray
     cost: float
@@ -399,6 +434,7 @@ class FitResult:
     quality: dict = None
     restarts: list = field(default_factory=list)
     alternatives: list = field(default_factory=list)  # poses (D,) of the hypotheses not kept
+    coarse_evaluations: int = 0  # of ``evaluations``, those at the coarse fidelity (fit)
 
 
 class Fitter:
@@ -426,11 +462,27 @@ class Fitter:
         The stage optimiser (:mod:`glpose.optimisers`): default the paper's PSO
         (:class:`~glpose.optimisers.PSOOptimiser`); e.g. ``CMAOptimiser(budgets)`` runs the
         same schedule, screens, holds and preselection with CMA-ES.
+    coarse : glpose.evaluator.Evaluator, optional
+        Evaluates the stages marked ``coarse`` (:func:`coarse_stages`), with the same
+        observed silhouettes as ``evaluator`` (:meth:`glpose.evaluator.Evaluator.coarser`);
+        without it they run on ``evaluator`` like any other. Whatever the stages ran on,
+        the costs a fit compares across stages and reports (:attr:`FitResult.cost`, the
+        beam's decision, a recovery kept or not, :meth:`assess`) are taken on ``evaluator``.
+
+    Attributes
+    ----------
+    evaluations : int
+        Fitness evaluations so far, at either fidelity.
+    coarse_evaluations : int
+        Those of them on the ``coarse`` evaluator.
     """
 
     def __init__(self, evaluator, model, bounds, fitness="xor", n_particles=10, seed=0,
-                 progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET):
+                 progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET,
+                 coarse=None):
         self.evaluator, self.model = evaluator, model
+        self.coarse = coarse
+        self._active = evaluator  # the evaluator of the stage group running now
         self.bounds = np.asarray(bounds, dtype=np.float64)
         if self.bounds.shape != (2, model.n_dof):
             raise ValueError(f"the {model.body} body's search bounds have shape "
@@ -446,6 +498,7 @@ class Fitter:
         self.optimiser = optimiser if optimiser is not None else PSOOptimiser()
         self.restart_budget = int(restart_budget)
         self.evaluations = 0
+        self.coarse_evaluations = 0
 
     # --- objective -------------------------------------------------------------------
     def costs(self, poses, visible):
@@ -456,11 +509,13 @@ class Fitter:
         """Costs of several (poses (P_i, 20), visible) groups in one evaluator call; with
         ``counts`` also the pixel counts ``(model (P, C), overlap (P, C))`` of all of them."""
         T = np.concatenate([self.model.joint_transforms(p, v) for p, v in items])
+        ev = self._active  # the coarse evaluator inside a coarse stage group (_fidelity)
         # each group (a swarm's particles) has its fixed parts drawn once (Evaluator notes)
-        model_px, overlap_px = self.evaluator.evaluate_transforms(
-            T, groups=[len(p) for p, _ in items])
-        cost = self.fitness(model_px, overlap_px, self.evaluator.observed_pixels)
+        model_px, overlap_px = ev.evaluate_transforms(T, groups=[len(p) for p, _ in items])
+        cost = self.fitness(model_px, overlap_px, ev.observed_pixels)
         self.evaluations += len(cost)
+        if ev is not self.evaluator:
+            self.coarse_evaluations += len(cost)
         if counts:
             return cost, (model_px, overlap_px)
         out, start = [], 0
@@ -468,6 +523,17 @@ class Fitter:
             out.append(cost[start : start + len(poses)])
             start += len(poses)
         return out
+
+    @contextmanager
+    def _fidelity(self, coarse):
+        """Within it, :meth:`costs_batch` evaluates on the :attr:`coarse` evaluator if
+        ``coarse`` (and there is one), else on :attr:`evaluator`."""
+        before = self._active
+        self._active = self.coarse if coarse and self.coarse is not None else self.evaluator
+        try:
+            yield
+        finally:
+            self._active = before
 
     # --- schedules -------------------------------------------------------------------
     def _swarm(self, stage, pose, init=None):
@@ -647,46 +713,58 @@ class Fitter:
             else:
                 groups.append([stage])
         for group in groups:
-            if isinstance(group[0], CompassStage):
-                for stage in group:
-                    pose, out = self._compass(stage, pose)
-                    results.append(out)
-                continue
-            if isinstance(group[0], ArmHypotheses):
-                for stage in group:
-                    pose, out = self._arm_hypotheses(stage, pose)
-                    results.append(out)
-                continue
-            before = set(fitted)
-            # batched: the whole group in one lockstep batch; sequential: stage by stage
-            for unit in ([group] if batched else [[s] for s in group]):
-                members = [k for k, st in enumerate(unit) for _ in range(st.restarts)]
-                visible = [tuple(sorted((before if batched else fitted) | set(unit[k].parts)))
-                           for k in members]
-                stages = [unit[k] for k in members]
-                swarms = self._screened_swarms(stages, pose, before if batched else fitted,
-                                               visible)
-                out = run_swarms_batched(
-                    lambda items, sw=swarms, vis=visible, names=[s.name for s in stages]:
-                    self._evaluate_swarms(items, pose, sw, vis, names, stages),
-                    [sw for _, sw in swarms])
-                placed = pose.copy()
-                for k, st in enumerate(unit):  # keep the best restart of every stage
-                    best = min((j for j, m in enumerate(members) if m == k),
-                               key=lambda j: out[j].best_cost)
-                    moved = self._place(st, pose, out[best].best_position[None])[0]
-                    changed = moved != pose
-                    placed[changed] = moved[changed]
-                    out[best].stage = st.name
-                    results.append(out[best])
-                pose = placed
-                if not batched:
-                    fitted |= {p for st in unit for p in st.parts}
+            with self._fidelity(group[0].coarse):
+                first = len(results)
+                pose = self._run_group(group, pose, fitted, results, batched)
+                for out in results[first:]:
+                    out.coarse = self._active is not self.evaluator
             fitted |= {p for st in group for p in st.parts}
         pose[BETA0] = wrap_angle(pose[BETA0])
-        cost, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
+        with self._fidelity(False):  # what a run reports is at the fidelity asked for
+            cost, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
         return FitResult(pose, float(cost[0]), results, self.evaluations - evals0,
                          time.perf_counter() - t0, (m[0], o[0]))
+
+    def _run_group(self, group, pose, fitted, results, batched):
+        """Run one group of stages from ``pose`` with the parts ``fitted`` before it (in
+        sequential mode the set grows by each stage's parts); appends the stages' records
+        to ``results`` and returns the new pose."""
+        if isinstance(group[0], CompassStage):
+            for stage in group:
+                pose, out = self._compass(stage, pose)
+                results.append(out)
+            return pose
+        if isinstance(group[0], ArmHypotheses):
+            for stage in group:
+                pose, out = self._arm_hypotheses(stage, pose)
+                results.append(out)
+            return pose
+        before = set(fitted)
+        # batched: the whole group in one lockstep batch; sequential: stage by stage
+        for unit in ([group] if batched else [[s] for s in group]):
+            members = [k for k, st in enumerate(unit) for _ in range(st.restarts)]
+            visible = [tuple(sorted((before if batched else fitted) | set(unit[k].parts)))
+                       for k in members]
+            stages = [unit[k] for k in members]
+            swarms = self._screened_swarms(stages, pose, before if batched else fitted,
+                                           visible)
+            out = run_swarms_batched(
+                lambda items, sw=swarms, vis=visible, names=[s.name for s in stages]:
+                self._evaluate_swarms(items, pose, sw, vis, names, stages),
+                [sw for _, sw in swarms])
+            placed = pose.copy()
+            for k, st in enumerate(unit):  # keep the best restart of every stage
+                best = min((j for j, m in enumerate(members) if m == k),
+                           key=lambda j: out[j].best_cost)
+                moved = self._place(st, pose, out[best].best_position[None])[0]
+                changed = moved != pose
+                placed[changed] = moved[changed]
+                out[best].stage = st.name
+                results.append(out[best])
+            pose = placed
+            if not batched:
+                fitted |= {p for st in unit for p in st.parts}
+        return pose
 
     def _compass(self, stage, pose):
         """Run a :class:`CompassStage` from ``pose`` (D,); returns the pose and a
@@ -752,10 +830,12 @@ class Fitter:
         stages = get_schedule(method, self.model.body)
         if start_pose is None:
             start_pose = default_start(self.bounds)
+        coarse0 = self.coarse_evaluations
         fit = self.run_stages(stages, start_pose, batched=batched)
         fit.quality = self.assess(fit.pose)
         if self.restart_budget and fit.quality["poor"] and any(s.screen for s in stages):
             fit = self.recover(fit, batched)
+        fit.coarse_evaluations = self.coarse_evaluations - coarse0
         return fit
 
     def recover(self, fit, batched=True):
@@ -879,7 +959,8 @@ class Fitter:
                              "kept": bool(kept)})
         if kept:  # an unchanged pose keeps its quality: no second assessment
             fit.pose, fit.cost = pose, float(cost)
-            _, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
+            with self._fidelity(False):
+                _, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
             fit.counts = (m[0], o[0])
             fit.stages = fit.stages + list(stages)
             fit.quality = self.assess(pose)
@@ -898,7 +979,8 @@ class Fitter:
         others = [p for p in self.whole if p != "torso"]
         items = [(pose[None], self.whole), (pose[None], ("torso",))]
         items += [(pose[None], tuple(q for q in self.whole if q != p)) for p in others]
-        _, (m, o) = self.costs_batch(items, counts=True)
+        with self._fidelity(False):
+            _, (m, o) = self.costs_batch(items, counts=True)
         names = [c.name for c in self.evaluator.cameras]
         part_m = np.concatenate([m[1:2], m[0] - m[2:]])
         part_o = np.concatenate([o[1:2], o[0] - o[2:]])

@@ -10,7 +10,7 @@ from . import __version__
 from .body import DEFAULT_LEVEL
 from .errors import InputError
 from .fitness import per_camera_report
-from .fitting import Fitter
+from .fitting import Fitter, get_schedule
 from .hull import SilhouetteTest, crop_to_upper_body, root_bounds
 from .segment import load_mask
 from .skeleton import SEATED, Pose, dof_bounds
@@ -24,8 +24,10 @@ class FitOptions:
     (default the rig's, else +z), ``shape`` a shape JSON file (default an average adult), and
     the fit itself: the ``body`` model (``"upper"``, the paper's 20 DOF; ``"seated"``, with
     legs, 28 DOF), schedule ``method``, ``fitness``, swarm size ``particles``, ``seed``,
-    evaluator ``scale`` and subdivision ``level``. :class:`glpose.fitframe.FitSettings` and
-    :class:`glpose.sequence.TrackSettings` add what each command reads and writes."""
+    evaluator ``scale`` and subdivision ``level``, and ``coarse``, whether the schedule's
+    coarse stages run at the coarse fidelity (:func:`fit_silhouettes`).
+    :class:`glpose.fitframe.FitSettings` and :class:`glpose.sequence.TrackSettings` add what
+    each command reads and writes."""
 
     calib: str
     units: str = None
@@ -39,6 +41,7 @@ class FitOptions:
     seed: int = 0
     scale: float = 0.5
     level: int = DEFAULT_LEVEL
+    coarse: bool = False
 
 
 def check_fit_options(options, crop=False):
@@ -51,8 +54,6 @@ def check_fit_options(options, crop=False):
     ------
     InputError
     """
-    from .fitting import get_schedule
-
     try:
         get_schedule(options.method, options.body)
     except (KeyError, ValueError) as exc:
@@ -97,8 +98,11 @@ def search_bounds(rig, masks, model):
 
 def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xor",
                     particles=10, seed=0, progress=None, batched=True, bounds=None,
-                    start_pose=None):
-    """Fit the model to observed masks already set on ``evaluator``.
+                    start_pose=None, coarse=False):
+    """Fit the model to observed masks already set on ``evaluator``. With ``coarse``, a
+    schedule's coarse stages (:func:`glpose.fitting.coarse_stages`: ``combined`` up to its
+    last compass) run on :func:`coarse_evaluator`, one subdivision level down at half the
+    scale; by default every stage runs at the evaluator's own fidelity.
 
     Returns
     -------
@@ -107,12 +111,27 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     bounds : (2, D) the search box used
     """
     bounds = search_bounds(rig, masks, model) if bounds is None else bounds
-    fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles, seed=seed,
-                    progress=progress, hull=SilhouetteTest(rig, masks))
     t0 = time.perf_counter()
-    fit = fitter.fit(method, start_pose=start_pose, batched=batched)
+    second = coarse_evaluator(evaluator, masks, method, model.body) if coarse else None
+    try:
+        fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles,
+                        seed=seed, progress=progress, hull=SilhouetteTest(rig, masks),
+                        coarse=second)
+        fit = fitter.fit(method, start_pose=start_pose, batched=batched)
+    finally:
+        if second is not None:
+            second.release()
     fit.seconds = time.perf_counter() - t0
     return fit, fit.counts, bounds
+
+
+def coarse_evaluator(evaluator, masks, method, body="upper"):
+    """The evaluator of a schedule's coarse stages (``Fitter(coarse=...)``):
+    ``evaluator.coarser(masks)`` when the schedule ``method`` of the ``body`` has stages
+    marked coarse, else None. The caller releases it."""
+    if not any(s.coarse for s in get_schedule(method, body)):
+        return None
+    return evaluator.coarser(masks)
 
 
 def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale, **extra):
@@ -133,6 +152,7 @@ def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale,
         "joints": {n: [float(c) for c in p] for n, p in zip(model.skeleton.joint_names, joints)},
         "cameras": per_camera_report(rig.names, m, o, observed),
         "evaluations": int(fit.evaluations),
+        "coarse_evaluations": int(fit.coarse_evaluations),
         "seconds": float(fit.seconds),
         "seed": seed,
         "scale": scale,
@@ -141,6 +161,7 @@ def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale,
         "restarts": list(fit.restarts),
         "stages": [{"name": r.stage, "iterations": int(r.iterations),
                     "evaluations": int(r.evaluations), "best_cost": float(r.best_cost),
+                    "coarse": bool(r.coarse),
                     "hit_iteration_cap": bool(r.hit_iteration_cap)} for r in fit.stages],
         **extra,
     }

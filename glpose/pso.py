@@ -136,6 +136,11 @@ class PSOResult:
         Global best cost after each iteration, and the inertia used for the next update.
     hit_iteration_cap : bool
         True if the run stopped at ``max_iterations`` before the schedule ended.
+    stage : str
+        The fitting stage it ran (:mod:`glpose.fitting`).
+    coarse : bool
+        The stage ran at the coarse fidelity (``Stage.coarse``): its costs are the coarse
+        evaluator's.
     """
 
     best_position: np.ndarray
@@ -146,6 +151,7 @@ class PSOResult:
     w_trace: np.ndarray
     hit_iteration_cap: bool = False
     stage: str = ""
+    coarse: bool = False
 
 
 @dataclass

@@ -639,7 +639,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                 Evaluator(model, pinhole, level=DEFAULT_LEVEL, scale=1.0, ctx=ev.ctx) as full, \
                 contextlib.ExitStack() as stack:
             tracker = Tracker(ev, model, pinhole, settings.fitness, settings.seed, progress,
-                              particles=settings.particles)
+                              particles=settings.particles, coarse=settings.coarse)
             tracker.restore(part.rows)
             resumed = len(part.rows)
             from .progress import open_task  # frames done / n, rate and ETA on one line

@@ -73,13 +73,19 @@ class Tracker:
     seed : int
     progress : callable, optional (see :class:`glpose.fitting.Fitter`)
     reinit_ratio : float
+    particles : int
+    coarse : bool
+        Whether a frame fitted from scratch (the first, and a reinitialised one) runs the
+        coarse stages of ``combined`` at the coarse fidelity
+        (:func:`glpose.pipeline.fit_silhouettes`); the tracked frames' stages run at the
+        evaluator's own.
     """
 
     def __init__(self, evaluator, model, rig, fitness="xor", seed=0, progress=None,
-                 reinit_ratio=REINIT_RATIO, particles=10):
+                 reinit_ratio=REINIT_RATIO, particles=10, coarse=False):
         self.evaluator, self.model, self.rig = evaluator, model, rig
         self.fitness, self.seed, self.progress = fitness, seed, progress
-        self.reinit_ratio, self.particles = reinit_ratio, particles
+        self.reinit_ratio, self.particles, self.coarse = reinit_ratio, particles, coarse
         self.previous = None
         self.reference_iou = None
         self.frames_done = 0
@@ -135,7 +141,7 @@ class Tracker:
             spent = 0
         fit, counts, _ = fit_silhouettes(self.evaluator, self.model, self.rig, masks, "combined",
                                          self.fitness, self.particles, seed, self.progress,
-                                         bounds=global_bounds)
+                                         bounds=global_bounds, coarse=self.coarse)
         fit.evaluations += spent
         self.previous = fit.pose
         self.reference_iou = mean_iou(*counts, self.evaluator.observed_pixels)

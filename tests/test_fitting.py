@@ -8,7 +8,7 @@ import pytest
 
 from glpose.body import PART_NAMES, BodyModel
 from glpose.cli import main
-from glpose.evaluator import Evaluator
+from glpose.evaluator import COARSE_CAGE_SHARE, Evaluator, coarse_fidelity
 from glpose.fitting import (
     ARM_HYPOTHESES,
     COMPASS,
@@ -17,6 +17,7 @@ from glpose.fitting import (
     REFINEMENT,
     SCHEDULES,
     Fitter,
+    coarse_stages,
     get_schedule,
     hold_joints,
 )
@@ -56,14 +57,17 @@ def test_schedules_are_data_with_table_two_stages():
                     ("beta6", "alpha7")]
     assert sorted(sum(dofs, ())) == sorted(DOF_NAMES)  # every DOF exactly once
     combined = get_schedule("combined")
-    assert combined[: len(HIERARCHICAL)] == HIERARCHICAL and combined[-3].w_start == 0.5
+    # every stage but the last compass at the coarse fidelity (coarse_stages)
+    assert all(s.coarse for s in combined[:-1]) and not combined[-1].coarse
+    assert combined[: len(HIERARCHICAL)] == coarse_stages(HIERARCHICAL)
+    assert combined[-3].w_start == 0.5
     assert set(combined[-3].dofs) == set(DOF_NAMES)  # the paper's 20-D step, other forearms,
-    assert combined[-2] == ARM_HYPOTHESES  # then the compass
+    assert combined[-2] == dataclasses.replace(ARM_HYPOTHESES, coarse=True)  # then the compass
     assert combined[-1] == COMPASS and set(COMPASS.dofs) == set(DOF_NAMES)
     assert all(len(m.dofs) == 1 for m in COMPASS.moves)
     assert combined[len(HIERARCHICAL)].moves == COMPASS.moves  # each hypothesis polished
     refine = combined[len(HIERARCHICAL) + 1 : -3]  # a block pass: same DOF, all parts seen
-    assert [s.dofs for s in refine] == dofs and refine == REFINEMENT
+    assert [s.dofs for s in refine] == dofs and refine == coarse_stages(REFINEMENT)
     assert all(s.init_sigma and s.parts == tuple(PART_NAMES) for s in refine)
     assert min(s.n_changes for s in HIERARCHICAL if len(s.dofs) == 4) > max(
         s.n_changes for s in HIERARCHICAL if len(s.dofs) < 4)  # denser for the 4-DOF stages
@@ -78,6 +82,8 @@ def test_schedules_are_data_with_table_two_stages():
     assert all(s.restarts == 1 and not s.screen and not s.preselect and not s.pivot
                for s in paper)
     assert get_schedule("paper-combined")[:-1] == paper
+    for name in ("hierarchical", "full", "paper-hierarchical", "paper-combined"):
+        assert not any(s.coarse for s in get_schedule(name))  # one fidelity throughout
 
 
 def test_the_seated_schedules_add_the_legs_to_every_step():
@@ -94,6 +100,7 @@ def test_the_seated_schedules_add_the_legs_to_every_step():
     assert groups == sorted(groups, key=groups.index)  # a group's stages are contiguous
     assert {s.group for s in LEG_STAGES} == {"upper", "lower"}  # batched with the arms
     combined = get_schedule("combined", "seated")
+    assert all(s.coarse for s in combined[:-1]) and not combined[-1].coarse
     assert combined[-1] == SEATED_COMPASS and set(SEATED_COMPASS.dofs) == set(SEATED.dof_names)
     assert set(combined[-3].dofs) == set(SEATED.dof_names) and combined[-3].w_start == 0.5
     assert all(s.parts == tuple(ALL_PARTS) for s in combined[len(SEATED_HIERARCHICAL) + 1 : -3])
@@ -117,16 +124,125 @@ def test_root_bounds_from_silhouettes_contain_the_root(gl_session, model, rig, t
         assert np.linalg.norm((c - pose[:3])[:2]) < 0.25
 
 
-def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth):
+@pytest.mark.parametrize("coarse", [False, True], ids=["fine", "coarse"])
+def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth, coarse):
     masks = render(gl_session, model, rig, truth.vector)[0]
     with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
         ev.set_observed(masks)
-        fit, counts, bounds = fit_silhouettes(ev, model, rig, masks, "combined", "xor", seed=1)
+        fit, counts, bounds = fit_silhouettes(ev, model, rig, masks, "combined", "xor", seed=1,
+                                              coarse=coarse)
     error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 45.0, per_joint  # mm, at a quarter of the resolution (160 x 120)
     assert fit.evaluations <= FIT_BUDGET  # the issue's 8,000 per pose (measured 6,175)
     assert [r.stage for r in fit.stages][-3:] == ["combined", "arm hypotheses", "compass"]
     assert np.all((fit.pose >= bounds[0] - 1e-12) & (fit.pose <= bounds[1] + 1e-12))
+    if not coarse:  # the default: every stage at the evaluator's fidelity
+        assert not any(r.coarse for r in fit.stages) and fit.coarse_evaluations == 0
+        return
+    # all but the last compass at the coarse fidelity (level 0; 60 rows would be too few to
+    # halve the scale), the result's cost and counts at the fidelity asked for
+    assert [r.coarse for r in fit.stages] == [True] * (len(fit.stages) - 1) + [False]
+    assert 0 < fit.coarse_evaluations < fit.evaluations
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        m, o = ev.evaluate(fit.pose[None])
+        assert np.array_equal(m[0], counts[0]) and np.array_equal(o[0], counts[1])
+
+
+def test_the_coarse_fidelity_is_a_level_down_at_half_the_scale(rig):
+    """coarse_fidelity: one subdivision level down, half the scale while every image keeps
+    COARSE_MIN_ROWS rows (the studio's 480-row images: 120 at a quarter), None where
+    nothing is coarser."""
+    assert coarse_fidelity(1, 0.5, rig) == (0, 0.25)
+    assert coarse_fidelity(2, 1.0, rig) == (1, 0.5)
+    assert coarse_fidelity(1, 0.25, rig) == (0, 0.25)  # 60 rows: the scale is kept
+    assert coarse_fidelity(0, 0.5, rig) == (0, 0.25)
+    assert coarse_fidelity(0, 0.25, rig) is None
+
+
+def test_the_coarse_skin_covers_what_the_fine_skin_covers(gl_session, model, rig, truth):
+    """The coarse evaluator's level-0 skin, COARSE_CAGE_SHARE of the way from the limit
+    points to the cage, covers about the pixels the level-1 skin covers; at the limit points
+    (a polyhedron inside the limit surface) it covers several per cent fewer."""
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        fine = [m[: c.height, : c.width] for m, c in
+                zip(ev.render_masks(truth.vector[None])[0], ev.cameras)]
+        with (ev.coarser(fine) as coarse,
+              Evaluator(model, rig, level=0, scale=0.25, ctx=gl_session) as plain):
+            assert (coarse.level, coarse.scale, coarse.cage_share) == (0, 0.25, COARSE_CAGE_SHARE)
+            plain.set_observed(fine)
+            ratio = {}
+            for name, e in (("coarse", coarse), ("plain", plain)):
+                m, o = e.evaluate(truth.vector[None])
+                ratio[name] = m.sum() / e.observed_pixels.sum()
+                assert o.sum() / e.observed_pixels.sum() > 0.9
+    assert abs(ratio["coarse"] - 1) < 0.025 < abs(ratio["plain"] - 1), ratio
+
+
+def test_only_a_schedule_with_coarse_stages_gets_a_coarse_evaluator(gl_session, model, rig,
+                                                                    truth):
+    """fit_silhouettes' coarse evaluator exists for combined only (the paper's schedules and
+    hierarchical run at one fidelity), and ``--coarse`` asks for it in fit, demo and track
+    (FitOptions.coarse)."""
+    from glpose.commands.fit import add_parser, settings_from_args
+    from glpose.pipeline import coarse_evaluator
+
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        for method in ("hierarchical", "full", "paper-combined"):
+            assert coarse_evaluator(ev, masks, method) is None
+        with coarse_evaluator(ev, masks, "combined") as coarse:
+            assert coarse.level == 0 and np.all(coarse.observed_pixels > 0)
+    import argparse
+
+    parser = argparse.ArgumentParser()
+    add_parser(parser.add_subparsers())
+    base = ["fit", "--calib", "r.toml", "--masks", "m", "--out", "o.json"]
+    assert settings_from_args(parser.parse_args(base)).coarse is False
+    assert settings_from_args(parser.parse_args(base + ["--coarse"])).coarse is True
+
+
+def test_coarse_stages_run_on_the_coarse_evaluator_and_report_at_the_fine(
+        gl_session, model, rig, truth):
+    """A Fitter with a coarse evaluator runs the stages marked coarse on it and the others on
+    its evaluator, and every cost it reports (the run's cost and counts, assess) on its
+    evaluator; without one, every stage runs on its evaluator."""
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    start = truth.vector.copy()
+    start[:3] += 0.03
+    location = dataclasses.replace(HIERARCHICAL[0], parts=tuple(PART_NAMES), n_changes=5)
+    stages = coarse_stages((location,)) + (dataclasses.replace(location, name="fine", group="f"),)
+    calls = {}
+
+    def spy(ev, name):
+        inner = ev.evaluate_transforms
+
+        def evaluate_transforms(T, groups=None):
+            calls[name] = calls.get(name, 0) + len(T)
+            return inner(T, groups)
+        ev.evaluate_transforms = evaluate_transforms
+
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev, ev.coarser(masks) as coarse:
+        ev.set_observed(masks)
+        assert (coarse.level, coarse.scale) == (0, 0.25)
+        spy(ev, "fine")
+        spy(coarse, "coarse")
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=0, coarse=coarse)
+        fit = fitter.run_stages(stages, start)
+        assert [r.coarse for r in fit.stages] == [True, False]
+        assert calls["coarse"] == fitter.coarse_evaluations == fit.stages[0].evaluations
+        assert calls["fine"] == fit.stages[1].evaluations + 1  # + the run's own cost
+        want = float(fitter.costs(fit.pose[None], PART_NAMES)[0])
+        assert fit.cost == want and calls["fine"] == fit.stages[1].evaluations + 2
+        quality_calls = calls["fine"]
+        fitter.assess(fit.pose)
+        assert calls["coarse"] == fitter.coarse_evaluations  # assess ran on the fine one
+        assert calls["fine"] > quality_calls
+        alone = Fitter(ev, model, search_bounds(rig, masks, model), seed=0)
+        calls.clear()
+        plain = alone.run_stages(stages, start)
+        assert "coarse" not in calls and alone.coarse_evaluations == 0
+        assert not any(r.coarse for r in plain.stages)
 
 
 def test_tracking_follows_a_smooth_motion(gl_session, model, rig, truth):
@@ -192,6 +308,7 @@ def test_demo_and_boundary_commands(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path / "demo"), "--quiet"]) == 0  # as the README runs it
     result = json.loads((tmp_path / "demo" / "result.json").read_text())
     assert result["mpjpe_mm"] < 40.0 and len(result["joint_errors_mm"]) == 12
+    assert result["coarse_evaluations"] == 0 and not any(s["coarse"] for s in result["stages"])
     assert (tmp_path / "demo" / "model.glb").exists()
     assert len(list((tmp_path / "demo" / "masks").glob("*.png"))) == 4
     assert "MPJPE" in capsys.readouterr().out

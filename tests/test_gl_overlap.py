@@ -148,3 +148,7 @@ def test_bench_quick_prints_the_table_and_json(gl_ctx, tmp_path, capsys):
     stages = {r["stage"] for r in report["stages"]}
     assert {"root location", "combined"} <= stages and len(report["stages"]) == 2 * len(stages)
     assert all(r["draw_fixed_once_evals_per_s"] > 0 for r in report["stages"])
+    assert all(r["coarse_evals_per_s"] > 0 for r in report["stages"])
+    assert {(r["scale"], r["coarse_level"], r["coarse_scale"]) for r in report["stages"]} == {
+        (1.0, 0, 0.5), (0.5, 0, 0.25)}
+    assert "coarse" in out

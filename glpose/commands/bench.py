@@ -264,18 +264,24 @@ def run(args):
                         splits[P] = split(ev, poses[:P], 3 if args.quick or P > 40 else 10)
                         step_done(bar, f"time split P={P}")
         stage_rows = []
-        for scale in STAGE_SCALES:  # drawing the fixed parts once per group, or every time
+        for scale in STAGE_SCALES:  # drawing the fixed parts once per group, or every time,
+            # and the coarse fidelity of combined's coarse stages (fixed parts once)
             with (Evaluator(model, rig, scale=scale, ctx=ctx, draw_fixed_once=False) as every,
-                  Evaluator(model, rig, scale=scale, ctx=ctx) as once):
+                  Evaluator(model, rig, scale=scale, ctx=ctx) as once,
+                  once.coarser(observed) as coarse):
                 for ev in (every, once):
                     ev.set_observed(observed)
                 for label, T, groups in stages:
                     row = {"stage": label, "scale": scale, "particles": len(T),
-                           "swarms": len(groups)}
-                    for key, ev in (("draw_everything", every), ("draw_fixed_once", once)):
+                           "swarms": len(groups), "coarse_level": coarse.level,
+                           "coarse_scale": coarse.scale}
+                    for key, ev in (("draw_everything", every), ("draw_fixed_once", once),
+                                    ("coarse", coarse)):
                         row[key + "_evals_per_s"] = measure(ev, T, seconds, groups)[0]
                     row["speed_up"] = (row["draw_fixed_once_evals_per_s"]
                                        / row["draw_everything_evals_per_s"])
+                    row["coarse_speed_up"] = (row["coarse_evals_per_s"]
+                                              / row["draw_fixed_once_evals_per_s"])
                     stage_rows.append(row)
             step_done(bar, f"stage batches scale {scale:g}")
         baseline = {}
@@ -348,14 +354,18 @@ def print_report(r):
               f"total {total:.1f}): {parts}")
     if r["stages"]:
         print("stage batches (10 particles per swarm): evaluations/s drawing every triangle of "
-              "every particle, and drawing each swarm's fixed parts once")
+              "every particle, drawing each swarm's fixed parts once, and at the coarse "
+              "fidelity of combined's coarse stages (a level down at half the scale, fixed "
+              "parts once; speed-up against fixed once)")
         print(f"{'scale':>5} {'P':>4}  {'every triangle':>14} {'fixed once':>11} {'speed-up':>8}"
-              "  stage")
+              f"  {'coarse':>14} {'speed-up':>8}  stage")
         for row in r["stages"]:
+            coarse = f"L{row['coarse_level']} {row['coarse_scale']:g}"
             print(f"{row['scale']:>5g} {row['particles']:>4}  "
                   f"{row['draw_everything_evals_per_s']:>14.1f} "
                   f"{row['draw_fixed_once_evals_per_s']:>11.1f} {row['speed_up']:>7.2f}x  "
-                  f"{row['stage']}")
+                  f"{coarse:>7} {row['coarse_evals_per_s']:>6.1f} "
+                  f"{row['coarse_speed_up']:>7.2f}x  {row['stage']}")
     if r["soak"]:
         s = r["soak"]
         rss = ", ".join(f"{k} {v:.1f}" for k, v in s["vmrss_mib"].items() if v is not None)

@@ -27,10 +27,11 @@ from ._common import (
 SCALES = (1.0, 0.5, 0.25)
 
 
-def add_fit_args(p, method=True, body=True):
+def add_fit_args(p, method=True, body=True, coarse=True):
     """The fitting options; ``method=False`` leaves out ``--method`` (for a command whose
     schedule is fixed), ``body=False`` leaves out ``--body`` (for a command of the paper's
-    upper body only: ``demo``, whose embedded data is the upper body's, and ``shape``)."""
+    upper body only: ``demo``, whose embedded data is the upper body's, and ``shape``),
+    ``coarse=False`` leaves out ``--coarse`` (``shape``, whose fits run at one fidelity)."""
     if method:
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
                        help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
@@ -53,6 +54,11 @@ def add_fit_args(p, method=True, body=True):
                    help="evaluate at this fraction of the camera resolution (default 0.5)")
     p.add_argument("--level", type=int, choices=range(MAX_LEVEL + 1), default=DEFAULT_LEVEL,
                    help=f"subdivision level rendered (default {DEFAULT_LEVEL})")
+    if coarse:
+        p.add_argument("--coarse", action="store_true",
+                       help="run combined's stages before its last compass one subdivision "
+                       "level down at half the scale: about 1.7 times faster on a CPU, less "
+                       "reliable on hard views (default: every stage at --level and --scale)")
     p.add_argument("--sequential", action="store_true",
                    help="run independent sub-chains one after another as in the paper "
                    "(default: together in one GPU batch)")
@@ -97,7 +103,7 @@ def fit_with_args(ev, model, rig, masks, args):
     progress = StageProgress(args.quiet, schedule=args.method)  # a bar over its stages
     fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
                                      args.particles, args.seed, progress,
-                                     batched=not args.sequential)
+                                     batched=not args.sequential, coarse=args.coarse)
     progress.close()
     return fit, counts
 
