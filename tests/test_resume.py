@@ -55,12 +55,22 @@ def sequence(gl_session, tmp_path_factory):
     return root / "masks", videos
 
 
+def _default_sigint():
+    """In the child: Ctrl-C's default action, as in a terminal. A suite started in the
+    background (``make test &``, ``nohup``) hands its children SIGINT ignored, and Python
+    then installs no KeyboardInterrupt handler, so the SIGINT these tests send would do
+    nothing."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def cli(*argv):
-    """``python -m glpose`` in a subprocess that imports this checkout (Popen, not waited)."""
+    """``python -m glpose`` in a subprocess that imports this checkout (Popen, not waited),
+    with SIGINT's default action whatever this process inherited."""
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH",
                                                                                    "")])}
     return subprocess.Popen([sys.executable, "-m", "glpose", *map(str, argv)], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_default_sigint)
 
 
 def interrupt_when(process, ready, sig, timeout=300, stop_timeout=None):
