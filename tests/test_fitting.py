@@ -1,5 +1,6 @@
 """Fitting on synthetic silhouettes: root bounds from the hull, schedules, tracking, CLI."""
 
+import argparse
 import dataclasses
 import json
 
@@ -193,8 +194,6 @@ def test_only_a_schedule_with_coarse_stages_gets_a_coarse_evaluator(gl_session, 
             assert coarse_evaluator(ev, masks, method) is None
         with coarse_evaluator(ev, masks, "combined") as coarse:
             assert coarse.level == 0 and np.all(coarse.observed_pixels > 0)
-    import argparse
-
     parser = argparse.ArgumentParser()
     add_parser(parser.add_subparsers())
     base = ["fit", "--calib", "r.toml", "--masks", "m", "--out", "o.json"]
