@@ -35,7 +35,7 @@ from glpose.fitting import Fitter  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
 from glpose.hull import SilhouetteTest  # noqa: E402
 from glpose.optimisers import CMAOptimiser  # noqa: E402
-from glpose.pipeline import coarse_evaluator, mpjpe, search_bounds  # noqa: E402
+from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds  # noqa: E402
 from glpose.resources import asset_path  # noqa: E402
 from glpose.skeleton import DOF_INDEX, N_DOF  # noqa: E402
 from glpose.synthetic import camera_images, damage_mask  # noqa: E402
@@ -111,13 +111,9 @@ def main():
                 ev.set_observed(masks)
                 bounds = search_bounds(fit_rig, masks, model)
                 t0 = time.perf_counter()
-                # as fit_silhouettes: combined's coarse stages one level down, half the scale
-                coarse = coarse_evaluator(ev, masks, method) if args.coarse else None
-                fitter = Fitter(ev, model, bounds, fitness=fitness, seed=args.seed + i,
-                                hull=SilhouetteTest(fit_rig, masks), coarse=coarse)
-                fit = fitter.fit(method)
-                if coarse is not None:
-                    coarse.release()
+                fit, _, _ = fit_silhouettes(ev, model, fit_rig, masks, method, fitness,
+                                            seed=args.seed + i, bounds=bounds,
+                                            coarse=args.coarse)
                 if driver == "cma":  # the same schedule with CMA-ES, PSO's budget per stage
                     budgets = {r.stage: r.evaluations for r in fit.stages}
                     cma = Fitter(ev, model, bounds, fitness=fitness, seed=args.seed + i,
