@@ -92,12 +92,15 @@ def main():
     se = [mpjpe(J(f.pose), J(t))[0] for f, t in zip(singles, truth)]
     for i, ((f, _, re), a, b, s) in enumerate(zip(tracked, te, se, singles)):
         print(f"frame {i:2d}: track MPJPE {a:6.1f} mm "
-              f"({f.evaluations:5d} evals{', re-init' if re else ''})"
+              f"({f.evaluations:5d} evals{', re-init' if re else ''}"
+              f"{', still: compass alone' if len(f.stages) == 1 else ''})"
               f"   single combined {b:6.1f} mm ({s.evaluations} evals)")
     tev = np.mean([f.evaluations for f, _, _ in tracked[1:]])
     sev = np.mean([f.evaluations for f in singles])
+    still = sum(len(f.stages) == 1 for f, _, re in tracked[1:] if not re)
     print(f"tracking: mean MPJPE {np.mean(te):.1f} mm (median {np.median(te):.1f}), "
-          f"{tev:.0f} evals/frame after the first, {len(seq) / track_s:.2f} frames/s")
+          f"{tev:.0f} evals/frame after the first, {len(seq) / track_s:.2f} frames/s, "
+          f"{still} still frames (the compass alone)")
     print(f"single-frame combined: mean MPJPE {np.mean(se):.1f} mm (median {np.median(se):.1f}), "
           f"{sev:.0f} evals/frame, {len(seq) / single_s:.2f} frames/s; evaluation ratio "
           f"{tev / sev:.2f}")

@@ -21,6 +21,23 @@ The compass after the PSO (``benchmarks/tracking.py --frames 12``, side by side)
 11.2 -> 5.1 mm at 268 -> 541 evaluations per frame (a budget of 120: 7.7 mm at 404), and with
 the motion five times faster (``--fps 5``) 21.7 -> 14.8 mm at 556 -> 751. Single-frame
 ``combined`` fits of the same frames: 6.3 and 5.4 mm at about 6,600 evaluations.
+
+A still frame runs the compass alone: when the previous pose costs on this frame less than
+``STILL_RISE`` (0.005) per camera more than it cost on its own frame (one evaluation), the
+silhouettes have not moved away from it and the swarm is skipped. A motion the compass cannot
+follow raises the cost on the next frame and brings the swarm back. The compass stops at steps
+of 1 % of its box (``TRACK_MIN_STEP``; 0.4 % before). Measured side by side on 2026-12-17
+(a script around this Tracker): Utrecht frames 100:161:1, where the subject sits still and
+the rise stays within -0.008 to +0.02 over four cameras, 296 -> 119 evaluations per tracked
+frame (the swarm skipped on all 60), 0.483 -> 0.30 s per frame after the first (2.1 -> 3.3
+frames/s), mean IoU 0.5119 -> 0.5118, joints within 2 mm of the earlier track's. On the
+synthetic motion the rise is 0.06-0.47 and no frame is skipped (``benchmarks/tracking.py
+--frames 16``: 4.3 mm either way, 556 -> 513 evaluations from the compass's stop; with
+``--fps 5`` 13.0 -> 12.5 mm). On the same motion slowed to 400 and 1,000 frames/s with clean
+silhouettes, 14 of 15 frames skipped the swarm: mean MPJPE 4.3 -> 3.5 and 3.7 -> 4.2 mm at
+346 -> 209 and 285 -> 166 evaluations per frame. Predicting the start by constant velocity
+(measured, not kept): 4.3 -> 6.3 mm (3.9 mm with half the velocity) at 25 frames/s, and
+13.0 -> 22.2 mm (15.6 mm) at 5 frames/s.
 """
 
 import dataclasses
@@ -33,6 +50,8 @@ from .pipeline import fit_silhouettes, search_bounds
 
 TRACK_BOX_ROOT = 0.06  # metres: half-size of the root search box around the previous frame
 TRACK_BOX_ANGLE = np.radians(15.0)  # radians: half-size of the angle search box
+TRACK_MIN_STEP = 0.01  # the track compass stops below 1 % of the box: 1.2 mm, 0.3 degrees
+STILL_RISE = 0.005  # per camera: a smaller rise of the previous pose's cost skips the swarm
 # The local fit around the previous pose (module docstring): no hull screens (their uniform
 # candidates would throw away the previous pose; a frame that needs them is re-fitted from
 # scratch instead).
@@ -40,12 +59,18 @@ def track_stages(step, compass):
     """The local fit around the previous pose: the 20-D (28-D) PSO step, then the compass."""
     return (dataclasses.replace(step, n_changes=20),
             dataclasses.replace(compass, name="track compass", group="track compass",
-                                budget=250, step=0.02))
+                                budget=250, step=0.02, min_step=TRACK_MIN_STEP))
 
 
 TRACK_STAGES = track_stages(COMBINED_STEP, COMPASS)
 SEATED_TRACK_STAGES = track_stages(SEATED_COMBINED_STEP, SEATED_COMPASS)  # with legs
 REINIT_RATIO = 0.85  # re-fit from scratch below this share of the reference mean IoU
+
+
+def still_frame(rise, n_cameras, still_rise=STILL_RISE):
+    """Whether a frame is still: the previous pose's cost on it exceeds that pose's cost on
+    its own frame by less than ``still_rise`` per camera (module docstring)."""
+    return bool(still_rise) and rise < still_rise * n_cameras
 
 
 def tracking_bounds(previous, global_bounds, root=TRACK_BOX_ROOT, angle=TRACK_BOX_ANGLE):
@@ -79,14 +104,20 @@ class Tracker:
         coarse stages of ``combined`` at the coarse fidelity
         (:func:`glpose.pipeline.fit_silhouettes`); the tracked frames' stages run at the
         evaluator's own.
+    still_rise : float
+        A tracked frame on which the previous pose costs less than ``still_rise`` per camera
+        more than it cost on its own frame skips the swarm and runs the compass alone
+        (:func:`still_frame`); 0 runs the swarm on every frame.
     """
 
     def __init__(self, evaluator, model, rig, fitness="xor", seed=0, progress=None,
-                 reinit_ratio=REINIT_RATIO, particles=10, coarse=False):
+                 reinit_ratio=REINIT_RATIO, particles=10, coarse=False, still_rise=STILL_RISE):
         self.evaluator, self.model, self.rig = evaluator, model, rig
         self.fitness, self.seed, self.progress = fitness, seed, progress
         self.reinit_ratio, self.particles, self.coarse = reinit_ratio, particles, coarse
+        self.still_rise = still_rise
         self.previous = None
+        self.previous_cost = None  # the previous pose's cost on its own frame
         self.reference_iou = None
         self.frames_done = 0
 
@@ -95,8 +126,9 @@ class Tracker:
         calls, in order, as ``results.jsonl`` holds them): the next frame is fitted exactly
         as it would have been had this tracker fitted those frames itself.
 
-        Uses each row's ``pose_vector`` (eq. 8, radians and metres, exact), ``reinitialised``
-        and per-camera pixel counts (the reference IoU of the last frame fitted from scratch).
+        Uses each row's ``pose_vector`` (eq. 8, radians and metres, exact), ``cost``,
+        ``reinitialised`` and per-camera pixel counts (the reference IoU of the last frame
+        fitted from scratch).
         """
         if not rows:
             return
@@ -106,6 +138,7 @@ class Tracker:
                                       [c["overlap_pixels"] for c in cams],
                                       [c["silhouette_pixels"] for c in cams])
         self.previous = np.array(rows[-1]["pose_vector"], dtype=np.float64)
+        self.previous_cost = float(rows[-1]["cost"])
         self.frames_done = len(rows)
 
     def fit_frame(self, masks, global_bounds=None):
@@ -129,12 +162,19 @@ class Tracker:
             fitter = Fitter(self.evaluator, self.model, bounds, self.fitness, self.particles,
                             seed, self.progress)
             stages = SEATED_TRACK_STAGES if self.model.skeleton.has_legs else TRACK_STAGES
-            fit = fitter.run_stages(stages, np.clip(self.previous, bounds[0], bounds[1]))
+            start = np.clip(self.previous, bounds[0], bounds[1])
+            if self.still_rise and self.previous_cost is not None:
+                rise = float(fitter.costs(start[None], fitter.whole)[0]) - self.previous_cost
+                if still_frame(rise, len(self.evaluator.cameras), self.still_rise):
+                    stages = stages[1:]  # the compass alone
+            gate = fitter.evaluations  # the still test's evaluation, counted with the fit's
+            fit = fitter.run_stages(stages, start)
+            fit.evaluations += gate
             fit.quality = fitter.assess(fit.pose)
             fit.seconds = time.perf_counter() - t0
             iou = mean_iou(*fit.counts, self.evaluator.observed_pixels)
             if iou >= self.reinit_ratio * self.reference_iou:
-                self.previous = fit.pose
+                self.previous, self.previous_cost = fit.pose, float(fit.cost)
                 return fit, fit.counts, False
             spent = fit.evaluations
         else:
@@ -143,7 +183,7 @@ class Tracker:
                                          self.fitness, self.particles, seed, self.progress,
                                          bounds=global_bounds, coarse=self.coarse)
         fit.evaluations += spent
-        self.previous = fit.pose
+        self.previous, self.previous_cost = fit.pose, float(fit.cost)
         self.reference_iou = mean_iou(*counts, self.evaluator.observed_pixels)
         return fit, counts, self.frames_done > 1
 

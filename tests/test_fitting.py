@@ -27,7 +27,7 @@ from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds
 from glpose.resources import asset_path
 from glpose.skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, Pose, dof_bounds
 from glpose.synthetic import damage_mask
-from glpose.tracking import Tracker, tracking_bounds
+from glpose.tracking import TRACK_STAGES, Tracker, still_frame, tracking_bounds
 
 pytestmark = pytest.mark.gl
 
@@ -259,6 +259,41 @@ def test_tracking_follows_a_smooth_motion(gl_session, model, rig, truth):
     assert max(errors[1:]) < errors[0] + 10.0  # tracked frames keep the pose, no drift
     assert all(e < out[0][0].evaluations / 2
                for e in [f.evaluations for f, _, re in out[1:] if not re])
+
+
+def test_a_still_frame_runs_the_compass_alone(gl_session, model, rig, truth):
+    """Silhouettes the previous pose explains as well as its own frame's skip the swarm; a
+    forearm swung by 12 degrees brings it back, and the tracker follows the swing."""
+    swung = truth.vector.copy()
+    swung[DOF_INDEX["alpha4"]] += np.radians(12.0)
+    still, moved = render(gl_session, model, rig, np.stack([truth.vector, swung]), seed=5)
+    swarm, compass = (s.name for s in TRACK_STAGES)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(still)
+        fitter = Fitter(ev, model, search_bounds(rig, still, model))
+        own_cost = float(fitter.costs(truth.vector[None], fitter.whole)[0])
+        names, extra = [], []
+        for rise in (0.005, 0.0):
+            tracker = Tracker(ev, model, rig, seed=2, still_rise=rise)
+            # as if the truth had been fitted on these silhouettes (no re-fit from scratch)
+            tracker.previous, tracker.previous_cost = truth.vector.copy(), own_cost
+            tracker.reference_iou = 0.0
+            fit, _, reinit = tracker.fit_frame(still)
+            names.append([r.stage for r in fit.stages])
+            assert not reinit and fit.cost <= own_cost
+            extra.append(fit.evaluations - sum(r.evaluations for r in fit.stages))
+        assert names == [[compass], [swarm, compass]]  # still_rise=0: the swarm every frame
+        assert extra[0] == extra[1] + 1  # the still test's evaluation is counted
+        fit, _, _ = tracker.fit_frame(moved)
+        assert [r.stage for r in fit.stages] == [swarm, compass]
+        wrist = JOINT_INDEX["l_wrist"]
+        error = np.linalg.norm(model.joint_positions(fit.pose)[wrist]
+                               - model.joint_positions(swung)[wrist])
+        moved_by = np.linalg.norm(model.joint_positions(truth.vector)[wrist]
+                                  - model.joint_positions(swung)[wrist])
+        assert moved_by > 0.04 and error < 0.2 * moved_by  # metres (seen: 54 and 1.2 mm)
+    assert still_frame(0.0199, 4) and not still_frame(0.0201, 4)
+    assert still_frame(-0.1, 2) and not still_frame(-0.1, 2, still_rise=0.0)
 
 
 def test_tracking_box():
