@@ -134,16 +134,23 @@ def background_difference(image, plate, chroma_min=12.0, chroma_rel=0.07, bright
     """
     if image.shape != plate.shape:
         raise ValueError(f"image {image.shape} and plate {plate.shape} differ in shape")
-    I = image.astype(np.float32)  # noqa: E741 - Horprasert's I and B
-    B = plate.astype(np.float32)
-    bb = np.einsum("hwc,hwc->hw", B, B)
-    alpha = np.einsum("hwc,hwc->hw", I, B) / np.maximum(bb, 1.0)
-    distortion = np.linalg.norm(I - alpha[..., None] * B, axis=-1)
-    norm_b = np.sqrt(bb)
-    fg = distortion > np.maximum(chroma_min, chroma_rel * alpha * norm_b)
+    # per colour plane (h, w): 3-4x faster than (h, w, 3) reductions; |d|^2 expanded as
+    # I.I - 2 alpha I.B + alpha^2 B.B and compared squared (2 pixels of 1.06 million flip
+    # against the direct form over 80 Utrecht images, float32 rounding at the threshold)
+    I = cv2.split(np.asarray(image, np.float32))  # noqa: E741 - Horprasert's I and B
+    B = cv2.split(np.asarray(plate, np.float32))
+    ib = I[0] * B[0] + I[1] * B[1] + I[2] * B[2]
+    bb = B[0] * B[0] + B[1] * B[1] + B[2] * B[2]
+    ii = I[0] * I[0] + I[1] * I[1] + I[2] * I[2]
+    alpha = ib / np.maximum(bb, 1.0)
+    distortion2 = ii - alpha * (2 * ib - alpha * bb)
+    limit = np.maximum(chroma_min, chroma_rel * alpha * np.sqrt(bb))
+    fg = distortion2 > limit * limit
     fg |= (alpha < brightness[0]) | (alpha > brightness[1])
-    is_dark = norm_b < dark
-    fg[is_dark] = np.linalg.norm(I - B, axis=-1)[is_dark] > dark_diff
+    is_dark = np.flatnonzero(bb < dark * dark)
+    if is_dark.size:
+        d2 = sum((i.ravel()[is_dark] - b.ravel()[is_dark]) ** 2 for i, b in zip(I, B))
+        fg.ravel()[is_dark] = d2 > dark_diff * dark_diff
     return fg
 
 

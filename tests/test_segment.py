@@ -33,6 +33,7 @@ from glpose.errors import InputError
 from glpose.resources import asset_path
 from glpose.segment import (
     Segmenter,
+    background_difference,
     clean_mask,
     load_mask_sequence,
     mask_frames,
@@ -214,6 +215,30 @@ def test_mog2_sequence(person):
         found = seg.mask(compose(scene, mask, paint, rng, shadow=shadow_beside(mask)), "centre")
         scores.append(iou(found, mask))
     assert min(scores) >= 0.95, f"IoU per frame {np.round(scores, 3)}"
+
+
+def test_background_difference_is_horprasert_per_pixel():
+    """The plane-wise form against the decomposition written out per pixel (float64): the
+    brightness ratio, the chromaticity distortion and the dark plate pixels' colour distance."""
+    rng = np.random.default_rng(3)
+    plate = rng.integers(0, 256, (60, 80, 3)).astype(np.float32)
+    plate[:10] = rng.integers(0, 12, (10, 80, 3))  # |B| < dark: the colour distance rules
+    image = np.clip(plate * rng.uniform(0.3, 1.5, (60, 80, 1))
+                    + rng.normal(0, 15, (60, 80, 3)), 0, 255).astype(np.uint8)
+    got = background_difference(image, plate)
+    I, B = image.astype(np.float64), plate.astype(np.float64)  # noqa: E741
+    want = np.zeros(got.shape, bool)
+    for y, x in np.ndindex(got.shape):
+        i, b = I[y, x], B[y, x]
+        if np.linalg.norm(b) < 30.0:
+            want[y, x] = np.linalg.norm(i - b) > 30.0
+            continue
+        alpha = i @ b / max(b @ b, 1.0)
+        distortion = np.linalg.norm(i - alpha * b)
+        want[y, x] = (distortion > max(12.0, 0.07 * alpha * np.linalg.norm(b))
+                      or not 0.5 <= alpha <= 1.3)
+    assert 0.2 < want.mean() < 0.8 and want[:10].any() and not want[:10].all()
+    assert (got != want).sum() <= 2  # float32 rounding at a threshold, at most
 
 
 def test_clean_mask_rules():
