@@ -123,11 +123,13 @@ def main():
             busy, own = busy_seconds() - busy0, own_seconds() - own0
             # other work on the machine: what it was busy with beyond this process's tree
             # (Ray's workers are not our children: for Ray only the machine's total is shown)
-            other = f"other work {busy - own:5.1f} CPU s" if engine == "local" else (
-                f"machine busy {busy:5.1f} CPU s")
+            other = (f"other work {busy - own:5.1f} CPU s; this run {own:5.1f} CPU s, "
+                     f"{100 * own / (seconds * cores):3.0f} % of the cores") if engine == "local" \
+                else f"machine busy {busy:5.1f} CPU s"
             bad = [r["name"] for r in records if r["status"] != "done"]
             if bad:
                 raise SystemExit(f"trials not done: {bad}: {[r['error'] for r in records]}")
+            trial_s = sorted(r["seconds"] for r in records)
             got = poses(out, trials)
             first = got if first is None else first
             results[engine, workers, variant] = seconds
@@ -136,7 +138,8 @@ def main():
             ratio = f"{base / seconds:5.2f}x" if base and workers > 1 else "     "
             print(f"{engine:5s} {workers} worker(s), {shown}: {seconds:6.1f} s "
                   f"({60 * len(trials) / seconds:5.2f} trials/min) {ratio}  "
-                  f"results {'identical' if got == first else 'DIFFER'}; {other}", flush=True)
+                  f"results {'identical' if got == first else 'DIFFER'}; {other}; trials "
+                  f"{' '.join(f'{t:.1f}' for t in trial_s)} s", flush=True)
     print(f"load average after {os.getloadavg()[0]:.2f}")
 
 
