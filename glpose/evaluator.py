@@ -125,6 +125,18 @@ def triangle_joints(joints, weights, triangles, n_joints):
     return used[np.asarray(triangles)].any(axis=1)
 
 
+def outline_pixels(mask):
+    """Pixels of a (h, w) bool mask with one of their 8 neighbours outside it; the image's
+    edge is not an outline (a silhouette cut by it is cut for the model too)."""
+    inside = np.pad(np.asarray(mask, bool), 1, constant_values=True)
+    h, w = inside.shape[0] - 2, inside.shape[1] - 2
+    interior = inside[1:-1, 1:-1].copy()
+    for dy in (0, 1, 2):
+        for dx in (0, 1, 2):
+            interior &= inside[dy : dy + h, dx : dx + w]
+    return int(np.count_nonzero(mask)) - int(np.count_nonzero(interior))
+
+
 def split_triangles(transforms, tri_joints):
     """The triangles of a group of poses that move, that stay and that cover nothing.
 
@@ -300,6 +312,7 @@ class Evaluator:
         self._fixed_keys = {}  # slot -> what its tiles hold (fixed triangles and transforms)
         self.profile, self.last_timings = False, {}
         self.observed_pixels = np.zeros(len(self.cameras), dtype=np.int64)
+        self.observed_outline = np.zeros(len(self.cameras), dtype=np.int64)
         self.observed_masks = None
         self._owns_ctx = ctx is None
         self.ctx = create_context() if ctx is None else ctx
@@ -497,6 +510,8 @@ class Evaluator:
         self._has_observed = True
         self.observed_masks = layers > 0
         self.observed_pixels = self.observed_masks.sum(axis=(1, 2)).astype(np.int64)
+        self.observed_outline = np.array([outline_pixels(m) for m in self.observed_masks],
+                                         dtype=np.int64)
         return self.observed_pixels
 
     # --- evaluation -----------------------------------------------------------------------

@@ -76,9 +76,37 @@ POOR_MEAN_IOU = 0.85  # mean over cameras of overlap / union
 POOR_CAMERA_IOU = 0.60  # the worst camera's IoU
 POOR_PART_PRECISION = 0.80  # share of a body part's model pixels inside the silhouette
 MIN_PART_SHARE = 0.01  # parts adding less than this share of the body's pixels are not judged
+# The outlines' mean distance (outline_distances): the cost set against what the silhouettes
+# allow. Pixels (model XOR silhouette) over the silhouette's outline length is the mean
+# distance between the two outlines, in pixels of the evaluated image; over the evaluator's
+# scale, in pixels of the camera's own image. On the 150 poses of benchmarks/random_rigs.py
+# seeds 0-2 (1.5 px boundary damage, scale 1/2) the good fits' mean over the cameras was
+# 1.04-2.08 px (median 1.23; the same poses evaluated at scales 1/4 and 1: medians 1.29 and
+# 1.21), the failures' median 2.38; above 2.0 px, of the fits the rules above pass, were 5
+# failures (a facing half round on 4) and 1 of the 97 good fits. Chosen on all three seeds.
+POOR_OUTLINE_PX = 2.0
 
 
-def quality_report(names, model, overlap, observed, parts, part_model, part_overlap):
+# Outline pixels (a pixel with one of its 8 neighbours outside) per unit length of an edge
+# at angle t are |cos t| + |sin t|, 4 / pi on average over the angles: a length per pixel of pi / 4.
+OUTLINE_PIXEL_LENGTH = np.pi / 4
+
+
+def outline_distances(model, overlap, observed, outline, scale=1.0):
+    """(C,) mean distance, in pixels of each camera's own image, between the model's outline
+    and the silhouette's: ``(model XOR silhouette) / L / scale``, with ``L`` the silhouette's
+    outline length, ``outline`` (C,) its outline pixels at the evaluated resolution
+    (:attr:`Evaluator.observed_outline`) times :data:`OUTLINE_PIXEL_LENGTH`, and ``scale``
+    that resolution's share of the camera's. A band of width ``d`` along an outline of length
+    ``L`` covers ``d * L`` pixels, so a model whose outline lies everywhere ``d`` pixels off
+    the silhouette's scores ``d``; a limb in the wrong place adds its area twice over."""
+    m, o, t = (np.asarray(a, float) for a in (model, overlap, observed))
+    length = OUTLINE_PIXEL_LENGTH * np.maximum(np.asarray(outline, float), 1.0)
+    return (m + t - 2.0 * o) / length / float(scale)
+
+
+def quality_report(names, model, overlap, observed, parts, part_model, part_overlap,
+                   outline=None, scale=1.0):
     """How well a fitted pose explains the silhouettes, without ground truth.
 
     Parameters
@@ -91,6 +119,13 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
         Body part names (K,).
     part_model, part_overlap : (K, C) array_like
         The same counts with only that part drawn.
+    outline : (C,) array_like, optional
+        The silhouettes' outline pixels at the evaluated resolution; with it the report has
+        ``outline_px`` (:func:`outline_distances`, their mean over the cameras) and
+        ``outline_px_cameras`` (by camera name), and a mean above :data:`POOR_OUTLINE_PX`
+        makes the fit poor.
+    scale : float
+        The evaluated resolution's share of the cameras' (for ``outline``).
 
     Returns
     -------
@@ -121,8 +156,16 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
         elif v is None and p != "torso":  # a limb no camera sees: tucked into the body
             reasons.append(f"{p} hidden in every camera (adds under {MIN_PART_SHARE:.0%} "
                            "of the body's pixels)")
+    extra = {}
+    if outline is not None:
+        distance = outline_distances(m, o, t, outline, scale)
+        if distance.mean() > POOR_OUTLINE_PX:
+            reasons.append(f"outlines {distance.mean():.1f} px apart on average > "
+                           f"{POOR_OUTLINE_PX} px")
+        extra = {"outline_px": float(distance.mean()),
+                 "outline_px_cameras": {n: float(d) for n, d in zip(names, distance)}}
     return {"score": float(iou.mean()), "worst_camera": names[worst],
             "worst_camera_iou": float(iou[worst]),
             "precision": float(o.sum() / max(m.sum(), 1.0)),
-            "recall": float(o.sum() / max(t.sum(), 1.0)),
+            "recall": float(o.sum() / max(t.sum(), 1.0)), **extra,
             "parts": precision, "poor": bool(reasons), "reasons": reasons}

@@ -985,7 +985,8 @@ class Fitter:
         part_m = np.concatenate([m[1:2], m[0] - m[2:]])
         part_o = np.concatenate([o[1:2], o[0] - o[2:]])
         return quality_report(names, m[0], o[0], self.evaluator.observed_pixels,
-                              ["torso"] + others, part_m, part_o)
+                              ["torso"] + others, part_m, part_o,
+                              self.evaluator.observed_outline, self.evaluator.scale)
 
 
 def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1e-4,

@@ -827,7 +827,8 @@ def check_calibration(settings, out=None, n_frames=CHECK_FRAMES, overwrite=False
 def confidence_columns(rows):
     """Per-frame confidence of a fit, as columns ``{name: values}`` for ``joints.csv``: the
     ``quality`` of each row (:func:`glpose.fitness.quality_report`): ``quality_score`` (mean
-    camera IoU), ``quality_recall``, ``poor`` (0/1) and ``<part>_precision`` for every body
+    camera IoU), ``quality_recall``, ``quality_outline_px`` (the outlines' mean distance),
+    ``poor`` (0/1) and ``<part>_precision`` for every body
     part (empty where the part was hidden in every view and not judged); the seated body's
     leg parts where the rows have them."""
     parts = list(PARTS) + [p for p in LEG_PARTS
@@ -835,6 +836,7 @@ def confidence_columns(rows):
     q = [r.get("quality") or {} for r in rows]
     columns = {"quality_score": [x.get("score") for x in q],
                "quality_recall": [x.get("recall") for x in q],
+               "quality_outline_px": [x.get("outline_px") for x in q],
                "poor": [x.get("poor") for x in q]}
     for part in parts:
         columns[f"{part}_precision"] = [(x.get("parts") or {}).get(part) for x in q]

@@ -671,6 +671,42 @@ def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, m
     assert np.allclose(pose[left], wrong[left])  # the left arm's grid found nothing better
 
 
+def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels():
+    """A disc model 3 px wider all round than a disc silhouette scores about 3 px; at half
+    the resolution the same gap is 1.5 evaluated pixels, reported as 3 camera pixels; a
+    silhouette cut by the image's edge has no outline there."""
+    import cv2
+
+    from glpose.evaluator import outline_pixels
+    from glpose.fitness import POOR_OUTLINE_PX, outline_distances, quality_report
+
+    def disc(size, radius, centre):  # radius in pixels, to 1/8 px
+        m = np.zeros((size, size), np.uint8)
+        cv2.circle(m, (8 * centre[0], 8 * centre[1]), round(8 * radius), 1, -1, shift=3)
+        return m > 0
+
+    for size, radius, gap, scale in ((200, 60, 3, 1.0), (100, 30, 1.5, 0.5)):
+        silhouette = disc(size, radius, (size // 2, size // 2))
+        model = disc(size, radius + gap, (size // 2, size // 2))
+        m, o, t = model.sum(), (model & silhouette).sum(), silhouette.sum()
+        d = outline_distances([m], [o], [t], [outline_pixels(silhouette)], scale)[0]
+        assert d == pytest.approx(3.0, rel=0.15)
+    assert outline_pixels(np.ones((20, 30), bool)) == 0  # the edge is not an outline
+    half = disc(200, 60, (0, 100))  # cut in half by the left edge
+    assert outline_pixels(half) < 0.6 * outline_pixels(disc(200, 60, (100, 100)))
+    names, parts = ["a", "b"], ["torso"]
+    m, o, t = np.array([1000, 1000]), np.array([950, 950]), np.array([1000, 1000])
+    close = quality_report(names, m, o, t, parts, m[None], o[None], outline=[100, 100])
+    far = quality_report(names, m, o, t, parts, m[None], o[None], outline=[20, 20])
+    # 100 pixels of XOR along 100 or 20 outline pixels (of pi / 4 each): 1.27 or 6.37 px
+    assert close["outline_px"] == pytest.approx(4 / np.pi) and not close["poor"]
+    assert far["outline_px"] == pytest.approx(20 / np.pi) and far["poor"]
+    assert far["outline_px"] > POOR_OUTLINE_PX > close["outline_px"]
+    assert far["outline_px_cameras"] == pytest.approx({"a": 20 / np.pi, "b": 20 / np.pi})
+    assert "outline" in far["reasons"][0]
+    assert "outline_px" not in quality_report(names, m, o, t, parts, m[None], o[None])
+
+
 def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     """A fit whose left arm points away from the silhouettes is poor by its own quality
     figure; recover() fits that arm again (and only that arm) and puts it back."""
