@@ -355,6 +355,10 @@ SEATED_FIT_BUDGET = 12500
 RESTART_COMPASS_MIN = 100  # the least budget worth a compass after an arm restart
 FACING_COMPASS_BUDGET = 800  # a poor fit's other facing hypothesis: its compass ...
 FACING_COMPASS_MIN = 300  # ... runs if at least this much of the budget is left
+TURNED_BUDGET = 600  # a poor fit turned round (turned_round), polished by a compass of this ...
+TURNED_PROBE = 1  # ... given up after this many iterations (about 60 evaluations) ...
+TURNED_PROMISING = 1.4  # ... unless it costs less than this times the fit by then ...
+TURNED_MIN = 200  # ... tried if at least this much of the budget is left
 
 
 def coarse_stages(stages):
@@ -766,10 +770,11 @@ class Fitter:
                 fitted |= {p for st in unit for p in st.parts}
         return pose
 
-    def _compass(self, stage, pose):
+    def _compass(self, stage, pose, give_up=None):
         """Run a :class:`CompassStage` from ``pose`` (D,); returns the pose and a
         :class:`~glpose.pso.PSOResult` record of the run (``w_trace``: the mean step, as a
-        fraction of each range, that each iteration tried)."""
+        fraction of each range, that each iteration tried). ``give_up`` ``(iterations,
+        cost)``: stop after that many iterations if the pose still costs more."""
         moves = stage.moves
         dof = np.array([DOF_INDEX[m.dofs[0]] for m in moves])
         lo, hi = self.bounds[:, dof]
@@ -780,6 +785,8 @@ class Fitter:
         cost = float(self.costs(pose[None], self.whole)[0])
         trace, steps, iterations = [cost], [], 0
         while self.evaluations - evals0 < stage.budget:
+            if give_up and iterations >= give_up[0] and cost > give_up[1]:
+                break
             active = np.flatnonzero(step >= floor)
             if not len(active):
                 break
@@ -847,7 +854,11 @@ class Fitter:
         is left of the budget), at most :attr:`restart_budget` evaluations in all and no more
         than keeps the whole fit within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`). When
         both limbs do not fit in that budget, each flagged limb is tried alone, the worst
-        first. Then, if the fit is still poor, the facing hypothesis the beam did not keep
+        first. The fit turned round (:func:`turned_round`, polished by a compass of at most
+        :data:`TURNED_BUDGET`, given up after :data:`TURNED_PROBE` iterations unless it then
+        costs less than :data:`TURNED_PROMISING` times the fit) is tried before the limbs when
+        the budget left cannot hold both it and a limb restart, else after them, if the fit is
+        still poor. Then, if the fit is still poor, the facing hypothesis the beam did not keep
         (``fit.alternatives``) is polished by the compass with what is left (at most
         :data:`FACING_COMPASS_BUDGET`): on random rigs it was rarely kept, where the arm
         restarts it used to go before were starved of budget. Each new pose is kept if its
@@ -865,19 +876,41 @@ class Fitter:
             return min(self.restart_budget, budget - fit.evaluations) - (
                 self.evaluations - evals0)
 
+        def turned():  # the fit turned round, its limbs held (turned_round), polished
+            if not fit.quality["poor"] or left() < TURNED_MIN:
+                return
+            start = turned_round(self.model, fit.pose, self.bounds)
+            pose, out = self._compass_within(  # given up early unless near the fit's cost
+                "turned compass", start, left(), cap=TURNED_BUDGET,
+                give_up=(TURNED_PROBE, TURNED_PROMISING * fit.cost))
+            self._keep_if_better(fit, pose, out.best_cost, [out], {
+                "parts": sorted(self.whole), "turned": True,
+                "facing_deg": float(np.degrees(pose[BETA0])), "evaluations": out.evaluations})
+
         parts = fit.quality["parts"]
         badness = {p: 2.0 if v is None else 1.0 - v for p, v in parts.items()
                    if p != "torso" and (v is None or v < POOR_PART_PRECISION)}
         flagged = [limb for limb in limbs if badness.keys() & set(limb)] or list(ARMS)
         flagged.sort(key=lambda arm: -max(badness.get(p, 0.0) for p in arm))
         tries = [flagged] + ([[arm] for arm in flagged] if len(flagged) > 1 else [flagged])
+
+        def restart_stages(sides):
+            arm_parts = {p for arm in sides for p in arm}
+            dofs = {n for s in limb_stages if set(s.parts) <= arm_parts for n in s.dofs}
+            return arm_parts, dofs, tuple(s for s in restart if set(s.dofs) <= dofs)
+
+        # With the budget for both, the limbs are fitted again first and the turned fit
+        # tried after; without it (the usual case within FIT_BUDGET), the turned fit first:
+        # limbs fitted again on a torso facing backwards cannot fix it.
+        both = (self._cost_estimate(restart_stages(tries[0])[2]) + RESTART_COMPASS_MIN
+                + TURNED_BUDGET <= left())
+        if not both:
+            turned()
         attempts = 0
         for sides in tries:
             if attempts == 2 or not fit.quality["poor"]:
                 break
-            arm_parts = {p for arm in sides for p in arm}
-            dofs = {n for s in limb_stages if set(s.parts) <= arm_parts for n in s.dofs}
-            stages = tuple(s for s in restart if set(s.dofs) <= dofs)
+            arm_parts, dofs, stages = restart_stages(sides)
             if self._cost_estimate(stages) + RESTART_COMPASS_MIN > left():
                 continue  # a single arm may still fit
             attempts += 1
@@ -892,6 +925,8 @@ class Fitter:
                 trial.pose, trial.cost = pose, out.best_cost
             self._keep_if_better(fit, trial.pose, trial.cost, trial.stages, {
                 "parts": sorted(arm_parts), "evaluations": trial.evaluations})
+        if both:
+            turned()
         for alternative in fit.alternatives:  # the facing the beam did not keep, polished
             if not fit.quality["poor"] or left() < FACING_COMPASS_MIN:
                 break
@@ -941,7 +976,7 @@ class Fitter:
                         np.full(len(trace), np.nan), stage=stage.name)
         return pose.copy(), out
 
-    def _compass_within(self, name, pose, left, moves=None, cap=None):
+    def _compass_within(self, name, pose, left, moves=None, cap=None, give_up=None):
         """:meth:`_compass` of ``moves`` from ``pose`` that spends at most ``left``
         evaluations: its budget (at most ``cap``) leaves room for the one batch a compass
         may run past its budget."""
@@ -949,7 +984,7 @@ class Fitter:
         budget = left - 2 * len(moves) - 1
         stage = replace(self.compass, name=name, group=name, moves=moves,
                         budget=budget if cap is None else min(cap, budget))
-        return self._compass(stage, pose)
+        return self._compass(stage, pose, give_up)
 
     def _keep_if_better(self, fit, pose, cost, stages, record):
         """Adopt ``pose`` into ``fit`` if its whole-body ``cost`` is lower (with its stage
@@ -1018,6 +1053,48 @@ def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1
         delta = np.linalg.solve(normal, -(jac @ residual[..., None]))[..., 0]
         poses[:, dofs] = np.clip(poses[:, dofs] + delta, lo, hi)
     return poses
+
+
+_MIRRORED_DOFS = tuple(zip(_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1],
+                           _ARM_CHAINS[1][0] + _ARM_CHAINS[1][1])) + tuple(
+    zip(_LEG_CHAINS[0][0], _LEG_CHAINS[1][0]))
+
+
+def turned_round(model, pose, bounds):
+    """The pose turned half round about the torso's spine, its limbs where they were.
+
+    Silhouettes barely tell a torso's front from its back, and a fit that settles facing
+    backwards still has its elbows, wrists (knees, ankles) and head top about where the
+    silhouettes put them, on the wrong side's limbs with impossible bends. This turns the
+    torso by 180 degrees (``beta0``, the innermost rotation of eq. 3: lean and tilt stay in
+    the world), gives each limb the other side's DOF values (the same meaning on both sides),
+    then re-solves each arm's shoulder and elbow (each leg's hip and knee) so that its elbow
+    and wrist (knee and ankle) come to where the other side's were, and the neck so that the
+    head top stays (:func:`hold_joints`). Returns the new pose (D,), within ``bounds``."""
+    pose = np.asarray(pose, dtype=np.float64)
+    skeleton = model.skeleton
+    joints = model.joint_positions(pose[None])[0]
+    out = pose.copy()
+    out[BETA0] = wrap_angle(pose[BETA0] + np.pi)
+    for a, b in _MIRRORED_DOFS:
+        if a in skeleton.dof_index:
+            ia, ib = skeleton.dof_index[a], skeleton.dof_index[b]
+            out[ia], out[ib] = pose[ib], pose[ia]
+    out = np.clip(out, bounds[0], bounds[1])
+    chains = [(chain, held) for _, chain, held in _ARM_CHAINS] + list(_LEG_CHAINS)
+    pairs = [(chains[0], chains[1]), (chains[1], chains[0])]
+    if skeleton.has_legs:
+        pairs += [(chains[2], chains[3]), (chains[3], chains[2])]
+    index = skeleton.joint_index
+    for (chain, held), (_, there) in pairs:
+        target = joints[[index[j] for j in there]]
+        out = hold_joints(model, out[None], [index[j] for j in held], target,
+                          [skeleton.dof_index[d] for d in chain], bounds, iterations=10)[0]
+    top = index["head_top"]
+    out = hold_joints(model, out[None], [top], joints[top][None],
+                      [skeleton.dof_index[d] for d in ("alpha1", "gamma1")], bounds,
+                      iterations=5)[0]
+    return out
 
 
 def wrap_angle(angle):

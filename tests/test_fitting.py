@@ -707,6 +707,40 @@ def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels():
     assert "outline_px" not in quality_report(names, m, o, t, parts, m[None], o[None])
 
 
+def test_a_fit_facing_backwards_is_turned_round(gl_session, model, rig, truth):
+    """turned_round turns the torso half round with each limb where the other side's was and
+    the head top where it was; recover() tries it first on a poor fit, and a fit facing
+    backwards (the truth turned round) comes back to the truth."""
+    from glpose.fitting import BETA0, FIT_BUDGET, FitResult, turned_round, wrap_angle
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    J = model.joint_positions(truth.vector)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        # facing backwards (hands in front of the truth's torso are behind this one's: its
+        # shoulders cannot reach them all, so it is a pose a fit could settle in, not the truth)
+        back = turned_round(model, truth.vector, bounds)
+        assert abs(wrap_angle(back[BETA0] - truth.vector[BETA0])) == pytest.approx(np.pi)
+        Jb = model.joint_positions(back)
+        front = turned_round(model, back, bounds)  # those limbs are reachable from the front
+        Jf = model.joint_positions(front)
+        assert abs(wrap_angle(front[BETA0] - truth.vector[BETA0])) < 1e-9
+        for a, b in (("l_elbow", "r_elbow"), ("l_wrist", "r_wrist"), ("head_top", "head_top")):
+            assert np.linalg.norm(Jf[JOINT_INDEX[a]] - Jb[JOINT_INDEX[b]]) < 0.03
+            assert np.linalg.norm(Jf[JOINT_INDEX[b]] - Jb[JOINT_INDEX[a]]) < 0.03
+        fitter = Fitter(ev, model, bounds, seed=5, hull=SilhouetteTest(rig, masks))
+        bad = fitter.assess(back)
+        assert bad["poor"]
+        cost = float(fitter.costs(back[None], PART_NAMES)[0])
+        # as a fit near the end of its budget: no room to fit the arms again first
+        fit = fitter.recover(FitResult(back.copy(), cost, quality=bad,
+                                       evaluations=FIT_BUDGET - 1000))
+    assert fit.restarts[0]["turned"] and fit.restarts[0]["kept"] and fit.cost < cost
+    assert abs(np.degrees(wrap_angle(fit.pose[BETA0] - truth.vector[BETA0]))) < 15.0
+    assert mpjpe(model.joint_positions(fit.pose), J)[0] < 40.0  # mm
+
+
 def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     """A fit whose left arm points away from the silhouettes is poor by its own quality
     figure; recover() fits that arm again (and only that arm) and puts it back."""
@@ -727,6 +761,9 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
         from glpose.fitting import FitResult
 
         fit = fitter.recover(FitResult(wrong.copy(), cost, quality=bad))
+    # with the budget for both, the arm first; then the fit is no longer poor and is not
+    # turned round
+    assert not any(r.get("turned") for r in fit.restarts)
     assert [r["parts"] for r in fit.restarts][0] == ["left_lower_arm", "left_upper_arm"]
     assert fit.restarts[0]["kept"] and fit.cost < cost
     assert not fit.quality["poor"]
@@ -740,9 +777,10 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
 
 
 def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, rig, truth):
-    """A poor fit whose torso faces backwards: after the arm restarts (which cannot turn the
-    torso), recover() polishes the beam's other hypothesis (a rough pose facing the right
-    way) with the compass and keeps it, for its lower cost."""
+    """A poor fit whose torso faces backwards, with the budget for everything: after the arm
+    restarts (which cannot turn the torso), recover() turns the fit round (kept: it faces
+    the right way), then polishes the beam's other hypothesis (a rough pose facing the
+    right way) with the compass and keeps it, for its lower cost."""
     from glpose.fitting import FitResult
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
@@ -760,9 +798,12 @@ def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, ri
         assert bad["poor"]
         cost = float(fitter.costs(wrong[None], PART_NAMES)[0])
         fit = fitter.recover(FitResult(wrong.copy(), cost, quality=bad, alternatives=[rough]))
-    *arms, facing = fit.restarts  # the arms are tried first, the other facing last
+    *arms, turned, facing = fit.restarts  # the arms first, then turned, the other facing last
     assert arms and all("facing_deg" not in r for r in arms)
-    assert "facing_deg" in facing and facing["kept"] and facing["cost_after"] < cost
+    facing_deg = np.degrees(truth.vector[beta0])
+    assert turned.get("turned") and turned["kept"] and abs(turned["facing_deg"] - facing_deg) < 20
+    assert "facing_deg" in facing and not facing.get("turned")
+    assert facing["kept"] and facing["cost_after"] < turned["cost_after"] < cost
     assert not fit.quality["poor"]
     turn = np.degrees(np.angle(np.exp(1j * (fit.pose[beta0] - truth.vector[beta0]))))
     assert abs(turn) < 8
