@@ -510,8 +510,9 @@ class Evaluator:
         self._has_observed = True
         self.observed_masks = layers > 0
         self.observed_pixels = self.observed_masks.sum(axis=(1, 2)).astype(np.int64)
-        self.observed_outline = np.array([outline_pixels(m) for m in self.observed_masks],
-                                         dtype=np.int64)
+        self.observed_outline = np.array(  # within each camera's image, not its tile
+            [outline_pixels(m[: c.height, : c.width])
+             for m, c in zip(self.observed_masks, self.cameras)], dtype=np.int64)
         return self.observed_pixels
 
     # --- evaluation -----------------------------------------------------------------------

@@ -671,7 +671,7 @@ def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, m
     assert np.allclose(pose[left], wrong[left])  # the left arm's grid found nothing better
 
 
-def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels():
+def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels(gl_session):
     """A disc model 3 px wider all round than a disc silhouette scores about 3 px; at half
     the resolution the same gap is 1.5 evaluated pixels, reported as 3 camera pixels; a
     silhouette cut by the image's edge has no outline there."""
@@ -692,6 +692,15 @@ def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels():
         d = outline_distances([m], [o], [t], [outline_pixels(silhouette)], scale)[0]
         assert d == pytest.approx(3.0, rel=0.15)
     assert outline_pixels(np.ones((20, 30), bool)) == 0  # the edge is not an outline
+    # nor the edge of a camera smaller than the evaluator's tiles (a rig of two sizes)
+    from glpose.calibration import Rig, load_rig
+
+    studio = load_rig(asset_path("rigs", "studio.toml"))
+    small = studio.cameras[1].resized((320, 240))
+    two = Rig([studio.cameras[0], small] + list(studio.cameras[2:]), up=studio.up)
+    with Evaluator(BodyModel(up=two.up), two, scale=0.5, ctx=gl_session) as ev:
+        ev.set_observed([np.ones((c.height, c.width), bool) for c in two])
+        assert ev.tile_size[0] > small.width // 2 and list(ev.observed_outline) == [0] * 4
     half = disc(200, 60, (0, 100))  # cut in half by the left edge
     assert outline_pixels(half) < 0.6 * outline_pixels(disc(200, 60, (100, 100)))
     names, parts = ["a", "b"], ["torso"]
