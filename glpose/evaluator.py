@@ -42,6 +42,7 @@ import logging
 import math
 import time
 
+import cv2
 import moderngl
 import numpy as np
 
@@ -127,14 +128,11 @@ def triangle_joints(joints, weights, triangles, n_joints):
 
 def outline_pixels(mask):
     """Pixels of a (h, w) bool mask with one of their 8 neighbours outside it; the image's
-    edge is not an outline (a silhouette cut by it is cut for the model too)."""
-    inside = np.pad(np.asarray(mask, bool), 1, constant_values=True)
-    h, w = inside.shape[0] - 2, inside.shape[1] - 2
-    interior = inside[1:-1, 1:-1].copy()
-    for dy in (0, 1, 2):
-        for dx in (0, 1, 2):
-            interior &= inside[dy : dy + h, dx : dx + w]
-    return int(np.count_nonzero(mask)) - int(np.count_nonzero(interior))
+    edge is not an outline (a silhouette cut by it is cut for the model too: OpenCV's
+    erosion treats what lies beyond the border as inside)."""
+    inside = np.asarray(mask, bool).astype(np.uint8)
+    interior = cv2.erode(inside, np.ones((3, 3), np.uint8))
+    return int(np.count_nonzero(inside)) - int(np.count_nonzero(interior))
 
 
 def split_triangles(transforms, tri_joints):
