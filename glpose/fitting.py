@@ -18,7 +18,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .body import ALL_PARTS, JOINT_INDEX, PART_NAMES, descends
-from .fitness import POOR_PART_PRECISION, get_fitness, quality_report
+from .fitness import get_fitness, quality_report
 from .hull import SilhouetteTest
 from .optimisers import PSOOptimiser
 from .pso import PSOResult, run_swarms_batched
@@ -339,26 +339,37 @@ def _arm_moves(dofs, compass=COMPASS):
     """The moves of ``compass`` (default :data:`COMPASS`) of the DOF ``dofs`` (an arm's
     clavicle, upper arm and elbow, or both arms')."""
     return tuple(m for m in compass.moves if m.dofs[0] in dofs)
-# The arm stages of the hierarchy (fresh hull-screened starts): what Fitter.recover runs
-# again for a failing arm, before a compass of that arm's moves.
-_ARM_STAGES = tuple(s for s in HIERARCHICAL if set(s.parts) <= {p for a in ARMS for p in a})
-ARM_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}",
-                            coarse=True) for s in _ARM_STAGES)
 LEGS = (("left_thigh", "left_shank"), ("right_thigh", "right_shank"))
-LEG_RESTART = tuple(replace(s, name=f"restart {s.name}", group=f"restart {s.group}",
-                            coarse=True) for s in LEG_STAGES)  # the seated body's legs, as the arms
+# A failing limb is fitted again whole (Fitter._limb_screen): every DOF that places it (an
+# arm's clavicle, upper arm and elbow; a leg's hip and knee) from one screen, the end joint
+# whose distance tells the starts apart.
+LIMB_CHAINS = {ARMS[0]: (_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1], "l_wrist"),
+               ARMS[1]: (_ARM_CHAINS[1][0] + _ARM_CHAINS[1][1], "r_wrist"),
+               LEGS[0]: (_LEG_CHAINS[0][0], "l_ankle"),
+               LEGS[1]: (_LEG_CHAINS[1][0], "r_ankle")}
+LIMB_SCREEN = 4000  # a failing limb's restart: this many random limbs screened by the hull, ...
+LIMB_PRESELECT = 150  # ... the best of them scored by the fitness (the whole body, one batch), ...
+LIMB_STARTS = 3  # ... compasses of the limb's moves from this many of the fittest ...
+LIMB_APART = 0.1  # ... whose end joints lie this far apart (metres), ...
+LIMB_COMPASS = 250  # ... each of at most this many evaluations
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
 # The seated body's fit costs about 10,000 before any recovery (its four leg stages, the
 # 28-D steps): the same recovery budget on top of that.
 SEATED_FIT_BUDGET = 12500
-RESTART_COMPASS_MIN = 100  # the least budget worth a compass after an arm restart
+RESTART_COMPASS_MIN = 100  # the least budget worth a compass from a limb's screened start
 FACING_COMPASS_BUDGET = 800  # a poor fit's other facing hypothesis: its compass ...
 FACING_COMPASS_MIN = 300  # ... runs if at least this much of the budget is left
 TURNED_BUDGET = 600  # a poor fit turned round (turned_round), polished by a compass of this ...
 TURNED_PROBE = 1  # ... given up after this many iterations (about 60 evaluations) ...
 TURNED_PROMISING = 1.4  # ... unless it costs less than this times the fit by then ...
 TURNED_MIN = 200  # ... tried if at least this much of the budget is left
+
+
+def limb_restart_estimate(n_limbs):
+    """Evaluations a restart of one of ``n_limbs`` limbs may spend (:meth:`Fitter._limb_screen`):
+    each limb's residual render and preselection, and the compasses from its starts."""
+    return n_limbs * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS
 
 
 def coarse_stages(stages):
@@ -846,21 +857,20 @@ class Fitter:
         return fit
 
     def recover(self, fit, batched=True):
-        """Act on a poor fit (:func:`glpose.fitness.quality_report`): the arms (and the seated
-        body's legs) with a part outside the silhouettes or hidden in every camera (or, when
-        none is singled out, both arms) are fitted again from fresh hull-screened starts with
-        the rest of the body in place and visible (:data:`ARM_RESTART`, :data:`LEG_RESTART`),
-        then polished by the compass moves of those limbs (:class:`CompassStage`, with what
-        is left of the budget), at most :attr:`restart_budget` evaluations in all and no more
-        than keeps the whole fit within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`). When
-        both limbs do not fit in that budget, each flagged limb is tried alone, the worst
-        first. The fit turned round (:func:`turned_round`, polished by a compass of at most
-        :data:`TURNED_BUDGET`, given up after :data:`TURNED_PROBE` iterations unless it then
-        costs less than :data:`TURNED_PROMISING` times the fit) is tried before the limbs when
-        the budget left cannot hold both it and a limb restart, else after them, if the fit is
-        still poor. Then, if the fit is still poor, the facing hypothesis the beam did not keep
+        """Act on a poor fit (:func:`glpose.fitness.quality_report`): each arm (and each of
+        the seated body's legs) with a part outside the silhouettes or hidden in every camera
+        (or, when none is singled out, both arms), the worst first, is fitted again whole
+        from a fresh screen with the rest of the body in place and visible
+        (:meth:`_limb_screen`), as long as the fit is poor, at most :attr:`restart_budget`
+        evaluations in all and no more than keeps the whole fit within :data:`FIT_BUDGET`
+        (:data:`SEATED_FIT_BUDGET`). The fit turned round (:func:`turned_round`, polished by
+        a compass of at most :data:`TURNED_BUDGET`, given up after :data:`TURNED_PROBE`
+        iterations unless it then costs less than :data:`TURNED_PROMISING` times the fit) is
+        tried before the limbs when the budget left cannot hold both it and a limb's restart
+        (:func:`limb_restart_estimate`), else after them, if the fit is still poor. Then, if
+        the fit is still poor, the facing hypothesis the beam did not keep
         (``fit.alternatives``) is polished by the compass with what is left (at most
-        :data:`FACING_COMPASS_BUDGET`): on random rigs it was rarely kept, where the arm
+        :data:`FACING_COMPASS_BUDGET`): on random rigs it was rarely kept, where the limb
         restarts it used to go before were starved of budget. Each new pose is kept if its
         whole-body cost is lower.
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
@@ -869,12 +879,12 @@ class Fitter:
         seated = self.model.skeleton.has_legs
         budget = SEATED_FIT_BUDGET if seated else FIT_BUDGET
         limbs = ARMS + (LEGS if seated else ())
-        limb_stages = _ARM_STAGES + (LEG_STAGES if seated else ())
-        restart = ARM_RESTART + (LEG_RESTART if seated else ())
+
+        reserve = len(self.whole) + 2  # the last kept pose's counts and assessment
 
         def left():  # evaluations this recovery may still spend
             return min(self.restart_budget, budget - fit.evaluations) - (
-                self.evaluations - evals0)
+                self.evaluations - evals0) - reserve
 
         def turned():  # the fit turned round, its limbs held (turned_round), polished
             if not fit.quality["poor"] or left() < TURNED_MIN:
@@ -887,44 +897,30 @@ class Fitter:
                 "parts": sorted(self.whole), "turned": True,
                 "facing_deg": float(np.degrees(pose[BETA0])), "evaluations": out.evaluations})
 
-        parts = fit.quality["parts"]
-        badness = {p: 2.0 if v is None else 1.0 - v for p, v in parts.items()
-                   if p != "torso" and (v is None or v < POOR_PART_PRECISION)}
-        flagged = [limb for limb in limbs if badness.keys() & set(limb)] or list(ARMS)
-        flagged.sort(key=lambda arm: -max(badness.get(p, 0.0) for p in arm))
-        tries = [flagged] + ([[arm] for arm in flagged] if len(flagged) > 1 else [flagged])
-
-        def restart_stages(sides):
-            arm_parts = {p for arm in sides for p in arm}
-            dofs = {n for s in limb_stages if set(s.parts) <= arm_parts for n in s.dofs}
-            return arm_parts, dofs, tuple(s for s in restart if set(s.dofs) <= dofs)
-
-        # With the budget for both, the limbs are fitted again first and the turned fit
-        # tried after; without it (the usual case within FIT_BUDGET), the turned fit first:
-        # limbs fitted again on a torso facing backwards cannot fix it.
-        both = (self._cost_estimate(restart_stages(tries[0])[2]) + RESTART_COMPASS_MIN
-                + TURNED_BUDGET <= left())
+        # With the budget for a limb and the turned fit, the limbs are fitted again first and
+        # the turned fit tried after; without it (the usual case within FIT_BUDGET), the
+        # turned fit first: a limb fitted again on a torso facing backwards cannot fix it.
+        both = limb_restart_estimate(len(limbs)) + TURNED_BUDGET <= left()
         if not both:
             turned()
-        attempts = 0
-        for sides in tries:
-            if attempts == 2 or not fit.quality["poor"]:
+        def affords(some):  # a screen of these limbs and one compass
+            return left() >= len(some) * (1 + LIMB_PRESELECT) + RESTART_COMPASS_MIN
+
+        moved = []
+        for _ in limbs:  # one limb at a time, the one whose screen pays most; as many tries
+            if not fit.quality["poor"]:
                 break
-            arm_parts, dofs, stages = restart_stages(sides)
-            if self._cost_estimate(stages) + RESTART_COMPASS_MIN > left():
-                continue  # a single arm may still fit
-            attempts += 1
-            trial = self._run_stages(stages, fit.pose, batched,
-                                     fitted=set(self.whole) - arm_parts)
-            if left() > RESTART_COMPASS_MIN:
-                pose, out = self._compass_within(
-                    "restart compass", trial.pose, left(),
-                    moves=_arm_moves(dofs, self.compass))
-                trial.stages.append(out)
-                trial.evaluations += out.evaluations
-                trial.pose, trial.cost = pose, out.best_cost
-            self._keep_if_better(fit, trial.pose, trial.cost, trial.stages, {
-                "parts": sorted(arm_parts), "evaluations": trial.evaluations})
+            # every limb again (a limb just moved may move further from its new pose), or
+            # where the budget holds fewer, those not moved yet
+            some = list(limbs) if affords(limbs) else [x for x in limbs if x not in moved]
+            if not some or not affords(some):
+                break
+            evals1 = self.evaluations
+            pose, cost, stages, limb = self._limb_screen(fit.pose, some, left)
+            if not self._keep_if_better(fit, pose, cost, stages, {
+                    "parts": sorted(limb), "evaluations": self.evaluations - evals1}):
+                break
+            moved.append(limb)
         if both:
             turned()
         for alternative in fit.alternatives:  # the facing the beam did not keep, polished
@@ -938,6 +934,67 @@ class Fitter:
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit
+
+    def _limb_screen(self, pose, limbs, left):
+        """Fit one of the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of
+        ``pose`` again (beyond the paper; :meth:`recover`), the rest of the body in place and
+        visible. For each limb, :data:`LIMB_SCREEN` uniform random values of every DOF that
+        places it are screened by the visual hull, ties broken by the pixels the rest of the
+        body leaves unexplained (:meth:`_hull_screen`), and the :data:`LIMB_PRESELECT` best
+        are scored by the whole-body fitness (every limb's in one batch). The limbs' compass
+        moves then polish the fittest :data:`LIMB_STARTS` of all of them, a limb's starts
+        with end joints (wrist, ankle) at least :data:`LIMB_APART` apart, each within
+        :data:`LIMB_COMPASS` evaluations and what ``left()`` says the budget still holds.
+        Returns the best pose, its cost, the run records and the parts of the limb it moved.
+
+        The hierarchy fits an upper arm with its forearm hidden and then the forearm from
+        there; when that went wrong on random rigs, fitting the same stages again from fresh
+        screens mostly found the same wrong basin (of 22 arm failures over three seeds, 13
+        were restarted so and all 13 stayed wrong). Screening the whole limb at once, with
+        the whole body scoring it, puts a start in the true basin far more often; its
+        few fittest starts then need a polish before their costs tell them apart. The limbs
+        are screened together because the quality figure often singles out the wrong arm: a
+        wrong arm hidden in front of the torso is all inside the silhouettes."""
+        evals0 = self.evaluations
+        placed, owner = [], []
+        for n, limb in enumerate(limbs):
+            dofs = LIMB_CHAINS[limb][0]
+            stage = Stage("restart screen", dofs, limb, 0, "restart screen", screen=LIMB_SCREEN)
+            residual = self._residual(pose, set(self.whole) - set(limb))
+            placed.append(self._place(stage, pose,
+                                      self._hull_screen(stage, pose, residual, LIMB_PRESELECT)))
+            owner += [n] * len(placed[-1])
+        candidates, owner = np.concatenate(placed), np.array(owner)
+        costs = self.costs(candidates, self.whole)
+        joints = self.model.joint_positions(candidates)
+        ends = joints[np.arange(len(owner)), [JOINT_INDEX[LIMB_CHAINS[limbs[n]][1]]
+                                              for n in owner]]
+        order = np.argsort(costs, kind="stable")
+        starts = [order[owner[order] == n][0] for n in range(len(limbs))]  # each limb's best
+        starts = sorted(starts, key=lambda k: costs[k])[:LIMB_STARTS]
+        for k in order:  # then the fittest, a limb's starts apart
+            if len(starts) >= LIMB_STARTS:
+                break
+            if all(owner[j] != owner[k] or np.linalg.norm(ends[k] - ends[j]) >= LIMB_APART
+                   for j in starts):
+                starts.append(k)
+        k = starts[0]
+        best, best_cost, moved = candidates[k], float(costs[k]), limbs[owner[k]]
+        records = [PSOResult(best[[DOF_INDEX[d] for d in LIMB_CHAINS[moved][0]]], best_cost, 1,
+                             self.evaluations - evals0, np.array([best_cost]),
+                             np.array([np.nan]), stage="restart screen")]
+        for k in starts:
+            if left() < RESTART_COMPASS_MIN:
+                break
+            limb = limbs[owner[k]]
+            name = "restart " + " and ".join(p.replace("_", " ") for p in limb)
+            trial, out = self._compass_within(name, candidates[k], left(), cap=LIMB_COMPASS,
+                                              moves=_arm_moves(LIMB_CHAINS[limb][0],
+                                                               self.compass))
+            records.append(out)
+            if out.best_cost < best_cost:
+                best, best_cost, moved = trial, float(out.best_cost), limb
+        return best, best_cost, records, moved
 
     def _arm_hypotheses(self, stage, pose):
         """Run an :class:`ArmHypotheses` stage from ``pose`` (D,): returns the pose and a
@@ -988,7 +1045,8 @@ class Fitter:
 
     def _keep_if_better(self, fit, pose, cost, stages, record):
         """Adopt ``pose`` into ``fit`` if its whole-body ``cost`` is lower (with its stage
-        records, counts and a new assessment); log the try in ``fit.restarts``."""
+        records, counts and a new assessment); log the try in ``fit.restarts``. Returns
+        whether it was kept."""
         kept = cost < fit.cost
         fit.restarts.append({**record, "cost_before": fit.cost, "cost_after": float(cost),
                              "kept": bool(kept)})
@@ -999,11 +1057,7 @@ class Fitter:
             fit.counts = (m[0], o[0])
             fit.stages = fit.stages + list(stages)
             fit.quality = self.assess(pose)
-
-    def _cost_estimate(self, stages):
-        """Evaluations a run of ``stages`` is expected to take (for the restart budget):
-        about 30 iterations of the swarm per stage, plus screens' preselection."""
-        return sum(30 * self.n_particles + s.preselect for s in stages)
+        return kept
 
     def assess(self, pose):
         """:func:`glpose.fitness.quality_report` of a pose (D,), in one batch of 1 + 6 (the

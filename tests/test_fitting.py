@@ -785,6 +785,35 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone
 
 
+def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, truth):
+    """Screened together, the arms' candidates pick the arm that is wrong by what the
+    fitness finds for it, not by which arm the quality figure singles out: with the right
+    arm swung away (its elbow and wrist off), _limb_screen moves the right arm back to within
+    5 cm and leaves the left arm as it was."""
+    from glpose.fitting import ARMS, LIMB_CHAINS, LIMB_STARTS, limb_restart_estimate
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    wrong = truth.vector.copy()
+    wrong[DOF_INDEX["alpha6"]] -= np.radians(80)
+    wrong[DOF_INDEX["alpha7"]] += np.radians(60)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=4,
+                        hull=SilhouetteTest(rig, masks))
+        before = float(fitter.costs(wrong[None], PART_NAMES)[0])
+        evals0 = fitter.evaluations
+        pose, cost, records, moved = fitter._limb_screen(wrong, ARMS, lambda: 1500)
+    assert moved == ARMS[1] and cost < before
+    # each compass may pass its cap by one batch of its arm's 8 moves (2 * 8 + 1)
+    assert fitter.evaluations - evals0 <= limb_restart_estimate(2) + LIMB_STARTS * 17
+    assert cost == pytest.approx(min(r.best_cost for r in records))
+    joints, want = model.joint_positions(pose), model.joint_positions(truth.vector)
+    for name in ("r_elbow", "r_wrist"):
+        assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
+    left = [DOF_INDEX[n] for n in LIMB_CHAINS[ARMS[0]][0]]
+    assert np.array_equal(pose[left], wrong[left])
+
+
 def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, rig, truth):
     """A poor fit whose torso faces backwards, with the budget for everything: after the arm
     restarts (which cannot turn the torso), recover() turns the fit round (kept: it faces
@@ -820,19 +849,33 @@ def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, ri
     assert error < 20, per_joint
 
 
-def test_both_arms_restart_fits_its_own_budget():
-    """The restart budget's estimate of both arms' ARM_RESTART (their hierarchy stages from
-    fresh screens) leaves room for the compass that polishes them within RESTART_BUDGET, and
-    for a one-arm restart after a typical fit (6,400-6,900 evaluations on random rigs)
-    within FIT_BUDGET."""
-    from glpose.fitting import ARM_RESTART, FIT_BUDGET, RESTART_BUDGET, RESTART_COMPASS_MIN
-    from glpose.skeleton import dof_bounds
+def test_a_limb_restart_fits_its_own_budget():
+    """What a restart of one limb may spend (each limb's residual render and preselection,
+    the compasses from its starts: limb_restart_estimate) fits with the turned fit and the
+    other facing's compass within RESTART_BUDGET, and after a typical fit (6,400-6,900
+    evaluations on random rigs; the seated body's about 10,000) within FIT_BUDGET
+    (SEATED_FIT_BUDGET); a compass from each start is worth running."""
+    from glpose.fitting import (
+        FACING_COMPASS_MIN,
+        FIT_BUDGET,
+        LIMB_COMPASS,
+        LIMB_PRESELECT,
+        LIMB_STARTS,
+        RESTART_BUDGET,
+        RESTART_COMPASS_MIN,
+        SEATED_FIT_BUDGET,
+        TURNED_BUDGET,
+        limb_restart_estimate,
+    )
 
-    fitter = Fitter(None, BodyModel(max_level=1), dof_bounds(np.zeros(3), np.ones(3)))
-    both = fitter._cost_estimate(ARM_RESTART)
-    assert both + 4 * RESTART_COMPASS_MIN <= RESTART_BUDGET
-    one = fitter._cost_estimate([s for s in ARM_RESTART if s.name.startswith("restart left")])
-    assert 6900 + one + 4 * RESTART_COMPASS_MIN <= FIT_BUDGET
+    arms, limbs = limb_restart_estimate(2), limb_restart_estimate(4)
+    assert arms == 2 * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS
+    assert limbs - arms == 2 * (1 + LIMB_PRESELECT)
+    assert arms + TURNED_BUDGET + FACING_COMPASS_MIN <= RESTART_BUDGET
+    assert limbs + TURNED_BUDGET <= RESTART_BUDGET
+    assert 6900 + arms <= FIT_BUDGET
+    assert 10000 + limbs <= SEATED_FIT_BUDGET
+    assert LIMB_COMPASS >= RESTART_COMPASS_MIN
 
 
 def test_a_screen_without_a_hull_is_an_error_not_a_silent_no_op(model, truth):
