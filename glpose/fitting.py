@@ -352,6 +352,7 @@ LIMB_PRESELECT = 150  # ... the best of them scored by the fitness (the whole bo
 LIMB_STARTS = 3  # ... compasses of the limb's moves from this many of the fittest ...
 LIMB_APART = 0.1  # ... whose end joints lie this far apart (metres), ...
 LIMB_COMPASS = 250  # ... each of at most this many evaluations
+LIMB_PRESELECT_MIN = 50  # where the budget is short, fewer scored per limb, but no fewer than this
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
 # The seated body's fit costs about 10,000 before any recovery (its four leg stages, the
@@ -370,6 +371,16 @@ def limb_restart_estimate(n_limbs):
     """Evaluations a restart of one of ``n_limbs`` limbs may spend (:meth:`Fitter._limb_screen`):
     each limb's residual render and preselection, and the compasses from its starts."""
     return n_limbs * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS
+
+
+def limb_preselect(left, n_limbs):
+    """Candidates per limb a screen of ``n_limbs`` limbs (:meth:`Fitter._limb_screen`) may
+    score with ``left`` evaluations, keeping :data:`RESTART_COMPASS_MIN` for a compass:
+    :data:`LIMB_PRESELECT` where the budget holds it, fewer where it is short (after the turned
+    fit, say), 0 where not even :data:`LIMB_PRESELECT_MIN` fits. Each limb also costs one
+    render of its residual."""
+    preselect = min(LIMB_PRESELECT, (left - RESTART_COMPASS_MIN) // max(n_limbs, 1) - 1)
+    return int(preselect) if preselect >= LIMB_PRESELECT_MIN else 0
 
 
 def coarse_stages(stages):
@@ -903,20 +914,19 @@ class Fitter:
         both = limb_restart_estimate(len(limbs)) + TURNED_BUDGET <= left()
         if not both:
             turned()
-        def affords(some):  # a screen of these limbs and one compass
-            return left() >= len(some) * (1 + LIMB_PRESELECT) + RESTART_COMPASS_MIN
-
         moved = []
         for _ in limbs:  # one limb at a time, the one whose screen pays most; as many tries
             if not fit.quality["poor"]:
                 break
             # every limb again (a limb just moved may move further from its new pose), or
             # where the budget holds fewer, those not moved yet
-            some = list(limbs) if affords(limbs) else [x for x in limbs if x not in moved]
-            if not some or not affords(some):
+            some = (list(limbs) if limb_preselect(left(), len(limbs)) == LIMB_PRESELECT
+                    else [x for x in limbs if x not in moved])
+            preselect = limb_preselect(left(), len(some)) if some else 0
+            if not preselect:
                 break
             evals1 = self.evaluations
-            pose, cost, stages, limb = self._limb_screen(fit.pose, some, left)
+            pose, cost, stages, limb = self._limb_screen(fit.pose, some, left, preselect)
             if not self._keep_if_better(fit, pose, cost, stages, {
                     "parts": sorted(limb), "evaluations": self.evaluations - evals1}):
                 break
@@ -935,7 +945,7 @@ class Fitter:
         fit.seconds += time.perf_counter() - t0
         return fit
 
-    def _limb_screen(self, pose, limbs, left):
+    def _limb_screen(self, pose, limbs, left, preselect=LIMB_PRESELECT):
         """Fit one of the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of
         ``pose`` again (beyond the paper; :meth:`recover`), the rest of the body in place and
         visible. For each limb, :data:`LIMB_SCREEN` uniform random values of every DOF that
@@ -962,7 +972,7 @@ class Fitter:
             stage = Stage("restart screen", dofs, limb, 0, "restart screen", screen=LIMB_SCREEN)
             residual = self._residual(pose, set(self.whole) - set(limb))
             placed.append(self._place(stage, pose,
-                                      self._hull_screen(stage, pose, residual, LIMB_PRESELECT)))
+                                      self._hull_screen(stage, pose, residual, preselect)))
             owner += [n] * len(placed[-1])
         candidates, owner = np.concatenate(placed), np.array(owner)
         costs = self.costs(candidates, self.whole)

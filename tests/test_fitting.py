@@ -785,12 +785,23 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone
 
 
-def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, truth):
+@pytest.mark.parametrize("preselect", ["usual", "least"])
+def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, truth, preselect):
     """Screened together, the arms' candidates pick the arm that is wrong by what the
     fitness finds for it, not by which arm the quality figure singles out: with the right
     arm swung away (its elbow and wrist off), _limb_screen moves the right arm back to within
-    5 cm and leaves the left arm as it was."""
-    from glpose.fitting import ARMS, LIMB_CHAINS, LIMB_STARTS, limb_restart_estimate
+    5 cm and leaves the left arm as it was; with the usual screen and with the smallest a
+    short budget allows (LIMB_PRESELECT_MIN candidates per arm)."""
+    from glpose.fitting import (
+        ARMS,
+        LIMB_CHAINS,
+        LIMB_PRESELECT,
+        LIMB_PRESELECT_MIN,
+        LIMB_STARTS,
+        limb_restart_estimate,
+    )
+
+    preselect = {"usual": LIMB_PRESELECT, "least": LIMB_PRESELECT_MIN}[preselect]
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
     wrong = truth.vector.copy()
@@ -802,7 +813,7 @@ def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, trut
                         hull=SilhouetteTest(rig, masks))
         before = float(fitter.costs(wrong[None], PART_NAMES)[0])
         evals0 = fitter.evaluations
-        pose, cost, records, moved = fitter._limb_screen(wrong, ARMS, lambda: 1500)
+        pose, cost, records, moved = fitter._limb_screen(wrong, ARMS, lambda: 1500, preselect)
     assert moved == ARMS[1] and cost < before
     # each compass may pass its cap by one batch of its arm's 8 moves (2 * 8 + 1)
     assert fitter.evaluations - evals0 <= limb_restart_estimate(2) + LIMB_STARTS * 17
@@ -812,6 +823,31 @@ def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, trut
         assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
     left = [DOF_INDEX[n] for n in LIMB_CHAINS[ARMS[0]][0]]
     assert np.array_equal(pose[left], wrong[left])
+
+
+def test_a_short_budget_screens_fewer_limb_candidates():
+    """limb_preselect: the usual LIMB_PRESELECT per limb where the budget holds it and a
+    compass, fewer where it is short (a poor fit left with 250-400 evaluations after its
+    turned fit), none below LIMB_PRESELECT_MIN; never more than the budget."""
+    from glpose.fitting import (
+        LIMB_PRESELECT,
+        LIMB_PRESELECT_MIN,
+        RESTART_COMPASS_MIN,
+        limb_preselect,
+    )
+
+    full = 2 * (1 + LIMB_PRESELECT) + RESTART_COMPASS_MIN
+    assert limb_preselect(full, 2) == LIMB_PRESELECT
+    assert limb_preselect(full + 1000, 2) == LIMB_PRESELECT
+    assert limb_preselect(full - 1, 2) == LIMB_PRESELECT - 1
+    assert limb_preselect(300, 2) == 99 and limb_preselect(300, 1) == LIMB_PRESELECT
+    least = 2 * (1 + LIMB_PRESELECT_MIN) + RESTART_COMPASS_MIN
+    assert limb_preselect(least, 2) == LIMB_PRESELECT_MIN
+    assert limb_preselect(least - 1, 2) == 0 and limb_preselect(0, 2) == 0
+    for left in range(0, 800, 7):
+        for n in (1, 2, 4):
+            p = limb_preselect(left, n)
+            assert p == 0 or n * (1 + p) + RESTART_COMPASS_MIN <= left
 
 
 def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, rig, truth):
