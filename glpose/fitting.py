@@ -863,18 +863,21 @@ class Fitter:
         fit = self.run_stages(stages, start_pose, batched=batched)
         fit.quality = self.assess(fit.pose)
         if self.restart_budget and fit.quality["poor"] and any(s.screen for s in stages):
-            fit = self.recover(fit, batched)
+            fit = self.recover(fit)
         fit.coarse_evaluations = self.coarse_evaluations - coarse0
         return fit
 
-    def recover(self, fit, batched=True):
-        """Act on a poor fit (:func:`glpose.fitness.quality_report`): each arm (and each of
-        the seated body's legs) with a part outside the silhouettes or hidden in every camera
-        (or, when none is singled out, both arms), the worst first, is fitted again whole
-        from a fresh screen with the rest of the body in place and visible
-        (:meth:`_limb_screen`), as long as the fit is poor, at most :attr:`restart_budget`
+    def recover(self, fit):
+        """Act on a poor fit (:func:`glpose.fitness.quality_report`): the limb (an arm, or
+        one of the seated body's legs too) whose fresh screen pays most is fitted again whole
+        with the rest of the body in place and visible (:meth:`_limb_screen`, every limb
+        screened together: the quality figure's part precisions often single out the wrong
+        arm), again while the fit is poor (at most one try per limb; every limb where the
+        budget holds their screens, else the limbs not yet moved, each with fewer candidates
+        where the budget is short: :func:`limb_preselect`), at most :attr:`restart_budget`
         evaluations in all and no more than keeps the whole fit within :data:`FIT_BUDGET`
-        (:data:`SEATED_FIT_BUDGET`). The fit turned round (:func:`turned_round`, polished by
+        (:data:`SEATED_FIT_BUDGET`), room kept for the last kept pose's assessment. The fit
+        turned round (:func:`turned_round`, polished by
         a compass of at most :data:`TURNED_BUDGET`, given up after :data:`TURNED_PROBE`
         iterations unless it then costs less than :data:`TURNED_PROMISING` times the fit) is
         tried before the limbs when the budget left cannot hold both it and a limb's restart
@@ -950,8 +953,9 @@ class Fitter:
         ``pose`` again (beyond the paper; :meth:`recover`), the rest of the body in place and
         visible. For each limb, :data:`LIMB_SCREEN` uniform random values of every DOF that
         places it are screened by the visual hull, ties broken by the pixels the rest of the
-        body leaves unexplained (:meth:`_hull_screen`), and the :data:`LIMB_PRESELECT` best
-        are scored by the whole-body fitness (every limb's in one batch). The limbs' compass
+        body leaves unexplained (:meth:`_hull_screen`), and the ``preselect`` best
+        (:data:`LIMB_PRESELECT`, fewer where the budget is short) are scored by the whole-body
+        fitness (every limb's in one batch). The limbs' compass
         moves then polish the fittest :data:`LIMB_STARTS` of all of them, a limb's starts
         with end joints (wrist, ankle) at least :data:`LIMB_APART` apart, each within
         :data:`LIMB_COMPASS` evaluations and what ``left()`` says the budget still holds.
