@@ -260,6 +260,7 @@ def main():
                "mpjpe_mm": error, "worst_joint_mm": worst, "joint_errors_mm": per,
                "fit_dof": Pose(fit.pose).to_dict(), "truth_dof": Pose(truth).to_dict(),
                "hypotheses": fit.hypotheses, "restarts": fit.restarts,
+               "polish": fit.polish,
                "evaluations": int(fit.evaluations),
                "coarse_evaluations": int(fit.coarse_evaluations), "seconds": seconds,
                "cost": fit.cost,

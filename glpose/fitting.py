@@ -365,6 +365,10 @@ TURNED_BUDGET = 600  # a poor fit turned round (turned_round), polished by a com
 TURNED_PROBE = 1  # ... given up after this many iterations (about 60 evaluations) ...
 TURNED_PROMISING = 1.4  # ... unless it costs less than this times the fit by then ...
 TURNED_MIN = 200  # ... tried if at least this much of the budget is left
+CLAVICLE_GRID = 6  # a fit that is not poor (Fitter.polish): each clavicle over a grid of this
+# many values of each DOF, the arm below it held, ...
+POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from its best
+POLISH_MIN = 100  # the least budget worth a polish's compass
 
 
 def limb_restart_estimate(n_limbs):
@@ -446,7 +450,8 @@ class FitResult:
     the final pose's pixel counts ``(model (C,), overlap (C,))`` with every part visible, the
     facing ``hypotheses`` of the beam (:meth:`Fitter.run_beam`) and the poses of those not kept
     (``alternatives``, where the beam decided), the ``quality`` figure (:meth:`Fitter.assess`)
-    and what :meth:`Fitter.recover` tried (``restarts``). ``cost``, ``counts`` and
+    what :meth:`Fitter.recover` tried (``restarts``) and what :meth:`Fitter.polish` tried
+    (``polish``). ``cost``, ``counts`` and
     ``quality`` are at the fidelity asked for (the Fitter's ``evaluator``), whatever
     fidelity the stages ran at."""
 
@@ -460,6 +465,7 @@ class FitResult:
     quality: dict = None
     restarts: list = field(default_factory=list)
     alternatives: list = field(default_factory=list)  # poses (D,) of the hypotheses not kept
+    polish: list = field(default_factory=list)  # what Fitter.polish tried
     coarse_evaluations: int = 0  # of ``evaluations``, those at the coarse fidelity (fit)
 
 
@@ -483,7 +489,8 @@ class Fitter:
     hull : glpose.hull.SilhouetteTest, optional
         Enables the stages' ``screen``.
     restart_budget : int
-        Evaluations :meth:`fit` may spend on :meth:`recover` when a fit is poor (0 = never).
+        Evaluations :meth:`fit` may spend on :meth:`recover` when a fit is poor (0 = never
+        recover, and never :meth:`polish` a fit that is not poor either).
     optimiser : callable, optional
         The stage optimiser (:mod:`glpose.optimisers`): default the paper's PSO
         (:class:`~glpose.optimisers.PSOOptimiser`); e.g. ``CMAOptimiser(budgets)`` runs the
@@ -855,15 +862,20 @@ class Fitter:
     def fit(self, method="combined", start_pose=None, batched=True):
         """Fit with a named schedule (:data:`SCHEDULES`). ``start_pose`` (D,) gives the values
         of DOF not yet optimised (default: the centre of the bounds for the root, zero angles
-        clipped to the bounds). The result carries its :meth:`assess` ``quality``."""
+        clipped to the bounds). The result carries its :meth:`assess` ``quality``; a poor fit
+        is recovered (:meth:`recover`), and one that is not poor, then or after its recovery,
+        polished (:meth:`polish`), both within :data:`FIT_BUDGET`."""
         stages = get_schedule(method, self.model.body)
         if start_pose is None:
             start_pose = default_start(self.bounds)
         coarse0 = self.coarse_evaluations
         fit = self.run_stages(stages, start_pose, batched=batched)
         fit.quality = self.assess(fit.pose)
-        if self.restart_budget and fit.quality["poor"] and any(s.screen for s in stages):
-            fit = self.recover(fit)
+        if self.restart_budget and any(s.screen for s in stages):
+            if fit.quality["poor"]:
+                fit = self.recover(fit)
+            if not fit.quality["poor"]:
+                fit = self.polish(fit)
         fit.coarse_evaluations = self.coarse_evaluations - coarse0
         return fit
 
@@ -944,6 +956,58 @@ class Fitter:
             self._keep_if_better(fit, pose, out.best_cost, [out], {
                 "parts": sorted(self.whole), "facing_deg": float(np.degrees(pose[BETA0])),
                 "evaluations": out.evaluations})
+        fit.evaluations += self.evaluations - evals0
+        fit.seconds += time.perf_counter() - t0
+        return fit
+
+    def polish(self, fit):
+        """Polish a fit that is not poor (beyond the paper): for each arm in turn, the two
+        DOF of its clavicle over a :data:`CLAVICLE_GRID` × :data:`CLAVICLE_GRID` grid of
+        their range, the elbow and wrist held (the arm below re-solved, as the compass's
+        clavicle moves do: :func:`hold_joints`), scored by the whole-body fitness in one
+        batch; from the fittest grid pose, a compass of every move (at most
+        :data:`POLISH_COMPASS` evaluations), kept if the whole body then costs less. Within
+        :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`), room kept for the last kept pose's
+        assessment; an arm is skipped when the budget left cannot hold its grid and
+        :data:`POLISH_MIN` evaluations of compass. ``fit.polish`` records each try.
+
+        The fits that miss by a little and are not flagged end mostly with a shoulder
+        50-90 mm off: the clavicle pushed forward or up and the upper arm turned so that
+        elbow and hand stay where the silhouettes put them, at a cost a few per cent above
+        the truth's. The last compass stops there: its steps along the clavicle are local,
+        and the shoulder lies inside the torso's silhouette in most views. A grid over the
+        clavicle's whole range puts a start in the other basin; the compass from it moves
+        the torso and both arms with it (ARCHITECTURE.md, "The search on any rig")."""
+        t0, evals0 = time.perf_counter(), self.evaluations
+        budget = SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
+        reserve = len(self.whole) + 2  # the last kept pose's counts and assessment
+        overhead = 2 * len(self.compass.moves) + 1  # the batch a compass may run past its cap
+
+        def left():
+            return budget - fit.evaluations - (self.evaluations - evals0) - reserve
+
+        for (clavicle, below, held), arm in zip(_ARM_CHAINS, ARMS):
+            if left() < CLAVICLE_GRID ** len(clavicle) + POLISH_MIN + overhead:
+                break
+            evals1 = self.evaluations
+            index = [DOF_INDEX[d] for d in clavicle]
+            axes = [np.linspace(lo, hi, CLAVICLE_GRID) for lo, hi in self.bounds[:, index].T]
+            grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, len(index))
+            stage = Stage("polish grid", clavicle, self.whole, 0, "polish", hold=held,
+                          hold_by=below)
+            candidates = self._place(stage, fit.pose, grid)
+            costs = self.costs(candidates, self.whole)
+            k = int(np.argmin(costs))
+            side = arm[0].split("_")[0]
+            records = [PSOResult(grid[k], float(costs[k]), 1, self.evaluations - evals1,
+                                 np.array([costs[k]]), np.array([np.nan]),
+                                 stage=f"polish {side} clavicle grid")]
+            pose, out = self._compass_within(f"polish {side} clavicle", candidates[k], left(),
+                                             cap=POLISH_COMPASS)
+            records.append(out)
+            self._keep_if_better(fit, pose, out.best_cost, records, {
+                "parts": sorted(arm), "clavicle_deg": [float(v) for v in np.degrees(grid[k])],
+                "evaluations": self.evaluations - evals1}, log=fit.polish, keep_poor=False)
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit
@@ -1057,20 +1121,26 @@ class Fitter:
                         budget=budget if cap is None else min(cap, budget))
         return self._compass(stage, pose, give_up)
 
-    def _keep_if_better(self, fit, pose, cost, stages, record):
+    def _keep_if_better(self, fit, pose, cost, stages, record, log=None, keep_poor=True):
         """Adopt ``pose`` into ``fit`` if its whole-body ``cost`` is lower (with its stage
-        records, counts and a new assessment); log the try in ``fit.restarts``. Returns
-        whether it was kept."""
-        kept = cost < fit.cost
-        fit.restarts.append({**record, "cost_before": fit.cost, "cost_after": float(cost),
-                             "kept": bool(kept)})
+        records, counts and a new assessment) and, unless ``keep_poor``, its assessment is
+        not poor; log the try in ``log`` (default ``fit.restarts``; a pose refused for being
+        poor is logged with ``"poor": true``). Returns whether it was kept."""
+        kept, refused = cost < fit.cost, False
         if kept:  # an unchanged pose keeps its quality: no second assessment
-            fit.pose, fit.cost = pose, float(cost)
             with self._fidelity(False):
                 _, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
+            quality = self.assess(pose)
+            kept = keep_poor or not quality["poor"]
+            refused = not kept
+        (fit.restarts if log is None else log).append(
+            {**record, "cost_before": fit.cost, "cost_after": float(cost), "kept": bool(kept),
+             **({"poor": True} if refused else {})})
+        if kept:
+            fit.pose, fit.cost = pose, float(cost)
             fit.counts = (m[0], o[0])
             fit.stages = fit.stages + list(stages)
-            fit.quality = self.assess(pose)
+            fit.quality = quality
         return kept
 
     def assess(self, pose):

@@ -29,7 +29,8 @@ def stage_runs(stages):
 
     A ``mirror`` stage starts a beam of two facing hypotheses: the stages after it, up to the
     next ``decide`` stage (or the end), run once per hypothesis; the rest once. The restarts
-    :meth:`~glpose.fitting.Fitter.recover` may add to a poor fit are not known in advance.
+    :meth:`~glpose.fitting.Fitter.recover` may add to a poor fit, and the runs of
+    :meth:`~glpose.fitting.Fitter.polish`, are not known in advance.
 
     Parameters
     ----------
@@ -229,7 +230,7 @@ class StageProgress:
         if self._unit is None or not self._unit[1]:
             return
         done = self.bar.n + self._unit[1]
-        if self.bar.total is not None and done > self.bar.total:  # restarts of a poor fit
+        if self.bar.total is not None and done > self.bar.total:  # a poor fit's restarts, a polish
             self.bar.total = done
         self.bar.update(self._unit[1])
         self._unit = None

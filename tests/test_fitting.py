@@ -134,15 +134,19 @@ def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth, coarse):
                                               coarse=coarse)
     error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 45.0, per_joint  # mm, at a quarter of the resolution (160 x 120)
-    assert fit.evaluations <= FIT_BUDGET  # the issue's 8,000 per pose (measured 6,175)
-    assert [r.stage for r in fit.stages][-3:] == ["combined", "arm hypotheses", "compass"]
+    assert fit.evaluations <= FIT_BUDGET, fit.evaluations  # the issue's 8,000 per pose
+    ran = [r for r in fit.stages if not r.stage.startswith("polish")]
+    assert [r.stage for r in ran][-3:] == ["combined", "arm hypotheses", "compass"]
+    assert all(r.stage.startswith("polish") for r in fit.stages[len(ran):])  # then the polish
     assert np.all((fit.pose >= bounds[0] - 1e-12) & (fit.pose <= bounds[1] + 1e-12))
     if not coarse:  # the default: every stage at the evaluator's fidelity
         assert not any(r.coarse for r in fit.stages) and fit.coarse_evaluations == 0
         return
-    # all but the last compass at the coarse fidelity (level 0; 60 rows would be too few to
-    # halve the scale), the result's cost and counts at the fidelity asked for
-    assert [r.coarse for r in fit.stages] == [True] * (len(fit.stages) - 1) + [False]
+    # all but the last compass (and the polish after it) at the coarse fidelity (level 0; 60
+    # rows would be too few to halve the scale), the result's cost and counts at the fidelity
+    # asked for
+    assert [r.coarse for r in fit.stages] == [True] * (len(ran) - 1) + [False] * (
+        len(fit.stages) - len(ran) + 1)
     assert 0 < fit.coarse_evaluations < fit.evaluations
     with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
         ev.set_observed(masks)
@@ -329,6 +333,11 @@ def test_fit_command_writes_result_and_dumps(gl_session, model, rig, truth, tmp_
     for r in result["restarts"]:  # a hierarchical fit at 160 x 120 may get an arm restarted
         assert {"parts", "evaluations", "cost_before", "cost_after", "kept"} <= set(r)
         assert r["kept"] == (r["cost_after"] < r["cost_before"])
+    assert len(result["polish"]) == 2  # not poor, within the budget: both clavicles again
+    for r in result["polish"]:
+        assert {"parts", "clavicle_deg", "evaluations", "cost_before", "cost_after",
+                "kept"} <= set(r)
+        assert r["kept"] == (r["cost_after"] < r["cost_before"] and not r.get("poor"))
     assert (tmp_path / "dump" / "convergence.png").exists()
     assert (tmp_path / "dump" / "overlap_sheet.png").exists()
     assert main(argv) == 2  # never overwrites without --overwrite
@@ -639,6 +648,59 @@ def test_compass_takes_the_coupled_clavicle_step_the_blocks_miss(gl_session, mod
     assert np.linalg.norm(model.joint_positions(pose)[shoulder] - want[shoulder]) < 0.2 * off
     error, per_joint = mpjpe(model.joint_positions(pose), want)
     assert error < 4.0, per_joint  # mm (measured 0.1; the moves without holds leave 6)
+
+
+def test_polish_moves_a_clavicle_the_compass_leaves_in_the_wrong_basin(gl_session, model, rig,
+                                                                      truth):
+    """The near miss the quality figure cannot flag: the left clavicle pulled back and down
+    with the upper arm re-solved to keep the elbow and wrist in place. The compass stops
+    with the shoulder still 20+ mm off; from there Fitter.polish (a grid over each clavicle,
+    the arm held, then a compass from its best) brings it back, keeps to FIT_BUDGET and
+    logs both arms' tries."""
+    from glpose.fitting import CLAVICLE_GRID, FitResult
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    arm = [DOF_INDEX[n] for n in ("alpha3", "gamma3", "beta3", "alpha4")]
+    held = [JOINT_INDEX[j] for j in ("l_elbow", "l_wrist")]
+    shoulder = JOINT_INDEX["l_shoulder"]
+    want = model.joint_positions(truth.vector)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        fitter = Fitter(ev, model, bounds, hull=SilhouetteTest(rig, masks))
+        start = truth.vector.copy()
+        start[DOF_INDEX["alpha2"]] -= np.radians(18)
+        start[DOF_INDEX["gamma2"]] -= np.radians(13)
+        start = hold_joints(model, start[None], held, want[held], arm, bounds, iterations=6)[0]
+        pose, out = fitter._compass(dataclasses.replace(COMPASS, budget=600), start)
+        off = np.linalg.norm(model.joint_positions(pose)[shoulder] - want[shoulder])
+        assert off > 0.02  # the compass alone leaves the shoulder in the wrong basin
+        quality = fitter.assess(pose)
+        assert not quality["poor"]  # and the quality figure cannot tell
+        evaluations = FIT_BUDGET - 800
+        fit = fitter.polish(FitResult(pose.copy(), out.best_cost, quality=quality,
+                                      evaluations=evaluations))
+    assert [p["parts"] for p in fit.polish] == [["left_lower_arm", "left_upper_arm"],
+                                                ["right_lower_arm", "right_upper_arm"]]
+    assert fit.polish[0]["kept"] and fit.cost < out.best_cost
+    assert all(p["evaluations"] > CLAVICLE_GRID ** 2 for p in fit.polish)
+    assert evaluations < fit.evaluations <= FIT_BUDGET
+    assert np.linalg.norm(model.joint_positions(fit.pose)[shoulder] - want[shoulder]) < 0.4 * off
+    assert not fit.quality["poor"]
+
+
+def test_polish_within_a_spent_budget_does_nothing(gl_session, model, rig, truth):
+    """A fit that has spent its budget is not polished: no evaluation, no record."""
+    from glpose.fitting import FitResult
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model),
+                        hull=SilhouetteTest(rig, masks))
+        fit = fitter.polish(FitResult(truth.vector.copy(), 0.2, evaluations=FIT_BUDGET - 100))
+    assert fit.polish == [] and fitter.evaluations == 0 and fit.evaluations == FIT_BUDGET - 100
+    assert np.array_equal(fit.pose, truth.vector)
 
 
 def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, model, rig,
