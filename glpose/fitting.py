@@ -966,7 +966,9 @@ class Fitter:
         their range, the elbow and wrist held (the arm below re-solved, as the compass's
         clavicle moves do: :func:`hold_joints`), scored by the whole-body fitness in one
         batch; from the fittest grid pose, a compass of every move (at most
-        :data:`POLISH_COMPASS` evaluations), kept if the whole body then costs less. Within
+        :data:`POLISH_COMPASS` evaluations), kept if the whole body then costs less and the
+        fit is still not poor (a lower cost with a forearm hidden in every view is no
+        polish; :meth:`_keep_if_better`). Within
         :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`), room kept for the last kept pose's
         assessment; an arm is skipped when the budget left cannot hold its grid and
         :data:`POLISH_MIN` evaluations of compass. ``fit.polish`` records each try.

@@ -689,8 +689,11 @@ def test_polish_moves_a_clavicle_the_compass_leaves_in_the_wrong_basin(gl_sessio
     assert not fit.quality["poor"]
 
 
-def test_polish_within_a_spent_budget_does_nothing(gl_session, model, rig, truth):
-    """A fit that has spent its budget is not polished: no evaluation, no record."""
+def test_polish_within_a_spent_budget_does_nothing_and_never_keeps_a_poor_pose(
+        gl_session, model, rig, truth):
+    """A fit that has spent its budget is not polished: no evaluation, no record. And what
+    a polish keeps must leave the fit not poor: a cheaper pose that is poor (here an arm
+    swung out of the silhouettes, offered as if it cost less) is refused and logged so."""
     from glpose.fitting import FitResult
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
@@ -699,8 +702,18 @@ def test_polish_within_a_spent_budget_does_nothing(gl_session, model, rig, truth
         fitter = Fitter(ev, model, search_bounds(rig, masks, model),
                         hull=SilhouetteTest(rig, masks))
         fit = fitter.polish(FitResult(truth.vector.copy(), 0.2, evaluations=FIT_BUDGET - 100))
-    assert fit.polish == [] and fitter.evaluations == 0 and fit.evaluations == FIT_BUDGET - 100
-    assert np.array_equal(fit.pose, truth.vector)
+        assert fit.polish == [] and fitter.evaluations == 0
+        assert fit.evaluations == FIT_BUDGET - 100 and np.array_equal(fit.pose, truth.vector)
+        good = fitter.assess(truth.vector)
+        wrong = truth.vector.copy()
+        wrong[DOF_INDEX["alpha3"]] += np.radians(100)
+        for keep_poor in (False, True):
+            fit = FitResult(truth.vector.copy(), 0.2, quality=good)
+            kept = fitter._keep_if_better(fit, wrong, 0.1, [], {"parts": []}, log=fit.polish,
+                                          keep_poor=keep_poor)
+            assert kept == keep_poor and fit.polish[0]["kept"] == keep_poor
+            assert fit.polish[0].get("poor", False) != keep_poor
+            assert fit.quality["poor"] == keep_poor and (fit.cost == 0.1) == keep_poor
 
 
 def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, model, rig,
