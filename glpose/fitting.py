@@ -371,6 +371,13 @@ POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from
 POLISH_MIN = 100  # the least budget worth a polish's compass
 
 
+def compass_overrun(moves):
+    """The most evaluations a compass of ``moves`` (:meth:`Fitter._compass`) may spend past its
+    budget: its last iteration's batch, every move both ways, and the improving moves applied
+    together."""
+    return 2 * len(moves) + 1
+
+
 def limb_restart_estimate(n_limbs):
     """Evaluations a restart of one of ``n_limbs`` limbs may spend (:meth:`Fitter._limb_screen`):
     each limb's residual render and preselection, and the compasses from its starts."""
@@ -902,15 +909,10 @@ class Fitter:
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
         """
         t0, evals0 = time.perf_counter(), self.evaluations
-        seated = self.model.skeleton.has_legs
-        budget = SEATED_FIT_BUDGET if seated else FIT_BUDGET
-        limbs = ARMS + (LEGS if seated else ())
-
-        reserve = len(self.whole) + 2  # the last kept pose's counts and assessment
+        limbs = ARMS + (LEGS if self.model.skeleton.has_legs else ())
 
         def left():  # evaluations this recovery may still spend
-            return min(self.restart_budget, budget - fit.evaluations) - (
-                self.evaluations - evals0) - reserve
+            return self._budget_left(fit, evals0, self.restart_budget)
 
         def turned():  # the fit turned round, its limbs held (turned_round), polished
             if not fit.quality["poor"] or left() < TURNED_MIN:
@@ -981,15 +983,13 @@ class Fitter:
         clavicle's whole range puts a start in the other basin; the compass from it moves
         the torso and both arms with it (ARCHITECTURE.md, "The search on any rig")."""
         t0, evals0 = time.perf_counter(), self.evaluations
-        budget = SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
-        reserve = len(self.whole) + 2  # the last kept pose's counts and assessment
-        overhead = 2 * len(self.compass.moves) + 1  # the batch a compass may run past its cap
 
-        def left():
-            return budget - fit.evaluations - (self.evaluations - evals0) - reserve
+        def left():  # evaluations this polish may still spend
+            return self._budget_left(fit, evals0)
 
         for (clavicle, below, held), arm in zip(_ARM_CHAINS, ARMS):
-            if left() < CLAVICLE_GRID ** len(clavicle) + POLISH_MIN + overhead:
+            if left() < (CLAVICLE_GRID ** len(clavicle) + POLISH_MIN
+                         + compass_overrun(self.compass.moves)):
                 break
             evals1 = self.evaluations
             index = [DOF_INDEX[d] for d in clavicle]
@@ -1013,6 +1013,15 @@ class Fitter:
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit
+
+    def _budget_left(self, fit, evals0, cap=None):
+        """Evaluations a step after ``fit``'s stages (:meth:`recover`, :meth:`polish`), begun
+        when :attr:`evaluations` was ``evals0``, may still spend: what keeps the whole fit
+        within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`), and the step within ``cap``,
+        less room for the last kept pose's counts and assessment (:meth:`_keep_if_better`)."""
+        budget = SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
+        room = budget - fit.evaluations if cap is None else min(cap, budget - fit.evaluations)
+        return room - (self.evaluations - evals0) - (len(self.whole) + 2)
 
     def _limb_screen(self, pose, limbs, left, preselect=LIMB_PRESELECT):
         """Fit one of the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of
@@ -1104,7 +1113,7 @@ class Fitter:
             moves = _arm_moves(clavicle + chain, self.compass)
             trial, out = self._compass_within(
                 f"{stage.name} {'left' if a == 0 else 'right'}", start,
-                stage.budget + 2 * len(moves) + 1, moves=moves)
+                stage.budget + compass_overrun(moves), moves=moves)
             if out.best_cost < cost:
                 pose, cost = trial, float(out.best_cost)
             trace.append(cost)
@@ -1118,7 +1127,7 @@ class Fitter:
         evaluations: its budget (at most ``cap``) leaves room for the one batch a compass
         may run past its budget."""
         moves = self.compass.moves if moves is None else moves
-        budget = left - 2 * len(moves) - 1
+        budget = left - compass_overrun(moves)
         stage = replace(self.compass, name=name, group=name, moves=moves,
                         budget=budget if cap is None else min(cap, budget))
         return self._compass(stage, pose, give_up)
@@ -1128,16 +1137,15 @@ class Fitter:
         records, counts and a new assessment) and, unless ``keep_poor``, its assessment is
         not poor; log the try in ``log`` (default ``fit.restarts``; a pose refused for being
         poor is logged with ``"poor": true``). Returns whether it was kept."""
-        kept, refused = cost < fit.cost, False
-        if kept:  # an unchanged pose keeps its quality: no second assessment
+        better = kept = cost < fit.cost
+        if better:  # an unchanged pose keeps its quality: no second assessment
             with self._fidelity(False):
                 _, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
             quality = self.assess(pose)
             kept = keep_poor or not quality["poor"]
-            refused = not kept
         (fit.restarts if log is None else log).append(
             {**record, "cost_before": fit.cost, "cost_after": float(cost), "kept": bool(kept),
-             **({"poor": True} if refused else {})})
+             **({"poor": True} if better and not kept else {})})
         if kept:
             fit.pose, fit.cost = pose, float(cost)
             fit.counts = (m[0], o[0])

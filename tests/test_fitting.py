@@ -619,23 +619,30 @@ def test_a_start_facing_backwards_recovers_through_the_mirror_hypothesis(
     assert error < 40
 
 
+def clavicle_moved(model, truth, bounds, **degrees):
+    """``truth`` (D,) with the left clavicle's DOF moved by ``degrees`` (``alpha2=22``) and the
+    upper arm and elbow re-solved to keep the elbow and wrist where they were."""
+    arm = [DOF_INDEX[n] for n in ("alpha3", "gamma3", "beta3", "alpha4")]
+    held = [JOINT_INDEX[j] for j in ("l_elbow", "l_wrist")]
+    start = truth.copy()
+    for name, value in degrees.items():
+        start[DOF_INDEX[name]] += np.radians(value)
+    return hold_joints(model, start[None], held, model.joint_positions(truth)[held], arm, bounds,
+                       iterations=6)[0]
+
+
 def test_compass_takes_the_coupled_clavicle_step_the_blocks_miss(gl_session, model, rig, truth):
     """The failure the swarms leave on random rigs: the clavicle pushed forward (alpha2 up)
     with the upper arm re-solved to put the elbow and wrist where they were. The compass's
     arm-held clavicle move undoes it in one step; its cost never rises, it keeps to its
     budget and to the bounds."""
     masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
-    arm = [DOF_INDEX[n] for n in ("alpha3", "gamma3", "beta3", "alpha4")]
-    held = [JOINT_INDEX[j] for j in ("l_elbow", "l_wrist")]
     shoulder = JOINT_INDEX["l_shoulder"]
     with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
         ev.set_observed(masks)
         bounds = search_bounds(rig, masks, model)
         fitter = Fitter(ev, model, bounds, hull=SilhouetteTest(rig, masks))
-        start = truth.vector.copy()
-        start[DOF_INDEX["alpha2"]] += np.radians(22)
-        start = hold_joints(model, start[None], held, model.joint_positions(truth.vector)[held],
-                            arm, bounds, iterations=6)[0]
+        start = clavicle_moved(model, truth.vector, bounds, alpha2=22)
         want = model.joint_positions(truth.vector)
         off = np.linalg.norm(model.joint_positions(start)[shoulder] - want[shoulder])
         assert off > 0.04  # the shoulder 40+ mm forward, the hand (nearly) where it was
@@ -660,18 +667,13 @@ def test_polish_moves_a_clavicle_the_compass_leaves_in_the_wrong_basin(gl_sessio
     from glpose.fitting import CLAVICLE_GRID, FitResult
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
-    arm = [DOF_INDEX[n] for n in ("alpha3", "gamma3", "beta3", "alpha4")]
-    held = [JOINT_INDEX[j] for j in ("l_elbow", "l_wrist")]
     shoulder = JOINT_INDEX["l_shoulder"]
     want = model.joint_positions(truth.vector)
     with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
         ev.set_observed(masks)
         bounds = search_bounds(rig, masks, model)
         fitter = Fitter(ev, model, bounds, hull=SilhouetteTest(rig, masks))
-        start = truth.vector.copy()
-        start[DOF_INDEX["alpha2"]] -= np.radians(18)
-        start[DOF_INDEX["gamma2"]] -= np.radians(13)
-        start = hold_joints(model, start[None], held, want[held], arm, bounds, iterations=6)[0]
+        start = clavicle_moved(model, truth.vector, bounds, alpha2=-18, gamma2=-13)
         pose, out = fitter._compass(dataclasses.replace(COMPASS, budget=600), start)
         off = np.linalg.norm(model.joint_positions(pose)[shoulder] - want[shoulder])
         assert off > 0.02  # the compass alone leaves the shoulder in the wrong basin
