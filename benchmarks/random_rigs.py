@@ -2,7 +2,7 @@
 
     python benchmarks/random_rigs.py [--poses 50] [--seed 0] [--method combined]
         [--scale 0.5] [--noise 1.5] [--particles 10] [--json FILE] [--only I,J,...]
-        [--body upper|seated] [--coarse]
+        [--body upper|seated] [--coarse] [--repeats K]
 
 Nothing here is tuned to glpose's studio: for every pose (seeded by ``--seed`` and the pose
 number, so a second seed draws a different set of rigs, facings and poses)
@@ -31,6 +31,13 @@ kind: ``search`` when the true pose costs less than the fit (the optimiser misse
 when the fit costs less (the fitness itself prefers the wrong pose, and no search can fix it).
 Where the fit reports a quality figure (``FitResult.quality``), how well its ``poor`` flag
 separates the failures from the good fits.
+
+The share within 50 mm comes with its 95 % (Wilson) interval: over 50 poses it is about
++-11 points wide, so a change that moves a seed by two or three poses has not been shown to
+help. The fit itself is seeded (``--seed`` + the pose number); ``--repeats K`` fits every
+pose K times with other fitter seeds (the rig, pose and masks the same; repeat 0 is the
+plain run) and reports how many poses succeed in every repeat, in none, and in some: those
+last are the poses a change can flip by chance, without being better or worse.
 """
 
 import argparse
@@ -40,6 +47,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from scipy.stats import binomtest
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -58,6 +66,7 @@ from glpose.skeleton import DOF_BOUNDS_DEG, N_DOF, SEATED, Pose  # noqa: E402
 from glpose.synthetic import damage_mask  # noqa: E402
 
 DOF_INDEX = SEATED.dof_index  # the paper's DOF keep their indices with legs
+REPEAT_SEED_STEP = 1000  # --repeats: repeat r fits with the fitter seed + r times this
 UP = np.array([0.0, 0.0, 1.0])  # world up of every random scene
 SEAT = np.array([0.0, 0.0, 0.70])  # metres: the waist of the seated person, before jitter
 SIZES = ((640, 480), (800, 600), (1024, 768), (1280, 720), (1280, 960), (1920, 1080))
@@ -233,19 +242,25 @@ def main():
     p.add_argument("--coarse", action="store_true",
                    help="combined's coarse stages one level down at half the scale "
                    "(glpose fit --coarse)")
+    p.add_argument("--repeats", type=int, default=1,
+                   help="fit every pose this many times with other fitter seeds (default 1)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
+    if args.repeats < 1:
+        p.error("--repeats must be at least 1")
     model = BodyModel(up=UP, body=args.body)
     ctx = create_context()
     rows = []
     only = [int(k) for k in args.only.split(",")] if args.only else range(args.poses)
-    for i in only:
-        family, truth, rig, masks = make_case(i, args.seed, model, args.noise)
+    for i, repeat in ((i, r) for i in only for r in range(args.repeats)):
+        if repeat == 0:
+            family, truth, rig, masks = make_case(i, args.seed, model, args.noise)
         t0 = time.perf_counter()
         with Evaluator(model, rig, scale=args.scale, ctx=ctx,
                        draw_fixed_once=not args.draw_everything) as ev:
             ev.set_observed(masks)
-            fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method, seed=args.seed + i,
+            fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method,
+                                        seed=args.seed + i + REPEAT_SEED_STEP * repeat,
                                         particles=args.particles, coarse=args.coarse)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
@@ -253,7 +268,7 @@ def main():
         error, per = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth))
         worst = max(per.values())
         quality = getattr(fit, "quality", None)
-        row = {"pose": i, "family": family, "cameras": len(rig),
+        row = {"pose": i, "repeat": repeat, "family": family, "cameras": len(rig),
                "sizes": [list(c.size) for c in rig],
                "focal_px": [round(float(c.K[0, 0])) for c in rig],
                "facing_deg": float(np.degrees(truth[DOF_INDEX["beta0"]])),
@@ -272,7 +287,8 @@ def main():
         rows.append(row)
         flag = "" if quality is None else f" quality {quality['score']:.3f}" + (
             " POOR" if quality["poor"] else "")
-        print(f"pose {i:3d} {family:<17} {len(rig)} cams: MPJPE {error:6.1f} mm, worst "
+        print(f"pose {i:3d}{f' repeat {repeat}' if args.repeats > 1 else ''} {family:<17} "
+              f"{len(rig)} cams: MPJPE {error:6.1f} mm, worst "
               f"{worst:6.1f} mm, {fit.evaluations:5d} evals, {seconds:5.1f} s, cost "
               f"{fit.cost:.3f} (truth {truth_cost:.3f}){flag}"
               + (f"  FAIL {row['cause']}" if row["cause"] else ""),
@@ -283,22 +299,50 @@ def main():
         args.json.write_text(json.dumps({"seed": args.seed, "method": args.method,
                                          "scale": args.scale, "noise": args.noise,
                                          "coarse": args.coarse,
-                                         "body": args.body,
+                                         "body": args.body, "repeats": args.repeats,
                                          "joints": list(model.skeleton.joint_names),
                                          "rows": rows}, indent=1))
+
+
+def within_share(rows, limit_mm=50.0):
+    """Fits with every joint within ``limit_mm``: (count, fits, 95 % Wilson interval low,
+    high) of the share."""
+    k = sum(r["worst_joint_mm"] <= limit_mm for r in rows)
+    ci = binomtest(k, len(rows)).proportion_ci(method="wilson")
+    return k, len(rows), float(ci.low), float(ci.high)
+
+
+def repeat_agreement(rows, limit_mm=50.0):
+    """Over the poses fitted more than once (``--repeats``): how many have every joint
+    within ``limit_mm`` in every repeat, in none, and in some (``(always, never, some)``)."""
+    by_pose = {}
+    for r in rows:
+        by_pose.setdefault(r["pose"], []).append(r["worst_joint_mm"] <= limit_mm)
+    runs = [v for v in by_pose.values() if len(v) > 1]
+    always = sum(all(v) for v in runs)
+    never = sum(not any(v) for v in runs)
+    return always, never, len(runs) - always - never
 
 
 def report(rows):
     err = np.array([r["mpjpe_mm"] for r in rows])
     good = np.array([r["worst_joint_mm"] <= 50 for r in rows])
-    print(f"\n{len(rows)} poses: median MPJPE {np.median(err):.1f} mm, mean {err.mean():.1f} mm, "
-          f"every joint within 50 mm {100 * good.mean():.0f}%, evaluations per pose mean "
+    k, n, lo, hi = within_share(rows)
+    print(f"\n{len(rows)} fits: median MPJPE {np.median(err):.1f} mm, mean {err.mean():.1f} mm, "
+          f"every joint within 50 mm {k}/{n} = {100 * k / n:.0f}% (95% interval "
+          f"{100 * lo:.0f}-{100 * hi:.0f}%), evaluations per pose mean "
           f"{np.mean([r['evaluations'] for r in rows]):.0f} max "
           f"{max(r['evaluations'] for r in rows)}, seconds per pose "
           f"{np.mean([r['seconds'] for r in rows]):.1f}")
+    always, never, some = repeat_agreement(rows)
+    if always + never + some:
+        print(f"over {always + never + some} poses fitted more than once: within 50 mm in every "
+              f"repeat {always}, in none {never}, in some {some} (those a change can flip by "
+              "chance)")
     for r in rows:
         if r["cause"]:
-            print(f"  failure pose {r['pose']} ({r['family']}, {r['cameras']} cameras): "
+            repeat = f" repeat {r['repeat']}" if r.get("repeat") else ""
+            print(f"  failure pose {r['pose']}{repeat} ({r['family']}, {r['cameras']} cameras): "
                   f"{r['cause']}, MPJPE {r['mpjpe_mm']:.0f} mm, {r['kind']} (cost "
                   f"{r['cost']:.3f}, truth {r['truth_cost']:.3f})")
     failed = [r for r in rows if r["cause"]]

@@ -1,0 +1,33 @@
+"""The random-rig benchmark's statistics (benchmarks/random_rigs.py): no GL."""
+
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+
+from random_rigs import repeat_agreement, within_share  # noqa: E402
+
+
+def rows(*worst, poses=None):
+    poses = range(len(worst)) if poses is None else poses
+    return [{"pose": p, "worst_joint_mm": w} for p, w in zip(poses, worst)]
+
+
+def test_within_share_gives_the_wilson_interval():
+    fits = rows(*([10.0] * 40 + [80.0] * 9 + [50.0]))  # 50 mm itself counts as within
+    k, n, lo, hi = within_share(fits)
+    assert (k, n) == (41, 50)
+    # Wilson's score interval by hand, z = 1.96
+    z, p = 1.959963984540054, k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    assert math.isclose(lo, centre - half, rel_tol=1e-9)
+    assert math.isclose(hi, centre + half, rel_tol=1e-9)
+    assert hi - lo > 0.2  # 50 poses cannot tell 80 % from 90 %
+
+
+def test_repeat_agreement_counts_poses_by_how_their_repeats_agree():
+    fits = rows(10, 12, 90, 95, 10, 90, 20, poses=[0, 0, 1, 1, 2, 2, 3])
+    assert repeat_agreement(fits) == (1, 1, 1)  # pose 3 was fitted once: not counted
+    assert repeat_agreement(rows(10, 90)) == (0, 0, 0)
