@@ -46,9 +46,8 @@ class FitOptions:
 
 def check_fit_options(options, crop=False):
     """Refuse, before any work, fit options that contradict each other: a schedule the body
-    has no form of (the paper's experiments ``paper-*`` fit the paper's upper body only), a
-    crop below the waist (``crop``) of the seated body, whose legs are what it explains, and
-    a shape estimate (``fit_shape``) of the seated body.
+    has no form of (the paper's experiments ``paper-*`` fit the paper's upper body only)
+    and a crop below the waist (``crop``) of the seated body, whose legs are what it explains.
 
     Raises
     ------
@@ -61,10 +60,6 @@ def check_fit_options(options, crop=False):
     if crop and options.body != "upper":
         raise InputError(f"--crop removes what lies below the waist, which the {options.body} "
                          "body explains with its legs; leave --crop out")
-    if getattr(options, "fit_shape", 0) and options.body != "upper":
-        raise InputError(f"the shape estimate (--fit-shape, glpose shape) fits the paper's "
-                         f"upper body only; for the {options.body} body give the subject's "
-                         "shape with --shape (a shape JSON file, legs included)")
 
 
 def load_masks(folder, rig):

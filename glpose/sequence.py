@@ -772,7 +772,7 @@ def estimate_shape(settings, rig, up, start, indices, progress=None):
     prepare = MaskPreparation(rig, up, None if no_crop(settings) else start)
     chosen, frames = _spread_masks(settings, rig, prepare, indices, settings.fit_shape,
                                    "shape estimation")
-    model = BodyModel(start, up=up, max_level=settings.level)
+    model = BodyModel(start, up=up, max_level=settings.level, body=settings.body)
     with ShapeEstimator(model, prepare.rig, frames, scale=settings.scale, level=settings.level,
                         fitness=settings.fitness, seed=settings.seed, progress=progress,
                         particles=settings.particles) as estimator:

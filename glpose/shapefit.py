@@ -9,7 +9,8 @@ poses of several frames by alternation:
 1. every frame's pose is fitted with the current shape (round 0: the ``combined`` schedule;
    round 1 keeps the better of a fresh ``combined`` fit and a refinement of the previous pose,
    because the first shape step can move far; later rounds refine);
-2. the shape is fitted given those poses: one PSO over the 11 shape DOF, its cost the mean of
+2. the shape is fitted given those poses: one PSO over the 11 shape DOF (the seated body's:
+   16, its legs' lengths and girths too, :func:`shape_dof`), its cost the mean of
    the frames' whole-body costs (``xor`` by default, which penalises a model too large as much
    as one too small; eq. 9's overlap alone would grow it without bound). The step starts
    with the overall size (one factor on every segment, poses held), then the proportions.
@@ -26,13 +27,20 @@ import numpy as np
 
 from .evaluator import Evaluator
 from .fitness import get_fitness
-from .fitting import COMBINED_STEP, REFINEMENT, Fitter, hold_joints
+from .fitting import (
+    COMBINED_STEP,
+    REFINEMENT,
+    SEATED_COMBINED_STEP,
+    SEATED_REFINEMENT,
+    Fitter,
+    hold_joints,
+)
 from .hull import SilhouetteTest
 from .pipeline import search_bounds
 from .progress import open_task
 from .pso import PSO, ExponentialInertia
 from .shape import SubjectShape
-from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINT_NAMES, dof_bounds
+from .skeleton import dof_bounds
 
 # The shape DOF: every length and girth of SubjectShape except the two kept in proportion
 # (waist girth follows chest girth, so the torso keeps its taper and ``reshaped`` stays exact;
@@ -40,6 +48,9 @@ from .skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, JOINT_NAMES, dof_bounds
 SHAPE_DOF = ("torso_length", "shoulder_width", "neck_length", "head_height", "upper_arm_length",
              "forearm_length", "chest_girth", "neck_girth", "head_girth", "upper_arm_girth",
              "forearm_girth")
+# The seated body's legs add their lengths and girths (the hip drop, 9 cm below the waist,
+# stays: the waist is not a silhouette edge).
+LEG_SHAPE_DOF = ("hip_width", "thigh_length", "shank_length", "thigh_girth", "calf_girth")
 # Anatomical bounds, metres: adult ranges widened by about 10 % (anthropometric tables give
 # forearm 0.22-0.32 m, upper arm 0.26-0.38 m for the 5th-95th percentile). The head's bounds
 # include hair and headwear, which are part of the silhouette (the Utrecht subject wears a
@@ -56,42 +67,56 @@ SHAPE_BOUNDS = {
     "head_girth": (0.45, 1.15),
     "upper_arm_girth": (0.18, 0.48),
     "forearm_girth": (0.15, 0.40),
+    # the legs (tables: thigh, hip to knee, 0.38-0.50 m; shank, knee to ankle, 0.36-0.48 m),
+    # widened as the arms' are; girths include loose trousers
+    "hip_width": (0.12, 0.30),
+    "thigh_length": (0.30, 0.64),
+    "shank_length": (0.30, 0.64),
+    "thigh_girth": (0.38, 0.90),
+    "calf_girth": (0.26, 0.60),
 }
 ROUNDS = 3  # pose / shape alternations
 FRESH_ROUNDS = (1,)  # rounds whose pose step also fits every frame from scratch
 SHAPE_CHANGES = 20  # N of the shape step's inertia schedule (eq. 10)
-SHAPE_PARTICLES = 20  # the shape step's swarm: 11 DOF, and a particle costs only F evaluations
+SHAPE_PARTICLES = 20  # the shape step's swarm: 11 (16) DOF, a particle costs only F evaluations
 SHAPE_SIGMA = 0.05  # the shape swarm starts around the current shape, this share of each range
 SCALE_BOUNDS = (0.7, 1.45)  # the overall size step: the whole shape times this factor
 OUTLIER_RATIO = 1.5  # a frame whose cost exceeds this times the median sits out the shape step
-POSE_REFINE = REFINEMENT + (COMBINED_STEP,)  # a later round's pose step, around the last pose
-# What a shape step holds: every joint stays as close as it can to where the last pose step
-# put it, re-solved by all 20 DOF (least squares: a segment that grows, grows about its middle).
-HELD_JOINTS = JOINT_NAMES
-HELD_BY = DOF_NAMES
+# A later round's pose step, around the last pose, per body.
+POSE_REFINE = {"upper": REFINEMENT + (COMBINED_STEP,),
+               "seated": SEATED_REFINEMENT + (SEATED_COMBINED_STEP,)}
+# What a shape step holds: every joint of the body stays as close as it can to where the last
+# pose step put it, re-solved by all its DOF (least squares: a segment that grows, grows about
+# its middle).
 
 
-def shape_vector(shape):
-    """The :data:`SHAPE_DOF` of a shape, (11,) metres."""
-    return np.array([getattr(shape, n) for n in SHAPE_DOF], dtype=np.float64)
+def shape_dof(body="upper"):
+    """The shape DOF a body's estimate fits: :data:`SHAPE_DOF`, and for the seated body
+    :data:`LEG_SHAPE_DOF` after them."""
+    return SHAPE_DOF + (LEG_SHAPE_DOF if body == "seated" else ())
 
 
-def shape_from_vector(vector, base):
-    """``base`` with the :data:`SHAPE_DOF` of ``vector`` (11,) metres; its waist girth keeps
-    ``base``'s ratio to the chest girth and its shoulder drop ``base``'s value."""
-    values = dict(zip(SHAPE_DOF, (float(v) for v in vector)))
+def shape_vector(shape, names=SHAPE_DOF):
+    """The shape DOF ``names`` of a shape, (len(names),) metres."""
+    return np.array([getattr(shape, n) for n in names], dtype=np.float64)
+
+
+def shape_from_vector(vector, base, names=SHAPE_DOF):
+    """``base`` with the shape DOF ``names`` of ``vector``, metres; its waist girth keeps
+    ``base``'s ratio to the chest girth, its shoulder and hip drops ``base``'s values."""
+    values = dict(zip(names, (float(v) for v in vector)))
     values["waist_girth"] = values["chest_girth"] * base.waist_girth / base.chest_girth
     return replace(base, **values)
 
 
-def shape_bounds():
-    """(2, 11) search box of the shape DOF, metres."""
-    return np.array([SHAPE_BOUNDS[n] for n in SHAPE_DOF], dtype=np.float64).T
+def shape_bounds(names=SHAPE_DOF):
+    """(2, len(names)) search box of the shape DOF ``names``, metres."""
+    return np.array([SHAPE_BOUNDS[n] for n in names], dtype=np.float64).T
 
 
 @dataclass
 class ShapeFit:
-    """Outcome of :meth:`ShapeEstimator.run`: the shape, the poses (F, 20) fitted with it (eq. 8,
+    """Outcome of :meth:`ShapeEstimator.run`: the shape, the poses (F, D) fitted with it (eq. 8,
     radians and metres), their mean whole-body cost, one record per round, evaluations and
     seconds."""
 
@@ -142,6 +167,7 @@ class ShapeEstimator:
         if not frames:
             raise ValueError("shape estimation needs at least one frame")
         self.model, self.rig, self.frames = model, rig, [list(f) for f in frames]
+        self.names = shape_dof(model.body)  # the shape DOF this body's estimate fits
         self.fitness_name, self.fitness = fitness, get_fitness(fitness)
         self.seed, self.progress, self.particles = int(seed), progress, int(particles)
         kwargs = {"scale": scale, "ctx": ctx}
@@ -185,14 +211,14 @@ class ShapeEstimator:
         return lambda stage, *rest: self.progress(f"frame {f + 1} {stage}", *rest)
 
     def fit_poses(self, shape, previous=None, fresh=True, round_index=0):
-        """Step 1: every frame's pose with ``shape``. With ``previous`` (F, 20) each frame is
+        """Step 1: every frame's pose with ``shape``. With ``previous`` (F, D) each frame is
         also refined from its previous pose (:data:`POSE_REFINE`); where ``fresh`` (a bool or
         one per frame) it is fitted from scratch with ``combined``; the lower whole-body cost
         wins.
 
         Returns
         -------
-        poses : (F, 20), costs : (F,)
+        poses : (F, D: 20, the seated body 28), costs : (F,)
         """
         view = self.model.reshaped(shape)
         fresh = np.broadcast_to(np.asarray(fresh, bool), (len(self.frames),))
@@ -203,7 +229,8 @@ class ShapeEstimator:
             if fresh[f] or previous is None:
                 candidates.append(fitter.fit("combined"))
             if previous is not None:
-                candidates.append(fitter.run_stages(POSE_REFINE, previous[f]))
+                candidates.append(fitter.run_stages(POSE_REFINE[self.model.body],
+                                                    previous[f]))
             best = min(candidates, key=lambda c: c.cost)
             self.evaluations += fitter.evaluations
             self._steps.update()
@@ -212,24 +239,25 @@ class ShapeEstimator:
         return np.array(poses), np.array(costs)
 
     def held_poses(self, view, poses, targets):
-        """The poses (F, 20) re-solved for the shape of ``view`` so that the
-        :data:`HELD_JOINTS` come as close as they can to ``targets`` (F, 12, 3), metres, by
-        the :data:`HELD_BY` DOF (:func:`glpose.fitting.hold_joints`)."""
-        joints = [JOINT_INDEX[j] for j in HELD_JOINTS]
-        dofs = [DOF_INDEX[n] for n in HELD_BY]
-        bounds = dof_bounds(np.full(3, -np.inf), np.full(3, np.inf))
+        """The poses (F, D) re-solved for the shape of ``view`` so that every joint of the
+        body comes as close as it can to ``targets`` (F, J, 3), metres, by all the body's DOF
+        (:func:`glpose.fitting.hold_joints`)."""
+        skeleton = self.model.skeleton
+        joints, dofs = np.arange(len(skeleton.joint_names)), np.arange(skeleton.n_dof)
+        bounds = dof_bounds(np.full(3, -np.inf), np.full(3, np.inf), skeleton)
         return np.array([hold_joints(view, pose[None], joints, target, dofs, bounds)[0]
                          for pose, target in zip(poses, targets)])
 
     def frame_costs(self, shapes, poses, targets=None, frames=None):
-        """Whole-body costs (S, F) of each shape (S, 11) with the frames' poses (F, 20); with
-        ``targets`` (F, 12, 3) each pose is first re-solved to hold the :data:`HELD_JOINTS`
-        there (:meth:`held_poses`). ``frames`` (bool (F,) or indices) picks the frames the
+        """Whole-body costs (S, F) of each shape (S, len(:attr:`names`)) with the frames'
+        poses (F, D); with ``targets`` (F, J, 3) each pose is first re-solved to hold every
+        joint there (:meth:`held_poses`). ``frames`` (bool (F,) or indices) picks the frames the
         poses belong to (default all)."""
         shapes = np.atleast_2d(shapes)
         index = np.arange(len(self.frames))[slice(None) if frames is None else frames]
         out = np.empty((len(shapes), len(index)))
-        views = [self.model.reshaped(shape_from_vector(x, self.model.shape)) for x in shapes]
+        views = [self.model.reshaped(shape_from_vector(x, self.model.shape, self.names))
+                 for x in shapes]
         held = [poses if targets is None else self.held_poses(v, poses, targets) for v in views]
         for k, f in enumerate(index):
             ev = self.evaluators[f]
@@ -240,17 +268,17 @@ class ShapeEstimator:
         return out
 
     def fit_shape(self, shape, poses, round_index=0, frames=None):
-        """Step 2: the shape (:data:`SHAPE_DOF`) given the poses (F, 20): one PSO with the
+        """Step 2: the shape (:attr:`names`) given the poses (F, D): one PSO with the
         inertia schedule of eq. 10 (N = :data:`SHAPE_CHANGES`, w from 0.5), started around
         ``shape``; the cost is the mean of the frames' whole-body costs, each pose re-solved
-        for the candidate shape to hold the :data:`HELD_JOINTS` where ``poses`` put them
+        for the candidate shape to hold every joint where ``poses`` put them
         (:meth:`held_poses`). ``frames`` (bool (F,) or indices) picks the frames ``poses``
         belong to (default all). Returns the shape, the held poses and the cost."""
-        bounds = shape_bounds()
+        bounds = shape_bounds(self.names)
         rng = np.random.default_rng([self.seed, round_index, 7919])
         view = self.model.reshaped(shape)
-        targets = view.joint_positions(poses)[:, [JOINT_INDEX[j] for j in HELD_JOINTS]]
-        x0 = np.clip(shape_vector(shape), *bounds)
+        targets = view.joint_positions(poses)
+        x0 = np.clip(shape_vector(shape, self.names), *bounds)
         def mean_cost(X):
             return self.frame_costs(X, poses, targets, frames).mean(axis=1)
 
@@ -268,7 +296,7 @@ class ShapeEstimator:
         swarm = PSO(bounds, n, ExponentialInertia(SHAPE_CHANGES, w_start=0.5), rng, init)
         self._minimise(swarm, mean_cost, f"shape round {round_index}")
         self._steps.update()
-        best = shape_from_vector(swarm.gbest_pos, self.model.shape)
+        best = shape_from_vector(swarm.gbest_pos, self.model.shape, self.names)
         held = self.held_poses(self.model.reshaped(best), poses, targets)
         return best, held, float(swarm.gbest_cost)
 
@@ -300,7 +328,8 @@ class ShapeEstimator:
 
     def _run(self, start, rounds):
         t0, evals0 = time.perf_counter(), self.evaluations
-        shape = shape_from_vector(shape_vector(start or self.model.shape), self.model.shape)
+        shape = shape_from_vector(shape_vector(start or self.model.shape, self.names),
+                                  self.model.shape, self.names)
         poses, costs = self.fit_poses(shape, round_index=0)
         records = [_record(0, "poses", costs, shape)]
         for r in range(1, rounds + 1):

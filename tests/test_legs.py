@@ -313,9 +313,6 @@ def test_track_the_seated_body_writes_its_legs_everywhere(gl_session, tmp_path, 
     fit = ["fit", "--calib", str(tmp_path / "ring.toml"), "--masks", str(tmp_path / "masks"),
            "--body", "seated", "--crop", "--out", str(tmp_path / "fit.json")]
     assert main(fit) == 2 and not (tmp_path / "fit.json").exists()
-    # the shape estimate fits the paper's body only: refused before any work
-    shaped = argv[:-1] + [str(tmp_path / "shaped"), "--fit-shape", "2"]
-    assert main(shaped) == 2 and not (tmp_path / "shaped" / "shape.json").exists()
 
 
 def test_model_command_poses_the_seated_body(tmp_path):

@@ -13,8 +13,15 @@ from glpose.cli import main
 from glpose.resources import asset_path
 from glpose.segment import save_masks
 from glpose.shape import SubjectShape
-from glpose.shapefit import ShapeEstimator, outlier_free, shape_from_vector, shape_vector
-from glpose.skeleton import DOF_INDEX, Pose
+from glpose.shapefit import (
+    LEG_SHAPE_DOF,
+    SHAPE_DOF,
+    ShapeEstimator,
+    outlier_free,
+    shape_from_vector,
+    shape_vector,
+)
+from glpose.skeleton import Pose
 from glpose.synthetic import damage_mask
 
 pytestmark = pytest.mark.gl
@@ -34,16 +41,29 @@ def scaled(base, factors):
     return dataclasses.replace(base, **{k: getattr(base, k) * f for k, f in factors.items()})
 
 
-def subject_frames(rig, shape, n, seed=0, noise=1.5):
-    """Truth poses (n, 20) and damaged CPU-rasterised masks of a subject of ``shape``."""
-    model = BodyModel(shape, up=rig.up, max_level=2)
-    base = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+# Leg poses of the seated body's frames: hips and knees bent by different amounts, so that
+# the thigh and the shank show their own lengths.
+LEG_POSES = (
+    {"alpha8": 85, "alpha9": 95, "alpha10": 70, "alpha11": 60, "gamma8": 8, "gamma10": 4},
+    {"alpha8": 60, "alpha9": 40, "alpha10": 95, "alpha11": 110, "gamma8": 3, "gamma10": 12},
+    {"alpha8": 100, "alpha9": 120, "alpha10": 80, "alpha11": 85, "gamma8": 10, "gamma10": 6},
+)
+
+
+def subject_frames(rig, shape, n, seed=0, noise=1.5, body="upper"):
+    """Truth poses (n, D) and damaged CPU-rasterised masks of a subject of ``shape``; the
+    seated body's frames take their legs from :data:`LEG_POSES`."""
+    model = BodyModel(shape, up=rig.up, max_level=2, body=body)
+    base = Pose.load(asset_path("poses", "seated_ground_truth.json"))
+    base = (base.with_legs() if body == "seated" else base).vector
+    index = model.skeleton.dof_index
     rng = np.random.default_rng(seed)
     poses, frames = [], []
-    for arms in ARM_POSES[:n]:
+    for k, arms in enumerate(ARM_POSES[:n]):
         pose = base.copy()
-        for name, deg in arms.items():
-            pose[DOF_INDEX[name]] = np.radians(deg)
+        legs = LEG_POSES[k % len(LEG_POSES)] if body == "seated" else {}
+        for name, deg in {**arms, **legs}.items():
+            pose[index[name]] = np.radians(deg)
         vertices, triangles = model.vertices(pose, 2)[0], model.triangles_at(2)
         frames.append([damage_mask(silhouette(c, vertices, triangles), rng,
                                    boundary_noise=noise, holes=3, specks=6) for c in rig])
@@ -88,6 +108,47 @@ def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
     assert last["cost"] < 0.5 * first["cost"], fit.rounds
     assert fit.poses.shape == (2, 20) and fit.evaluations > 0
     assert [r["step"] for r in fit.rounds] == ["poses", "shape", "poses", "shape", "poses"]
+
+
+@pytest.mark.slow  # about 3 minutes on 2 cores: run with --runslow
+def test_a_seated_subject_gets_its_legs_lengths(gl_session, rig):
+    """The seated body's estimate fits the legs' lengths and girths as well (16 shape DOF): a
+    subject with thighs 12 % longer and shanks 10 % shorter than the default, three frames
+    whose hips and knees bend differently. Measured (seed 1): the torso -1 %, the whole leg
+    (thigh + shank) +2 %, but the split between them is off as the arms' is (thigh -5 %,
+    shank +11 %; ARCHITECTURE)."""
+    truth = scaled(SubjectShape(), {"thigh_length": 1.12, "shank_length": 0.90,
+                                    "torso_length": 1.06, "thigh_girth": 1.1})
+    _, frames = subject_frames(rig, truth, 3, body="seated")
+    model = BodyModel(up=rig.up, max_level=1, body="seated")
+    with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, seed=1) as est:
+        fit = est.run(rounds=2)
+    leg = (fit.shape.thigh_length + fit.shape.shank_length) / (truth.thigh_length
+                                                               + truth.shank_length)
+    assert leg == pytest.approx(1, abs=0.05)
+    assert fit.shape.torso_length / truth.torso_length == pytest.approx(1, abs=0.05)
+    assert fit.shape.thigh_length > SubjectShape().thigh_length  # towards the longer thigh
+    assert fit.poses.shape == (3, 28)
+    assert fit.rounds[-1]["cost"] < 0.6 * fit.rounds[0]["cost"], fit.rounds
+
+
+def test_the_seated_estimate_fits_the_legs_too(gl_session, rig):
+    """One short round on the seated body: 16 shape DOF, legs included, 28-DOF poses, and the
+    default's hip drop and waist taper kept."""
+    truth = scaled(SubjectShape(), {"thigh_length": 1.15, "shank_length": 1.15})
+    _, frames = subject_frames(rig, truth, 1, body="seated")
+    model = BodyModel(up=rig.up, max_level=1, body="seated")
+    with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, particles=4) as est:
+        assert est.names == SHAPE_DOF + LEG_SHAPE_DOF
+        fit = est.run(rounds=1)
+    assert fit.poses.shape == (1, 28)
+    default = SubjectShape()
+    assert fit.shape.hip_drop == default.hip_drop
+    assert fit.shape.waist_girth / fit.shape.chest_girth == pytest.approx(
+        default.waist_girth / default.chest_girth)
+    assert (fit.shape.thigh_length, fit.shape.shank_length) != (default.thigh_length,
+                                                                default.shank_length)
+    assert fit.rounds[-1]["cost"] <= fit.rounds[0]["cost"]
 
 
 def save_sequence(folder, rig, frames, indices):

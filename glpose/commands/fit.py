@@ -30,7 +30,7 @@ SCALES = (1.0, 0.5, 0.25)
 def add_fit_args(p, method=True, body=True, coarse=True):
     """The fitting options; ``method=False`` leaves out ``--method`` (for a command whose
     schedule is fixed), ``body=False`` leaves out ``--body`` (for a command of the paper's
-    upper body only: ``demo``, whose embedded data is the upper body's, and ``shape``),
+    upper body only: ``demo``, whose embedded data is the upper body's),
     ``coarse=False`` leaves out ``--coarse`` (``shape``, whose fits run at one fidelity)."""
     if method:
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",

@@ -21,7 +21,7 @@ def add_parser(sub):
     add_source_args(p)
     add_shape_arg(p)
     add_up_arg(p)
-    add_fit_args(p, method=False, body=False, coarse=False)
+    add_fit_args(p, method=False, coarse=False)
     p.add_argument("--rounds", type=positive_int, default=ROUNDS,
                    help=f"pose/shape alternations (default {ROUNDS})")
     p.add_argument("--out", type=Path, required=True, metavar="SHAPE.json")
