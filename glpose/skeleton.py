@@ -148,12 +148,16 @@ DOF_BOUNDS_DEG = {
     "gamma6": (-20.0, 150.0),
     "alpha7": (0.0, 150.0),
 }
+# The seated body sits: its hips flex at least 30 degrees, the thighs forward of the torso (a
+# thigh behind that is a standing or kneeling leg, which this body does not fit). With the
+# anatomical -20, a torso turned round with its thighs pulled back to -20 fitted the Utrecht
+# chair better than the true facing in 8 of 18 fits (ARCHITECTURE, "Real footage").
 LEG_BOUNDS_DEG = {
-    "alpha8": (-20.0, 130.0),
+    "alpha8": (30.0, 130.0),
     "beta8": (-60.0, 60.0),
     "gamma8": (-30.0, 60.0),
     "alpha9": (0.0, 150.0),
-    "alpha10": (-20.0, 130.0),
+    "alpha10": (30.0, 130.0),
     "beta10": (-60.0, 60.0),
     "gamma10": (-30.0, 60.0),
     "alpha11": (0.0, 150.0),
