@@ -18,6 +18,7 @@ from glpose.shapefit import (
     SHAPE_DOF,
     ShapeEstimator,
     outlier_free,
+    shape_dof,
     shape_from_vector,
     shape_vector,
 )
@@ -132,23 +133,27 @@ def test_a_seated_subject_gets_its_legs_lengths(gl_session, rig):
     assert fit.rounds[-1]["cost"] < 0.6 * fit.rounds[0]["cost"], fit.rounds
 
 
-def test_the_seated_estimate_fits_the_legs_too(gl_session, rig):
-    """One short round on the seated body: 16 shape DOF, legs included, 28-DOF poses, and the
-    default's hip drop and waist taper kept."""
+def test_the_seated_estimate_fits_the_legs_too(gl_session, rig, tmp_path):
+    """``glpose shape --body seated``, one short round: 16 shape DOF, legs included, 28-DOF
+    poses, and the default's hip drop and waist taper kept."""
+    assert shape_dof("seated") == SHAPE_DOF + LEG_SHAPE_DOF and shape_dof() == SHAPE_DOF
     truth = scaled(SubjectShape(), {"thigh_length": 1.15, "shank_length": 1.15})
     _, frames = subject_frames(rig, truth, 1, body="seated")
-    model = BodyModel(up=rig.up, max_level=1, body="seated")
-    with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, particles=4) as est:
-        assert est.names == SHAPE_DOF + LEG_SHAPE_DOF
-        fit = est.run(rounds=1)
-    assert fit.poses.shape == (1, 28)
+    save_sequence(tmp_path / "masks", rig, frames, [0])
+    out, report = tmp_path / "subject.json", tmp_path / "report.json"
+    assert main(["shape", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
+                 str(tmp_path / "masks"), "--body", "seated", "--rounds", "1", "--scale",
+                 "0.25", "--particles", "4", "--quiet", "--out", str(out), "--report",
+                 str(report)]) == 0
+    shape, record = SubjectShape.load(out), json.loads(report.read_text())
+    assert [len(p) for p in record["pose_vectors"]] == [28]
     default = SubjectShape()
-    assert fit.shape.hip_drop == default.hip_drop
-    assert fit.shape.waist_girth / fit.shape.chest_girth == pytest.approx(
+    assert shape.hip_drop == default.hip_drop
+    assert shape.waist_girth / shape.chest_girth == pytest.approx(
         default.waist_girth / default.chest_girth)
-    assert (fit.shape.thigh_length, fit.shape.shank_length) != (default.thigh_length,
-                                                                default.shank_length)
-    assert fit.rounds[-1]["cost"] <= fit.rounds[0]["cost"]
+    assert (shape.thigh_length, shape.shank_length) != (default.thigh_length,
+                                                        default.shank_length)
+    assert record["rounds"][-1]["cost"] <= record["rounds"][0]["cost"]
 
 
 def save_sequence(folder, rig, frames, indices):
