@@ -3,8 +3,10 @@
     python benchmarks/utrecht_reference.py triangulate
     python benchmarks/utrecht_reference.py compare TRACK_DIR [TRACK_DIR ...]
     python benchmarks/utrecht_reference.py held-out --masks MASKS --out DIR [--frames 100:301:100]
-                                               [--fit-shape 3] [--no-crop]
+                                               [--fit-shape 3] [--no-crop] [--body seated]
+                                               [--shape SHAPE.json]
     python benchmarks/utrecht_reference.py oracle --masks MASKS [--frame 200] [--size 1.3]
+                                               [--shape SHAPE.json] [--body seated]
                                                [--below 0.12 | --no-crop]
 
 ``triangulate`` reads the hand-marked joints of ``utrecht_reference/annotations.json`` (elbows,
@@ -34,8 +36,8 @@ above the waist as ``track``'s crop keeps it. A run already in ``--out/without_<
 reused as it is (remove the folder to fit again with other options).
 
 ``oracle`` asks whether a failure is the search's or the model's, as ``random_rigs.py`` does
-with the true pose: on one frame's saved masks it poses the default shape scaled by ``--size``
-onto the reference by inverse kinematics (least squares on the five reference joints, within
+with the true pose: on one frame's saved masks it poses the default shape (or a ``--shape``
+file, e.g. the ``shape.json`` of ``track --fit-shape``) scaled by ``--size`` onto the reference by inverse kinematics (least squares on the five reference joints, within
 the DOF bounds), refines that pose locally with ``combined``'s holding passes and compass, and
 runs a full ``combined`` fit from scratch. When the local refinement pulls the arms more than
 120 mm off the reference, or the full fit ends at a lower cost far from it, the cost itself
@@ -257,8 +259,9 @@ def cmd_oracle(args):
     rig = load_rig(DATA, units="mm")
     prepare = MaskPreparation(rig, UP)
     masks = prepare([load_mask(mask_path(args.masks, c.name, args.frame), c) for c in rig])
+    base = SubjectShape.load(args.shape) if args.shape else SubjectShape()
     shape = SubjectShape(**{k: v * args.size * (args.head if k.startswith("head") else 1.0)
-                            for k, v in dataclasses.asdict(SubjectShape()).items()})
+                            for k, v in dataclasses.asdict(base).items()})
     seated = args.body == "seated"
     if not args.no_crop and not seated:  # the seated body explains the legs: no crop
         masks, _ = crop_to_upper_body(prepare.rig, masks, shape, prepare.up, below=args.below)
@@ -287,7 +290,8 @@ def cmd_oracle(args):
         stages = SEATED_REFINEMENT + (SEATED_COMPASS,) if seated else REFINEMENT + (COMPASS,)
         refined = fitter.run_stages(stages, best.x)
         full, _, _ = fit_silhouettes(ev, model, prepare.rig, masks)
-        print(f"frame {args.frame}, {args.body} body, default shape x{args.size}"
+        print(f"frame {args.frame}, {args.body} body, "
+              f"{'the shape of ' + args.shape if args.shape else 'default shape'} x{args.size}"
               + (f" (head x{args.head})" if args.head != 1 else "") + ", "
               + ("no crop" if args.no_crop or seated
                  else f"crop {args.below:+.2f} m below the waist"))
@@ -323,7 +327,8 @@ def main():
     o = sub.add_parser("oracle", help="is a failure the search's or the model's?")
     o.add_argument("--masks", required=True, help="masks saved by glpose track --save-masks")
     o.add_argument("--frame", type=int, default=200, help="an annotated frame")
-    o.add_argument("--size", type=float, default=1.3, help="the default shape times this")
+    o.add_argument("--size", type=float, default=1.3,
+                   help="the default shape (or --shape) times this")
     o.add_argument("--below", type=float, default=0.12,
                    help="crop this far below the waist, metres (track's crop: 0.12)")
     o.add_argument("--no-crop", action="store_true")
@@ -333,6 +338,7 @@ def main():
         q.add_argument("--body", choices=("upper", "seated"), default="upper",
                        help="the paper's upper body (default) or the seated body with legs")
     h.add_argument("--shape", help="a shape JSON file for the fits (default: the average)")
+    o.add_argument("--shape", help="a shape JSON file (default: the average), times --size")
     args = p.parse_args()
     if not DATA.is_dir():
         raise SystemExit(f"the Utrecht recording is not at {DATA}")
