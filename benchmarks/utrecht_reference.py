@@ -37,8 +37,9 @@ reused as it is (remove the folder to fit again with other options).
 
 ``oracle`` asks whether a failure is the search's or the model's, as ``random_rigs.py`` does
 with the true pose: on one frame's saved masks it poses the default shape (or a ``--shape``
-file, e.g. the ``shape.json`` of ``track --fit-shape``) scaled by ``--size`` onto the reference by inverse kinematics (least squares on the five reference joints, within
-the DOF bounds), refines that pose locally with ``combined``'s holding passes and compass, and
+file, e.g. the ``shape.json`` of ``track --fit-shape``) scaled by ``--size`` onto the
+reference by inverse kinematics (least squares on the five reference joints, within the DOF
+bounds), refines that pose locally with ``combined``'s holding passes and compass, and
 runs a full ``combined`` fit from scratch. When the local refinement pulls the arms more than
 120 mm off the reference, or the full fit ends at a lower cost far from it, the cost itself
 prefers a wrong pose: the model, not the search, is what fails.
