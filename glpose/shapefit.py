@@ -85,9 +85,9 @@ OUTLIER_RATIO = 1.5  # a frame whose cost exceeds this times the median sits out
 # A later round's pose step, around the last pose, per body.
 POSE_REFINE = {"upper": REFINEMENT + (COMBINED_STEP,),
                "seated": SEATED_REFINEMENT + (SEATED_COMBINED_STEP,)}
-# What a shape step holds: every joint of the body stays as close as it can to where the last
-# pose step put it, re-solved by all its DOF (least squares: a segment that grows, grows about
-# its middle).
+# A shape step holds every joint of the body as close as it can to where the last pose step
+# put it, re-solved by all its DOF (ShapeEstimator.held_poses; least squares: a segment that
+# grows, grows about its middle).
 
 
 def shape_dof(body="upper"):
