@@ -243,7 +243,7 @@ class ShapeEstimator:
         body comes as close as it can to ``targets`` (F, J, 3), metres, by all the body's DOF
         (:func:`glpose.fitting.hold_joints`)."""
         skeleton = self.model.skeleton
-        joints, dofs = np.arange(len(skeleton.joint_names)), np.arange(skeleton.n_dof)
+        joints, dofs = np.arange(skeleton.n_joints), np.arange(skeleton.n_dof)
         bounds = dof_bounds(np.full(3, -np.inf), np.full(3, np.inf), skeleton)
         return np.array([hold_joints(view, pose[None], joints, target, dofs, bounds)[0]
                          for pose, target in zip(poses, targets)])
