@@ -5,6 +5,7 @@ temporary file in the target's folder and renamed over the target (``os.replace`
 crash never leaves a half-written result and an existing file survives a refused write.
 """
 
+import contextlib
 import json
 import os
 import tempfile
@@ -109,8 +110,13 @@ def temporary_path(path, suffix=None):
     suffix = os.path.splitext(path)[1] if suffix is None else suffix
     fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=f".tmp{suffix}",
                                dir=folder)
-    os.close(fd)
-    os.chmod(tmp, 0o644)
+    try:
+        os.close(fd)
+        os.chmod(tmp, 0o644)
+    except BaseException:  # a signal (Ctrl-C, SIGTERM) before the caller holds the name
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
     return tmp
 
 

@@ -616,3 +616,17 @@ def test_the_cli_boundary_names_what_went_wrong():
     assert user_message(cv2.error("bare")) == "OpenCV could not process the input: bare"
     assert user_message(ZeroDivisionError()) is None  # a bug keeps its traceback
     assert printable("cam\x1b[31m\nx") == "cam\\x1b[31m\\nx"
+
+
+def test_an_interrupted_temporary_path_leaves_no_file(tmp_path, monkeypatch):
+    """A signal (Ctrl-C, SIGTERM) while ``temporary_path`` makes its file removes it: the
+    caller never held the name, so nothing else could (a video writer's half MP4 otherwise)."""
+    from glpose import fileio
+
+    def interrupted(*args):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(fileio.os, "chmod", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        fileio.temporary_path(tmp_path / "overlay_cam1.mp4")
+    assert list(tmp_path.iterdir()) == []
