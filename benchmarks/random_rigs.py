@@ -29,8 +29,8 @@ MPJPE (mm), the share of poses with every joint within 50 mm, evaluations and se
 pose, and every failure (worst joint > 50 mm) with its cause (:func:`failure_cause`) and its
 kind: ``search`` when the true pose costs less than the fit (the optimiser missed it), ``cost``
 when the fit costs less (the fitness itself prefers the wrong pose, and no search can fix it).
-Where the fit reports a quality figure (``FitResult.quality``), how well its ``poor`` flag
-separates the failures from the good fits.
+Where the fit reports a quality figure (``FitResult.quality``), how well its ``poor`` flag,
+and the warning (``poor`` or ``doubtful``), separate the failures from the good fits.
 
 The share within 50 mm comes with its 95 % (Wilson) interval: over 50 poses it is about
 +-11 points wide, so a change that moves a seed by two or three poses has not been shown to
@@ -286,7 +286,7 @@ def main():
             row["kind"] = "search" if truth_cost < fit.cost else "cost"
         rows.append(row)
         flag = "" if quality is None else f" quality {quality['score']:.3f}" + (
-            " POOR" if quality["poor"] else "")
+            " POOR" if quality["poor"] else " doubtful" if quality.get("doubtful") else "")
         print(f"pose {i:3d}{f' repeat {repeat}' if args.repeats > 1 else ''} {family:<17} "
               f"{len(rig)} cams: MPJPE {error:6.1f} mm, worst "
               f"{worst:6.1f} mm, {fit.evaluations:5d} evals, {seconds:5.1f} s, cost "
@@ -353,9 +353,12 @@ def report(rows):
               f"pose): {len(failed) - search}/{len(failed)}")
     if rows and rows[0]["quality"] is not None:
         poor = np.array([r["quality"]["poor"] for r in rows])
+        warned = poor | np.array([bool(r["quality"].get("doubtful")) for r in rows])
         bad = ~good
-        print(f"quality flag: {poor[bad].sum()}/{bad.sum()} failures flagged, "
-              f"{poor[good].sum()}/{good.sum()} good fits flagged")
+        print(f"quality flag: {poor[bad].sum()}/{bad.sum()} failures flagged poor, "
+              f"{poor[good].sum()}/{good.sum()} good fits flagged poor; poor or doubtful (the "
+              f"warning): {warned[bad].sum()}/{bad.sum()} failures, {warned[good].sum()}/"
+              f"{good.sum()} good fits")
 
 
 if __name__ == "__main__":

@@ -21,6 +21,7 @@ from .config import config_text
 from .errors import InputError
 from .evaluator import Evaluator
 from .fileio import check_writable, refuse_existing, write_json, write_png, write_text_atomic
+from .fitness import quality_warning
 from .overlap import dump_paths, dump_pose
 from .pipeline import (
     FitOptions,
@@ -146,7 +147,7 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
     finally:
         if progress is not None:
             progress.close()
-    if fit.quality and fit.quality["poor"]:
-        log.warning("the fit looks poor (%s): check the overlap pictures before using it",
-                    "; ".join(fit.quality["reasons"]))
+    line = quality_warning(fit.quality)
+    if line:
+        log.warning("%s", line)
     return result, written

@@ -85,6 +85,14 @@ MIN_PART_SHARE = 0.01  # parts adding less than this share of the body's pixels 
 # 1.21), the failures' median 2.38; above 2.0 px, of the fits the rules above pass, were 5
 # failures (a facing half round on 4) and 1 of the 97 good fits. Chosen on all three seeds.
 POOR_OUTLINE_PX = 2.0
+# A fit the rules above pass is *doubtful* below this mean IoU: reported and warned about, but
+# not acted on (Fitter.recover runs on poor fits only, and Fitter.polish on the others, doubtful
+# ones included). The failures no poor rule sees are mostly near misses (the worst joint 52-89
+# mm off, a shoulder or a wrist) whose silhouettes are explained almost as well as a good fit's;
+# on benchmarks/random_rigs.py seeds 0 and 1 (2026-12-18: 100 fits, 20 failures, 7 of them not
+# poor) a mean IoU of at most 0.894 held 5 of those 7 and 4 of the 77 good fits not poor. Chosen
+# there, rounded up, before seeds 2 and 3 were looked at (the check: ARCHITECTURE, "Quality").
+DOUBTFUL_MEAN_IOU = 0.895
 
 
 # Outline pixels (a pixel with one of its 8 neighbours outside) per unit length of an edge
@@ -164,8 +172,26 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
                            f"{POOR_OUTLINE_PX} px")
         extra = {"outline_px": float(distance.mean()),
                  "outline_px_cameras": {n: float(d) for n, d in zip(names, distance)}}
+    doubts = []
+    if not reasons and iou.mean() < DOUBTFUL_MEAN_IOU:
+        doubts.append(f"mean IoU {iou.mean():.2f} < {DOUBTFUL_MEAN_IOU}")
     return {"score": float(iou.mean()), "worst_camera": names[worst],
             "worst_camera_iou": float(iou[worst]),
             "precision": float(o.sum() / max(m.sum(), 1.0)),
             "recall": float(o.sum() / max(t.sum(), 1.0)), **extra,
-            "parts": precision, "poor": bool(reasons), "reasons": reasons}
+            "parts": precision, "poor": bool(reasons), "reasons": reasons,
+            "doubtful": bool(doubts), "doubts": doubts}
+
+
+def quality_warning(quality):
+    """The warning line for a fit's :func:`quality_report` (without a frame or file name),
+    or None for a fit that is neither poor nor doubtful (or has no report)."""
+    if not quality:
+        return None
+    if quality.get("poor"):
+        return (f"the fit looks poor ({'; '.join(quality['reasons'])}): check the overlap "
+                "pictures before using it")
+    if quality.get("doubtful"):
+        return (f"the fit may be wrong ({'; '.join(quality['doubts'])}; fits like this are a "
+                "joint more than 5 cm off about half the time): check the overlap pictures")
+    return None

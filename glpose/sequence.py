@@ -69,6 +69,7 @@ from .fileio import (
     write_png,
     write_text_atomic,
 )
+from .fitness import quality_warning
 from .gltf import write_motion_glb
 from .overlap import contact_sheet, outline_image
 from .pipeline import FitOptions, MaskPreparation, check_fit_options, result_dict, search_bounds
@@ -664,9 +665,9 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                                       reinitialised=bool(reinit),
                                       pose_vector=[float(v) for v in fit.pose])
                     part.append(row)
-                    if fit.quality and fit.quality["poor"]:
-                        log.warning("frame %d: the fit looks poor (%s)", index,
-                                    "; ".join(fit.quality["reasons"]))
+                    line = quality_warning(fit.quality)
+                    if line:
+                        log.warning("frame %d: %s", index, line)
                     pose = fit.pose
                     frames_bar.update()
                 if overlays:
@@ -828,7 +829,7 @@ def confidence_columns(rows):
     """Per-frame confidence of a fit, as columns ``{name: values}`` for ``joints.csv``: the
     ``quality`` of each row (:func:`glpose.fitness.quality_report`): ``quality_score`` (mean
     camera IoU), ``quality_recall``, ``quality_outline_px`` (the outlines' mean distance),
-    ``poor`` (0/1) and ``<part>_precision`` for every body
+    ``poor`` and ``doubtful`` (0/1) and ``<part>_precision`` for every body
     part (empty where the part was hidden in every view and not judged); the seated body's
     leg parts where the rows have them."""
     parts = list(PARTS) + [p for p in LEG_PARTS
@@ -837,7 +838,8 @@ def confidence_columns(rows):
     columns = {"quality_score": [x.get("score") for x in q],
                "quality_recall": [x.get("recall") for x in q],
                "quality_outline_px": [x.get("outline_px") for x in q],
-               "poor": [x.get("poor") for x in q]}
+               "poor": [x.get("poor") for x in q],
+               "doubtful": [x.get("doubtful") for x in q]}
     for part in parts:
         columns[f"{part}_precision"] = [(x.get("parts") or {}).get(part) for x in q]
     return columns

@@ -793,6 +793,41 @@ def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels(gl_s
     assert "outline_px" not in quality_report(names, m, o, t, parts, m[None], o[None])
 
 
+def test_a_fit_between_poor_and_good_is_doubtful_and_warned_about(caplog):
+    """quality_report: a mean IoU under POOR_MEAN_IOU is poor, one in [POOR_MEAN_IOU,
+    DOUBTFUL_MEAN_IOU) doubtful (a weaker warning, never both), above it neither; the
+    commands' warning line says which."""
+    import logging
+
+    from glpose.commands.fit import warn_if_poor
+    from glpose.fitness import (
+        DOUBTFUL_MEAN_IOU,
+        POOR_MEAN_IOU,
+        quality_report,
+        quality_warning,
+    )
+
+    names, parts, t = ["a", "b"], ["torso"], np.array([1000, 1000])
+
+    def report(target_iou):  # model = silhouette in size, overlap o: IoU = o / (2000 - o)
+        o = np.full(2, round(2000 * target_iou / (1 + target_iou)))
+        return quality_report(names, t, o, t, parts, t[None], o[None])
+
+    good, doubtful, poor = (report(v) for v in (DOUBTFUL_MEAN_IOU + 0.01,
+                                                (POOR_MEAN_IOU + DOUBTFUL_MEAN_IOU) / 2,
+                                                POOR_MEAN_IOU - 0.01))
+    assert good["score"] > DOUBTFUL_MEAN_IOU > doubtful["score"] > POOR_MEAN_IOU > poor["score"]
+    assert (good["poor"], good["doubtful"], good["doubts"]) == (False, False, [])
+    assert not doubtful["poor"] and doubtful["doubtful"] and "mean IoU" in doubtful["doubts"][0]
+    assert poor["poor"] and not poor["doubtful"] and poor["doubts"] == []
+    assert quality_warning(good) is None and quality_warning(None) is None
+    assert "may be wrong" in quality_warning(doubtful)
+    assert "looks poor" in quality_warning(poor)
+    with caplog.at_level(logging.WARNING, logger="glpose"):
+        warn_if_poor(doubtful, "frame 3: ")
+    assert caplog.records[-1].getMessage().startswith("frame 3: the fit may be wrong (mean IoU")
+
+
 def test_a_fit_facing_backwards_is_turned_round(gl_session, model, rig, truth):
     """turned_round turns the torso half round with each limb where the other side's was and
     the head top where it was; recover() tries it first on a poor fit, and a fit facing

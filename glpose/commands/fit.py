@@ -11,7 +11,7 @@ from ..fileio import json_text
 from ..fitframe import FitSettings, fit_masks
 from ..fitframe import dump_files as dump_files  # re-exported: demo imports it from here
 from ..fitframe import write_dumps as write_dumps  # re-exported: demo imports it from here
-from ..fitness import FITNESSES
+from ..fitness import FITNESSES, quality_warning
 from ..fitting import SCHEDULES
 from ..pipeline import fit_silhouettes
 from ..progress import StageProgress
@@ -89,11 +89,11 @@ def add_parser(sub):
 
 
 def warn_if_poor(quality, where=""):
-    """One warning line on stderr when a fit's quality figure says it is poor."""
-    if quality and quality["poor"]:
-        logging.getLogger("glpose").warning(
-            "%sthe fit looks poor (%s): check the overlap pictures before using it",
-            where, "; ".join(quality["reasons"]))
+    """One warning line on stderr when a fit's quality figure says it is poor or doubtful
+    (:func:`glpose.fitness.quality_warning`)."""
+    line = quality_warning(quality)
+    if line:
+        logging.getLogger("glpose").warning("%s%s", where, line)
 
 
 def fit_with_args(ev, model, rig, masks, args):
