@@ -52,8 +52,8 @@ ATTEMPTS = ".glpose-batch-attempts"  # in a trial's output folder while a worker
 ENGINES = ("local", "ray")
 STATUSES = ("done", "resumed", "skipped", "failed")
 RETRIES = 1  # times a trial whose worker died is run again (resuming)
-COLUMNS = ("name", "status", "frames", "seconds", "quality_score", "poor_frames", "attempts",
-           "error", "out")  # of the summary, in this order
+COLUMNS = ("name", "status", "frames", "seconds", "quality_score", "poor_frames",
+           "doubtful_frames", "attempts", "error", "out")  # of the summary, in this order
 CLUSTER_HINT = 'pip install ".[cluster]" (or pip install "ray>=2.9")'
 RAY_STOP_S = 30.0  # seconds an interrupted batch waits for its cancelled Ray tasks' clean-up
 # Threads per worker. llvmpipe starts one rasteriser thread per core in every GL context
@@ -107,13 +107,14 @@ def _kept_rows(out):
 
 
 def figures(rows):
-    """``frames``, ``quality_score`` (mean ``quality.score``, None without any) and
-    ``poor_frames`` of a trial's result rows."""
+    """``frames``, ``quality_score`` (mean ``quality.score``, None without any),
+    ``poor_frames`` and ``doubtful_frames`` of a trial's result rows."""
     quality = [r.get("quality") or {} for r in rows if isinstance(r, dict)]
     scores = [q["score"] for q in quality if isinstance(q.get("score"), (int, float))]
     return {"frames": len(rows),
             "quality_score": sum(scores) / len(scores) if scores else None,
-            "poor_frames": sum(1 for q in quality if q.get("poor") is True)}
+            "poor_frames": sum(1 for q in quality if q.get("poor") is True),
+            "doubtful_frames": sum(1 for q in quality if q.get("doubtful") is True)}
 
 
 def error_text(exc):
@@ -133,7 +134,8 @@ def run_trial(job):
     -------
     dict
         A summary record: ``name``, ``status`` (done, resumed or failed), ``frames``,
-        ``quality_score``, ``poor_frames``, ``attempts``, ``seconds`` and, when failed,
+        ``quality_score``, ``poor_frames``, ``doubtful_frames``, ``attempts``, ``seconds`` and,
+        when failed,
         ``error``. Errors become a failed record; only interruptions (KeyboardInterrupt)
         propagate.
     """

@@ -129,28 +129,30 @@ def convergence_plot(stage_results, size=(1090, 320)):
 
 
 def _quality_series(rows):
-    """Time (s), mean IoU, worst-camera IoU, poor and reinitialised flags (F,) of result rows
-    (frame index where a row has no ``time_s``; NaN IoUs where it has no ``quality``)."""
-    t, mean, worst, poor, reinit = [], [], [], [], []
+    """Time (s), mean IoU, worst-camera IoU, poor, doubtful and reinitialised flags (F,) of
+    result rows (frame index where a row has no ``time_s``; NaN IoUs where it has no
+    ``quality``)."""
+    t, mean, worst, poor, doubtful, reinit = [], [], [], [], [], []
     for k, row in enumerate(rows):
         t.append(float(row.get("time_s", row.get("frame", k))))
         quality = row.get("quality") or {}
         mean.append(float(quality.get("score", np.nan)))
         worst.append(float(quality.get("worst_camera_iou", np.nan)))
         poor.append(bool(quality.get("poor", False)))
+        doubtful.append(bool(quality.get("doubtful", False)))
         reinit.append(bool(row.get("reinitialised", False)))
     return (np.array(t), np.array(mean), np.array(worst), np.array(poor, bool),
-            np.array(reinit, bool))
+            np.array(doubtful, bool), np.array(reinit, bool))
 
 
 def quality_figure(rows, size=(1090, 320)):
     """The matplotlib Figure of :func:`quality_plot` (for tests and notebooks): one axes whose
     lines are the mean IoU, the worst camera's IoU, then the two thresholds."""
-    from .fitness import POOR_CAMERA_IOU, POOR_MEAN_IOU
+    from .fitness import DOUBTFUL_MEAN_IOU, POOR_CAMERA_IOU, POOR_MEAN_IOU
 
     if not rows:
         raise ValueError("a quality plot needs at least one result row")
-    t, mean, worst, poor, reinit = _quality_series(rows)
+    t, mean, worst, poor, doubtful, reinit = _quality_series(rows)
     fig = _figure(*size)
     ax = _panel_axes(fig, 0, size[1], MARGINS[1] + LEGEND_WIDTH)
     ax.plot(t, mean, color=_colour(0), linewidth=1.5, marker="." if len(t) < 60 else None,
@@ -160,10 +162,15 @@ def quality_figure(rows, size=(1090, 320)):
                label=f"poor below {POOR_MEAN_IOU:g} (mean)")
     ax.axhline(POOR_CAMERA_IOU, color=_colour(1), linewidth=0.8, linestyle="--",
                label=f"poor below {POOR_CAMERA_IOU:g} (camera)")
+    ax.axhline(DOUBTFUL_MEAN_IOU, color=_colour(0), linewidth=0.8, linestyle=":",
+               label=f"doubtful below {DOUBTFUL_MEAN_IOU:g} (mean)")
     if poor.any():
         ax.plot(t[poor], np.where(np.isfinite(mean[poor]), mean[poor], 0.0), "x",
                 color=_colour(3), markersize=6, markeredgewidth=1.5,
                 label=f"poor fit ({poor.sum()} of {len(t)} frames)")
+    if doubtful.any():
+        ax.plot(t[doubtful], mean[doubtful], "o", color=_colour(2), markersize=5,
+                fillstyle="none", label=f"doubtful fit ({doubtful.sum()} of {len(t)} frames)")
     if reinit.any():
         ax.plot(t[reinit], np.full(reinit.sum(), 0.02), "^", color="0.4", markersize=5,
                 label=f"re-fitted from scratch ({reinit.sum()})")
@@ -181,15 +188,15 @@ def quality_figure(rows, size=(1090, 320)):
 def quality_plot(rows, size=(1090, 320)):
     """Image (h, w, 3) BGR uint8 of a tracked sequence's fit quality over time: per frame the
     mean IoU over the cameras and the worst camera's IoU (:func:`glpose.fitness.
-    quality_report`), their "poor" thresholds, the frames flagged poor and those re-fitted
-    from scratch.
+    quality_report`), their "poor" thresholds and the "doubtful" one, the frames flagged poor
+    or doubtful and those re-fitted from scratch.
 
     Parameters
     ----------
     rows : sequence of dict
         Result rows as ``results.jsonl`` holds them (:func:`glpose.pipeline.result_dict`
         plus ``frame``, ``time_s`` in seconds and ``reinitialised``); their ``quality`` gives
-        ``score``, ``worst_camera_iou`` and ``poor``.
+        ``score``, ``worst_camera_iou``, ``poor`` and ``doubtful``.
     size : (int, int)
         Width and height in pixels.
     """

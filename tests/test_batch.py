@@ -165,9 +165,9 @@ def test_settings_that_cannot_apply_are_errors(tmp_path, capsys, monkeypatch):
 
 def test_summary_figures():
     rows = [{"quality": {"score": 0.9, "poor": False}}, {"quality": {"score": 0.5, "poor": True}},
-            {"quality": None}]
-    assert batch.figures(rows) == {"frames": 3, "quality_score": pytest.approx(0.7),
-                                   "poor_frames": 1}
+            {"quality": None}, {"quality": {"score": 0.4, "poor": False, "doubtful": True}}]
+    assert batch.figures(rows) == {"frames": 4, "quality_score": pytest.approx(0.6),
+                                   "poor_frames": 1, "doubtful_frames": 1}
 
 def test_worker_threads(monkeypatch):
     monkeypatch.delenv("LP_NUM_THREADS", raising=False)

@@ -71,10 +71,10 @@ def test_convergence_plot_refuses_no_stages():
 def quality_rows(n=50):
     rows = []
     for k in range(n):
-        score = 0.9 - 0.4 * (k == 20)
+        score = 0.9 - 0.4 * (k == 20) - 0.3 * (k == 40)
         rows.append({"frame": 2 * k, "time_s": 2 * k / 25.0, "reinitialised": k == 21,
                      "quality": {"score": score, "worst_camera_iou": score - 0.1,
-                                 "poor": k == 20}})
+                                 "poor": k == 20, "doubtful": k == 40}})
     rows[30]["quality"] = None  # a row without its figure is a gap, not an error
     return rows
 
@@ -102,3 +102,7 @@ def test_quality_plot_draws_mean_and_worst_iou_and_the_poor_frames():
     at = ax.transData.transform((rows[5]["time_s"], rows[5]["quality"]["score"]))
     assert not colour_near(image, at, line_rgb(poor))  # only there
     assert "1 of 50" in poor.get_label()
+    doubtful = next(line for line in ax.lines if line.get_marker() == "o")
+    at = ax.transData.transform((rows[40]["time_s"], rows[40]["quality"]["score"]))
+    assert colour_near(image, at, line_rgb(doubtful), radius=6)  # the doubtful frame's ring
+    assert "1 of 50" in doubtful.get_label()

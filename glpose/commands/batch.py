@@ -56,6 +56,7 @@ def _line(r):
     quality = f", quality {r['quality_score']:.3f}" if r["quality_score"] is not None else ""
     seconds = f", {r['seconds']:.1f} s" if r["seconds"] else ""
     poor = f", {r['poor_frames']} poor" if r["poor_frames"] else ""
+    poor += f", {r['doubtful_frames']} doubtful" if r.get("doubtful_frames") else ""
     tries = f", {r['attempts']} attempts" if (r["attempts"] or 0) > 1 else ""
     error = f": {r['error']}" if r["error"] else ""
     return f"  {r['name']}: {r['status']}, {r['frames']} frames{seconds}{quality}{poor}{tries}" \
