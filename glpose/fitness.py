@@ -192,6 +192,6 @@ def quality_warning(quality):
         return (f"the fit looks poor ({'; '.join(quality['reasons'])}): check the overlap "
                 "pictures before using it")
     if quality.get("doubtful"):
-        return (f"the fit may be wrong ({'; '.join(quality['doubts'])}; fits like this are a "
-                "joint more than 5 cm off about half the time): check the overlap pictures")
+        return (f"the fit may be wrong ({'; '.join(quality['doubts'])}: between a poor fit and a "
+                "good one): check the overlap pictures")
     return None
