@@ -39,10 +39,14 @@ reused as it is (remove the folder to fit again with other options).
 with the true pose: on one frame's saved masks it poses the default shape (or a ``--shape``
 file, e.g. the ``shape.json`` of ``track --fit-shape``) scaled by ``--size`` onto the
 reference by inverse kinematics (least squares on the five reference joints, within the DOF
-bounds), refines that pose locally with ``combined``'s holding passes and compass, and
-runs a full ``combined`` fit from scratch. When the local refinement pulls the arms more than
-120 mm off the reference, or the full fit ends at a lower cost far from it, the cost itself
-prefers a wrong pose: the model, not the search, is what fails.
+bounds). The reference fixes only the arms and the neck, so the rest of that pose is a guess:
+the torso and (``--body seated``) the legs are then fitted *with the arms held* at the reference
+(the legs' hierarchy stages with the upper body visible, then three passes of the root blocks
+of the refinement, holding the neck, head and arm joints where they are, and of the leg
+blocks). A compass of every DOF (``combined``'s last stage) then refines that pose freely, and
+a full ``combined`` fit runs from scratch. When the free compass pulls the arms more than 120 mm
+off the reference, or the full fit ends at a lower cost far from it, the cost itself prefers a
+wrong pose: the model (or the silhouettes), not the search, is what fails.
 """
 
 import argparse
@@ -241,6 +245,35 @@ def cmd_held_out(args):
               f"{t[:, 2].mean():17.3f}  {t[:, 3].mean():14.3f}")
 
 
+ARM_HOLD_JOINTS = ("clavicle_neck", "head_base", "head_top", "l_shoulder", "r_shoulder",
+                   "l_elbow", "l_wrist", "r_elbow", "r_wrist")
+ARM_HOLD_DOFS = ("alpha1", "gamma1", "alpha2", "gamma2", "alpha3", "gamma3", "alpha5", "gamma5",
+                 "alpha6", "gamma6", "beta3", "alpha4", "beta6", "alpha7")
+
+
+def held_reference(fitter, pose, seated, passes=3):
+    """The torso (and the seated body's legs) fitted to the silhouettes with the neck, head
+    and arm joints held where ``pose`` puts them: the legs' hierarchy stages (the upper body
+    visible), then ``passes`` of the refinement's root blocks, holding those joints instead
+    of every joint below the root, and of its leg blocks. Returns the last FitResult."""
+    import dataclasses
+
+    from glpose.fitting import LEG_STAGES, REFINEMENT, SEATED_REFINEMENT
+
+    blocks = {s.name: s for s in (SEATED_REFINEMENT if seated else REFINEMENT)}
+    root = tuple(dataclasses.replace(blocks[name], hold=ARM_HOLD_JOINTS, hold_by=ARM_HOLD_DOFS)
+                 for name in ("refine root location", "refine root orientation"))
+    legs = tuple(blocks[name] for name in blocks if name.endswith(("thigh", "shank")))
+    if seated:
+        upper = ("torso", "head", "left_upper_arm", "left_lower_arm", "right_upper_arm",
+                 "right_lower_arm")
+        pose = fitter.run_stages(LEG_STAGES, pose, fitted=upper).pose
+    for _ in range(passes):
+        fit = fitter.run_stages(root + legs, pose)
+        pose = fit.pose
+    return fit
+
+
 def cmd_oracle(args):
     import dataclasses
 
@@ -249,8 +282,8 @@ def cmd_oracle(args):
     from glpose.body import BodyModel
     from glpose.calibration import load_rig
     from glpose.evaluator import Evaluator
-    from glpose.fitting import COMPASS, REFINEMENT, SEATED_COMPASS, SEATED_REFINEMENT, Fitter
-    from glpose.hull import crop_to_upper_body
+    from glpose.fitting import COMPASS, SEATED_COMPASS, Fitter
+    from glpose.hull import SilhouetteTest, crop_to_upper_body
     from glpose.pipeline import MaskPreparation, fit_silhouettes, search_bounds
     from glpose.segment import load_mask, mask_path
     from glpose.shape import SubjectShape
@@ -287,25 +320,29 @@ def cmd_oracle(args):
                 lambda x: (model.joint_positions(x[None])[0][rows] - target).ravel(),
                 x0, bounds=(lo, hi))
             best = fit if best is None or fit.cost < best.cost else best
-        fitter = Fitter(ev, model, (lo, hi), fitness="xor", seed=0)
-        stages = SEATED_REFINEMENT + (SEATED_COMPASS,) if seated else REFINEMENT + (COMPASS,)
-        refined = fitter.run_stages(stages, best.x)
+        fitter = Fitter(ev, model, (lo, hi), fitness="xor", seed=0,
+                        hull=SilhouetteTest(prepare.rig, masks))
+        held = held_reference(fitter, best.x, seated)
+        refined = fitter.run_stages((SEATED_COMPASS if seated else COMPASS,), held.pose)
         full, _, _ = fit_silhouettes(ev, model, prepare.rig, masks)
         print(f"frame {args.frame}, {args.body} body, "
               f"{'the shape of ' + args.shape if args.shape else 'default shape'} x{args.size}"
               + (f" (head x{args.head})" if args.head != 1 else "") + ", "
               + ("no crop" if args.no_crop or seated
                  else f"crop {args.below:+.2f} m below the waist"))
-        print("pose                         xor cost   elbow and wrist errors (mm)")
-        print(f"reference by IK              {fitter.costs(best.x[None], None)[0]:8.3f}   "
-              f"{errors(best.x)}")
-        print(f"refined from the reference   {refined.cost:8.3f}   {errors(refined.pose)}")
-        print(f"combined from scratch        {full.cost:8.3f}   {errors(full.pose)}")
+        rows_out = [("reference by IK", fitter.costs(best.x[None], None)[0], best.x),
+                    (f"torso{' and legs' if seated else ''} fitted, arms held", held.cost,
+                     held.pose),
+                    ("free compass from there", refined.cost, refined.pose),
+                    ("combined from scratch", full.cost, full.pose)]
+        print(f"{'pose':34s}xor cost   elbow and wrist errors (mm)")
+        for label, cost, pose in rows_out:
+            print(f"{label:34s}{cost:8.3f}   {errors(pose)}")
         J = model.joint_positions(refined.pose[None])[0][rows]
         drift = 1000.0 * max(np.linalg.norm(J[names.index(j)] - points[j]) for j in ARM_JOINTS)
         if drift > 120.0:
             verdict = (f"the cost pulls the arms off the reference (up to {drift:.0f} mm in a "
-                       "local refinement): the model fails, not the search")
+                       "free compass): the model fails, not the search")
         elif full.cost <= refined.cost:
             verdict = "the cost prefers the wrong pose: the model fails, not the search"
         else:
