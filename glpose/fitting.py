@@ -538,6 +538,9 @@ class Fitter:
         self.optimiser = optimiser if optimiser is not None else PSOOptimiser()
         self.restart_budget = int(restart_budget)
         self.evaluations = 0
+        # The evaluation count a schedule's compasses may not take the fit past (None: no
+        # limit); fit() sets it so that the whole fit keeps to FIT_BUDGET.
+        self.compass_limit = None
         self.coarse_evaluations = 0
 
     # --- objective -------------------------------------------------------------------
@@ -771,6 +774,9 @@ class Fitter:
         to ``results`` and returns the new pose."""
         if isinstance(group[0], CompassStage):
             for stage in group:
+                if self.compass_limit is not None:  # the whole fit keeps to its budget
+                    room = self.compass_limit - self.evaluations - compass_overrun(stage.moves)
+                    stage = replace(stage, budget=max(0, min(stage.budget, room)))
                 pose, out = self._compass(stage, pose)
                 results.append(out)
             return pose
@@ -871,12 +877,21 @@ class Fitter:
         of DOF not yet optimised (default: the centre of the bounds for the root, zero angles
         clipped to the bounds). The result carries its :meth:`assess` ``quality``; a poor fit
         is recovered (:meth:`recover`), and one that is not poor, then or after its recovery,
-        polished (:meth:`polish`), both within :data:`FIT_BUDGET`."""
+        polished (:meth:`polish`), both within :data:`FIT_BUDGET`; the schedule's compasses
+        too stop short of it (:attr:`compass_limit`)."""
         stages = get_schedule(method, self.model.body)
         if start_pose is None:
             start_pose = default_start(self.bounds)
         coarse0 = self.coarse_evaluations
-        fit = self.run_stages(stages, start_pose, batched=batched)
+        budget = SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
+        # The schedule's compasses stop where the rest of the fit (the final counts and the
+        # assessment) would pass the budget: a schedule's swarms run as long as eq. 10 says,
+        # and on random rigs one fit in a hundred ended 40-60 evaluations past it.
+        self.compass_limit = self.evaluations + budget - (len(self.whole) + 2)
+        try:
+            fit = self.run_stages(stages, start_pose, batched=batched)
+        finally:
+            self.compass_limit = None
         fit.quality = self.assess(fit.pose)
         if self.restart_budget and any(s.screen for s in stages):
             if fit.quality["poor"]:

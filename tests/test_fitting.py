@@ -793,6 +793,26 @@ def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels(gl_s
     assert "outline_px" not in quality_report(names, m, o, t, parts, m[None], o[None])
 
 
+def test_the_schedule_compasses_stop_at_the_fits_budget(gl_session, model, rig, truth):
+    """Fitter.compass_limit (set by fit() to keep the whole fit within FIT_BUDGET) cuts a
+    schedule's compass short: the same compass from the same start spends hundreds of
+    evaluations without it and no more than the limit allows with it."""
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    start = truth.vector.copy()
+    start[[DOF_INDEX["alpha3"], DOF_INDEX["alpha6"]]] += np.radians(25.0)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        free = Fitter(ev, model, bounds, seed=0).run_stages((COMPASS,), start)
+        fitter = Fitter(ev, model, bounds, seed=0)
+        fitter.evaluations = 500  # as if the schedule's swarms had spent that much
+        fitter.compass_limit = 560
+        capped = fitter.run_stages((COMPASS,), start)
+    assert free.evaluations > 150, free.evaluations
+    assert capped.evaluations <= 61 and fitter.evaluations <= 561  # + the final counts
+    assert free.cost < capped.cost  # it did stop early
+
+
 def test_a_fit_between_poor_and_good_is_doubtful_and_warned_about(caplog):
     """quality_report: a mean IoU under POOR_MEAN_IOU is poor, one in [POOR_MEAN_IOU,
     DOUBTFUL_MEAN_IOU) doubtful (a weaker warning, never both), above it neither; the
