@@ -135,9 +135,8 @@ def run_trial(job):
     dict
         A summary record: ``name``, ``status`` (done, resumed or failed), ``frames``,
         ``quality_score``, ``poor_frames``, ``doubtful_frames``, ``attempts``, ``seconds`` and,
-        when failed,
-        ``error``. Errors become a failed record; only interruptions (KeyboardInterrupt)
-        propagate.
+        when failed, ``error``. Errors become a failed record; only interruptions
+        (KeyboardInterrupt) propagate.
     """
     out = Path(job.out)
     os.makedirs(out, exist_ok=True)

@@ -91,7 +91,7 @@ POOR_OUTLINE_PX = 2.0
 # mm off, a shoulder or a wrist) whose silhouettes are explained almost as well as a good fit's;
 # on benchmarks/random_rigs.py seeds 0 and 1 (2026-12-18: 100 fits, 20 failures, 7 of them not
 # poor) a mean IoU of at most 0.894 held 5 of those 7 and 4 of the 77 good fits not poor. Chosen
-# there, rounded up, before seeds 2 and 3 were looked at (the check: ARCHITECTURE, "Quality").
+# there, rounded up, before seeds 2-5 were scored (ARCHITECTURE.md, "Doubtful fits").
 DOUBTFUL_MEAN_IOU = 0.895
 
 

@@ -147,7 +147,7 @@ def _quality_series(rows):
 
 def quality_figure(rows, size=(1090, 320)):
     """The matplotlib Figure of :func:`quality_plot` (for tests and notebooks): one axes whose
-    lines are the mean IoU, the worst camera's IoU, then the two thresholds."""
+    lines are the mean IoU, the worst camera's IoU, then the three thresholds."""
     from .fitness import DOUBTFUL_MEAN_IOU, POOR_CAMERA_IOU, POOR_MEAN_IOU
 
     if not rows:
