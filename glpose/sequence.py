@@ -898,7 +898,8 @@ def _write_outputs(out, settings, model, up, rows, sheets, fps, rig, name):
     to_gltf = export_rotation(up, "y")  # glTF is Y-up whatever --export-up says
     glb = write_motion_glb(out / "motion.glb", model, poses, times, level=settings.level,
                            to_gltf=to_gltf, overwrite=overwrite)
-    quality = [{"iou": r["quality"]["score"], "poor": r["quality"]["poor"]}
+    quality = [{"iou": r["quality"]["score"], "poor": r["quality"]["poor"],
+                "doubtful": bool(r["quality"].get("doubtful"))}
                if r.get("quality") else None for r in rows]
     written += [glb, write_viewer(out / "viewer.html", glb, viewer_cameras(rig, to_gltf),
                                   quality, title=f"glpose track: {name}",

@@ -22,6 +22,7 @@ from glpose.viewer import LICENSE, viewer_cameras, write_viewer
 
 BACKGROUND = (30, 34, 40)  # RGB of the viewer's background, 0x1e2228 (tools/viewer/src)
 POOR_RED = (255, 107, 107)  # RGB of the "poor fit" text, #ff6b6b (glpose/viewer/viewer.html)
+DOUBTFUL_AMBER = (255, 194, 102)  # of the "may be wrong" text, #ffc266
 SIZE = (800, 600)  # browser window, pixels
 BROWSERS = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable", "chrome")
 
@@ -43,7 +44,8 @@ def scene(tmp_path_factory):
     glb = write_motion_glb(folder / "motion.glb", model, poses, times, level=1)
     rig = load_rig(asset_path("rigs", "studio.toml"))
     cameras = viewer_cameras(rig, gltf_rotation(model.up))
-    quality = [{"iou": 0.91, "poor": False}, {"iou": 0.42, "poor": True}, None]
+    quality = [{"iou": 0.91, "poor": False}, {"iou": 0.42, "poor": True},
+               {"iou": 0.89, "poor": False, "doubtful": True}]
     page = write_viewer(folder / "viewer.html", glb, cameras, quality, title="arm <test>")
     return folder, glb, rig, cameras, page
 
@@ -85,7 +87,9 @@ def test_the_page_embeds_the_glb_cameras_quality_and_licence(scene):
     assert base64.b64decode(parser.scripts["glpose-glb"]) == open(glb, "rb").read()
     data = json.loads(parser.scripts["glpose-data"])
     assert [c["name"] for c in data["cameras"]] == rig.names
-    assert data["quality"] == [{"iou": 0.91, "poor": False}, {"iou": 0.42, "poor": True}, None]
+    assert data["quality"] == [{"iou": 0.91, "poor": False, "doubtful": False},
+                               {"iou": 0.42, "poor": True, "doubtful": False},
+                               {"iou": 0.89, "poor": False, "doubtful": True}]
     assert "three.js" in parser.comments[0] and LICENSE.read_text().strip() in parser.comments[0]
     assert "Permission is hereby granted" in parser.comments[0]
     assert "arm &lt;test&gt;" in open(page, encoding="utf-8").read()
@@ -168,7 +172,7 @@ def near(image, rgb, tol=12):
 
 def test_the_browser_shows_the_body_centred_and_the_frame_parameter_moves_the_arm(scene):
     folder, _, _, _, page = scene
-    first, raised = screenshots(Path(page), [0, 1], folder)
+    first, raised, doubtful = screenshots(Path(page), [0, 1, 2], folder)
     h, w = first.shape[:2]
     assert (w, h) == SIZE
     centre = (slice(int(0.2 * h), int(0.8 * h)), slice(int(0.25 * w), int(0.75 * w)))
@@ -186,3 +190,6 @@ def test_the_browser_shows_the_body_centred_and_the_frame_parameter_moves_the_ar
     bar = (slice(int(0.9 * h), h), slice(None))
     assert near(raised[bar], POOR_RED, 40).sum() > 30, "frame 1's 'poor fit' label is missing"
     assert near(first[bar], POOR_RED, 40).sum() == 0, "frame 0 is not poor but shows red"
+    assert near(doubtful[bar], DOUBTFUL_AMBER, 30).sum() > 30, "frame 2's 'may be wrong' is missing"
+    assert near(doubtful[bar], POOR_RED, 40).sum() == 0, "frame 2 is doubtful, not poor"
+    assert near(raised[bar], DOUBTFUL_AMBER, 30).sum() == 0, "frame 1 is poor, not doubtful"

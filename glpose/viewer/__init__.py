@@ -133,7 +133,8 @@ def _check_quality(quality, frames):
         if isinstance(iou, bool) or not isinstance(iou, (int, float, np.floating)) \
                 or not math.isfinite(iou):  # fmt: skip
             raise ValueError(f"quality[{i}]['iou'] must be a finite number, got {iou!r}")
-        out.append({"iou": float(iou), "poor": bool(q["poor"])})
+        out.append({"iou": float(iou), "poor": bool(q["poor"]),
+                    "doubtful": bool(q.get("doubtful", False))})
     return out
 
 
@@ -194,8 +195,9 @@ def write_viewer(path, glb_path_or_bytes, cameras=(), quality=None, title="glpos
     cameras : list of dict
         Capture cameras in the glTF frame (module docstring; :func:`viewer_cameras`).
     quality : list of (dict or None), optional
-        One entry per animation key frame: ``{"iou": float, "poor": bool}``, or None where
-        the frame has no figure; None shows no quality at all.
+        One entry per animation key frame: ``{"iou": float, "poor": bool}`` and optionally
+        ``"doubtful": bool`` (:func:`glpose.fitness.quality_report`), or None where the frame
+        has no figure; None shows no quality at all.
     title : str
         Shown at the top left and as the page title.
     frustum_depth : float

@@ -6,7 +6,7 @@
 //   <script id="glpose-data" type="application/json">         {cameras, quality, frustum_depth}
 // cameras: [{name, centre: [3], rotation: [[3] x 3] camera->world (columns: camera x right,
 //   y down, z forward), K: [[3] x 3] pixels, width, height}], all in the glTF frame, metres;
-// quality: one {iou, poor} or null per animation key frame, or null.
+// quality: one {iou, poor, doubtful} or null per animation key frame, or null.
 // URL: #frame=N or ?frame=N opens paused at key frame N (0-based).
 import {
   AnimationMixer,
@@ -165,8 +165,9 @@ function start(gltf, data) {
     ui.time.textContent = `t = ${state.time.toFixed(3)} s   frame ${state.frame + 1} / ${n}`;
     const q = data.quality ? data.quality[state.frame] : null;
     if (q) {
-      ui.quality.textContent = `IoU ${Number(q.iou).toFixed(3)}${q.poor ? '  poor fit' : ''}`;
-      ui.quality.className = q.poor ? 'poor' : '';
+      const flag = q.poor ? '  poor fit' : q.doubtful ? '  may be wrong' : '';
+      ui.quality.textContent = `IoU ${Number(q.iou).toFixed(3)}${flag}`;
+      ui.quality.className = q.poor ? 'poor' : q.doubtful ? 'doubtful' : '';
     } else {
       ui.quality.textContent = 'quality: n/a';
       ui.quality.className = '';
