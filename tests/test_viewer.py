@@ -117,6 +117,8 @@ def test_hostile_names_cannot_close_the_script_and_bad_input_is_refused(scene, t
     assert json.loads(parser.scripts["glpose-data"])["cameras"][0]["name"] == evil["name"]
     with pytest.raises(FileExistsError):
         write_viewer(page, glb, [])
+    gaps = scripts_of(write_viewer(tmp_path / "n.html", glb, cameras, [None, None, None]))
+    assert json.loads(gaps.scripts["glpose-data"])["quality"] == [None, None, None]
     with pytest.raises(ValueError, match="one entry per frame of the motion \\(3\\)"):
         write_viewer(tmp_path / "q.html", glb, cameras, [None, None])
     with pytest.raises(ValueError, match="finite"):
