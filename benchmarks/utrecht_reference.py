@@ -245,29 +245,25 @@ def cmd_held_out(args):
               f"{t[:, 2].mean():17.3f}  {t[:, 3].mean():14.3f}")
 
 
-ARM_HOLD_JOINTS = ("clavicle_neck", "head_base", "head_top", "l_shoulder", "r_shoulder",
-                   "l_elbow", "l_wrist", "r_elbow", "r_wrist")
-ARM_HOLD_DOFS = ("alpha1", "gamma1", "alpha2", "gamma2", "alpha3", "gamma3", "alpha5", "gamma5",
-                 "alpha6", "gamma6", "beta3", "alpha4", "beta6", "alpha7")
-
-
 def held_reference(fitter, pose, seated, passes=3):
     """The torso (and the seated body's legs) fitted to the silhouettes with the neck, head
     and arm joints held where ``pose`` puts them: the legs' hierarchy stages (the upper body
-    visible), then ``passes`` of the refinement's root blocks, holding those joints instead
-    of every joint below the root, and of its leg blocks. Returns the last FitResult."""
+    visible), then ``passes`` of the refinement's root blocks, holding only their upper-body
+    joints (not the legs'), and of its leg blocks. Returns the last FitResult."""
     import dataclasses
 
+    from glpose.body import PART_NAMES
     from glpose.fitting import LEG_STAGES, REFINEMENT, SEATED_REFINEMENT
+    from glpose.skeleton import DOF_INDEX, JOINT_INDEX
 
     blocks = {s.name: s for s in (SEATED_REFINEMENT if seated else REFINEMENT)}
-    root = tuple(dataclasses.replace(blocks[name], hold=ARM_HOLD_JOINTS, hold_by=ARM_HOLD_DOFS)
-                 for name in ("refine root location", "refine root orientation"))
+    root = tuple(dataclasses.replace(
+        blocks[name], hold=tuple(j for j in blocks[name].hold if j in JOINT_INDEX),
+        hold_by=tuple(d for d in blocks[name].hold_by if d in DOF_INDEX))  # the upper body's
+        for name in ("refine root location", "refine root orientation"))
     legs = tuple(blocks[name] for name in blocks if name.endswith(("thigh", "shank")))
     if seated:
-        upper = ("torso", "head", "left_upper_arm", "left_lower_arm", "right_upper_arm",
-                 "right_lower_arm")
-        pose = fitter.run_stages(LEG_STAGES, pose, fitted=upper).pose
+        pose = fitter.run_stages(LEG_STAGES, pose, fitted=PART_NAMES).pose
     for _ in range(passes):
         fit = fitter.run_stages(root + legs, pose)
         pose = fit.pose

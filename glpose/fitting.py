@@ -883,11 +883,10 @@ class Fitter:
         if start_pose is None:
             start_pose = default_start(self.bounds)
         coarse0 = self.coarse_evaluations
-        budget = SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
         # The schedule's compasses stop where the rest of the fit (the final counts and the
         # assessment) would pass the budget: a schedule's swarms run as long as eq. 10 says,
         # and on random rigs one fit in a hundred ended 40-60 evaluations past it.
-        self.compass_limit = self.evaluations + budget - (len(self.whole) + 2)
+        self.compass_limit = self.evaluations + self._fit_budget() - self._closing_evaluations()
         try:
             fit = self.run_stages(stages, start_pose, batched=batched)
         finally:
@@ -1034,9 +1033,19 @@ class Fitter:
         when :attr:`evaluations` was ``evals0``, may still spend: what keeps the whole fit
         within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`), and the step within ``cap``,
         less room for the last kept pose's counts and assessment (:meth:`_keep_if_better`)."""
-        budget = SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
+        budget = self._fit_budget()
         room = budget - fit.evaluations if cap is None else min(cap, budget - fit.evaluations)
-        return room - (self.evaluations - evals0) - (len(self.whole) + 2)
+        return room - (self.evaluations - evals0) - self._closing_evaluations()
+
+    def _fit_budget(self):
+        """The evaluations a whole fit may spend: :data:`FIT_BUDGET`, or
+        :data:`SEATED_FIT_BUDGET` for a body with legs."""
+        return SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
+
+    def _closing_evaluations(self):
+        """Evaluations kept back for a pose's final counts and its :meth:`assess` (the whole
+        body, the torso alone and the body without each other part)."""
+        return len(self.whole) + 2
 
     def _limb_screen(self, pose, limbs, left, preselect=LIMB_PRESELECT):
         """Fit one of the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of
