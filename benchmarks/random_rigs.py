@@ -259,7 +259,7 @@ def main():
         with Evaluator(model, rig, scale=args.scale, ctx=ctx,
                        draw_fixed_once=not args.draw_everything) as ev:
             ev.set_observed(masks)
-            fit, _, _ = fit_silhouettes(ev, model, rig, masks, args.method,
+            fit, _, bounds = fit_silhouettes(ev, model, rig, masks, args.method,
                                         seed=args.seed + i + REPEAT_SEED_STEP * repeat,
                                         particles=args.particles, coarse=args.coarse)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
@@ -281,6 +281,8 @@ def main():
                "cost": fit.cost,
                "quality": quality,
                "truth_cost": truth_cost,
+               "root_in_box": bool(np.all((bounds[0, :3] <= truth[:3])
+                                          & (truth[:3] <= bounds[1, :3]))),
                "cause": failure_cause(fit.pose, truth, per) if worst > 50 else None}
         if row["cause"]:  # which of the two: the search missed, or the fitness misleads
             row["kind"] = "search" if truth_cost < fit.cost else "cost"
@@ -346,6 +348,9 @@ def report(rows):
                   f"{r['cause']}, MPJPE {r['mpjpe_mm']:.0f} mm, {r['kind']} (cost "
                   f"{r['cost']:.3f}, truth {r['truth_cost']:.3f})")
     failed = [r for r in rows if r["cause"]]
+    outside = [r for r in rows if not r.get("root_in_box", True)]
+    print(f"the true root outside the search box (hull.root_bounds): {len(outside)} poses, "
+          f"{sum(bool(r['cause']) for r in outside)} of them failed")
     if failed:
         search = sum(r["kind"] == "search" for r in failed)
         print(f"failures the search missed (the true pose costs less than the fit): {search}/"

@@ -5,14 +5,23 @@
 2. Carve a voxel visual hull around it: a voxel is kept when it projects inside the silhouette
    (dilated by a few pixels for segmentation noise) in every camera that sees it, and all
    cameras but one (at least two) see it: space outside most views is unknown, not occupied.
-3. The head top is the highest point along world up of the hull's largest connected part (a few
-   cameras leave "ghost" blobs apart from the body that every view explains: 3 voxels 1.4 m from
-   the body and 0.6 m above the head on a random 3-camera rig). An upright to leaning seated
-   torso puts the root (waist) ``H = torso + neck + head`` below it, give or take the lean: the
-   root height band is ``[top - H - 0.15, top - H + 0.15]`` m. Horizontally the root lies within
-   the hull's footprint in the band from ``top - H`` to ``top - H + 0.3`` m (the lower torso),
-   plus a 5 cm margin, and within 0.35 m of the triangulated centroid (four views leave "ghost"
-   volumes in a visual hull; the upper body's centroid is never far from the waist).
+3. The body is the hull's connected part nearest the triangulated centroid (a few cameras
+   leave "ghost" blobs apart from the body that every view explains: 3 voxels 1.4 m from the
+   body and 0.6 m above the head on a random 3-camera rig; on random 3- and 4-camera rigs,
+   ghosts larger than the body 0.9-1.3 m from it). The head top is its highest point along
+   world up.
+   An upright to leaning seated torso puts the root (waist) ``H = torso + neck + head`` below
+   it, give or take the lean: the root height band is ``[top - H - 0.15, top - H + 0.15]`` m.
+   A hand raised above the head lifts the top, and a torso bent far forward lowers the head:
+   for silhouettes of the upper body alone, the band also reaches over where the centroid puts
+   the waist, ``0.15 H`` to ``0.60 H`` below it (the upper body's silhouette centroid lay
+   0.20-0.53 H above the waist over 300 poses of ``benchmarks/random_rigs.py``, arms raised and
+   torsos bent included, and 0.57 H with both arms straight overhead; the top's band missed the
+   waist in 15 of those poses, and a ghost larger than the body in 2 more). Horizontally the root
+   lies within the body's footprint in the band's lower part (the lower torso), plus a 5 cm
+   margin, and within 0.45 m of the triangulated centroid (four views leave "ghost" volumes in
+   a visual hull; the upper body's centroid is never far from the waist, though a torso bent
+   50 degrees forward with a hand raised puts it 0.4 m ahead).
 """
 
 import itertools
@@ -24,8 +33,9 @@ from scipy import ndimage
 VOXEL = 0.03  # metres: hull voxel size
 HALF_EXTENT = 1.2  # metres: half side of the carved cube around the triangulated centroid
 DILATE_PX = 3  # pixels: tolerance of the carving to silhouette noise
-HEIGHT_SLACK = 0.15  # metres: root height band half-width (covers ~40 deg of forward lean)
-CENTROID_RADIUS = 0.35  # metres: max horizontal distance of the root from the centroid
+HEIGHT_SLACK = 0.15  # metres: root height band half-width (short of a 40 deg forward bend)
+CENTROID_RADIUS = 0.45  # metres: max horizontal distance of the root from the centroid
+CENTROID_HEIGHT = (0.15, 0.60)  # the waist lies this much (times H) below an upper body's centroid
 MARGIN = 0.05  # metres: added around the horizontal footprint
 COARSE = 3  # visual_hull: fine voxels per side of the coarse cells it rules out first
 SPLAT_DILATE_MAX_PX = 8  # splat: disks up to this radius by one dilation per radius (measured
@@ -220,17 +230,30 @@ def largest_component(points, voxel=VOXEL):
     points = np.asarray(points, float)
     if len(points) == 0:
         return points
-    index = np.rint((points - points.min(axis=0)) / voxel).astype(np.int64)
-    grid = np.zeros(index.max(axis=0) + 1, bool)
-    grid[tuple(index.T)] = True
-    labels, n = ndimage.label(grid, structure=np.ones((3, 3, 3), bool))
-    if n <= 1:
-        return points
-    label = labels[tuple(index.T)]
+    label = _labels(points, voxel)
     return points[label == np.argmax(np.bincount(label)[1:]) + 1]
 
 
-def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
+def nearest_component(points, centre, voxel=VOXEL):
+    """The points (M, 3) of the 26-connected part of voxel centres ``points`` (N, 3) on a
+    grid of side ``voxel`` that holds the point nearest ``centre`` (3,), in their order."""
+    points = np.asarray(points, float)
+    if len(points) == 0:
+        return points
+    label = _labels(points, voxel)
+    return points[label == label[np.argmin(np.linalg.norm(points - centre, axis=1))]]
+
+
+def _labels(points, voxel):
+    """Connected-part label (N,) of each voxel centre (:func:`scipy.ndimage.label`)."""
+    index = np.rint((points - points.min(axis=0)) / voxel).astype(np.int64)
+    grid = np.zeros(index.max(axis=0) + 1, bool)
+    grid[tuple(index.T)] = True
+    labels, _ = ndimage.label(grid, structure=np.ones((3, 3, 3), bool))
+    return labels[tuple(index.T)]
+
+
+def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0), legs=False):
     """Root location search box from the silhouettes (module docstring).
 
     Parameters
@@ -239,6 +262,9 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
     masks : list of (h, w) bool, in rig order, at the cameras' resolution
     shape : glpose.shape.SubjectShape
     up : (3,) world up
+    legs : bool
+        The silhouettes show the legs too (the seated body): their centroid says nothing
+        about the waist's height, and only the head top's band is used.
 
     Returns
     -------
@@ -247,21 +273,24 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0)):
     """
     up = np.asarray(up, float) / np.linalg.norm(up)
     centre = triangulate_centroids(rig, masks)
-    hull = largest_component(visual_hull(rig, masks, centre))
+    hull = nearest_component(visual_hull(rig, masks, centre), centre)
     if len(hull) < 10:
         raise ValueError("the silhouettes do not intersect in 3-D: check the calibration, its "
                          "units and the masks' camera names")
     height = hull @ up
     H = shape.torso_length + shape.neck_length + shape.head_height
     top = height.max()
-    band = (height >= top - H - HEIGHT_SLACK) & (height <= top - H + 0.3)
+    z_lo, z_hi = top - H - HEIGHT_SLACK, top - H + HEIGHT_SLACK
+    if not legs:  # where the centroid puts the waist: a raised hand or a deep bend
+        c = centre @ up
+        z_lo, z_hi = min(z_lo, c - CENTROID_HEIGHT[1] * H), max(z_hi, c - CENTROID_HEIGHT[0] * H)
+    band = (height >= z_lo) & (height <= z_hi - HEIGHT_SLACK + 0.3)  # the lower torso
     footprint = hull[band] if band.sum() >= 5 else hull
     # horizontal extent of the footprint, height band along up; combine in world axes
     flat = footprint - np.outer(footprint @ up, up)
     c_flat = centre - (centre @ up) * up
     lo_h = np.maximum(flat.min(0) - MARGIN, c_flat - CENTROID_RADIUS)
     hi_h = np.minimum(flat.max(0) + MARGIN, c_flat + CENTROID_RADIUS)
-    z_lo, z_hi = top - H - HEIGHT_SLACK, top - H + HEIGHT_SLACK
     # the world-axis box around (horizontal box corners) x (height band along up)
     corners = np.array(list(itertools.product(*zip(lo_h, hi_h))))  # 8 x 3
     corners -= np.outer(corners @ up, up)

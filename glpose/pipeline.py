@@ -87,7 +87,7 @@ def search_bounds(rig, masks, model):
     """(2, D) search box of the model's skeleton: the anatomical angle ranges (the torso's
     facing ``beta0`` over the full circle: no assumption about where the cameras stand) and
     the root box from the silhouettes' visual hull."""
-    lo, hi = root_bounds(rig, masks, model.shape, model.up)
+    lo, hi = root_bounds(rig, masks, model.shape, model.up, legs=model.skeleton.has_legs)
     return dof_bounds(lo, hi, model.skeleton)
 
 

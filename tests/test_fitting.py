@@ -120,9 +120,44 @@ def test_root_bounds_from_silhouettes_contain_the_root(gl_session, model, rig, t
     for masks, pose in zip(render(gl_session, model, rig, poses), poses):
         lo, hi = root_bounds(rig, masks, model.shape, model.up)
         assert (lo <= pose[:3]).all() and (pose[:3] <= hi).all()
-        assert (hi - lo).max() < 0.8  # a useful box, not the whole room
+        assert (hi - lo).max() < 0.95  # a useful box, not the whole room
         c = triangulate_centroids(rig, masks)
         assert np.linalg.norm((c - pose[:3])[:2]) < 0.25
+
+
+@pytest.mark.parametrize("name, dofs", [
+    ("both arms straight overhead", {"alpha3": 160, "alpha4": 0, "gamma3": 0, "alpha6": 160,
+                                     "alpha7": 0, "gamma6": 0}),
+    ("the torso bent 45 degrees forward", {"alpha0": 45}),
+    ("bent 50 degrees, a hand raised", {"alpha0": 50, "alpha3": 150, "alpha4": 0}),
+])
+def test_root_bounds_hold_the_waist_when_the_head_is_not_the_top(gl_session, model, rig, truth,
+                                                                  name, dofs):
+    """A raised hand lifts the hull's top above the head, and a deep bend lowers the head: the
+    head top's band alone missed the waist in all three (by 4 mm, 86 mm and 157 mm); the
+    band then reaches over where the upper body's centroid puts the waist."""
+    pose = truth.vector.copy()
+    for dof, degrees in dofs.items():
+        pose[DOF_INDEX[dof]] = np.radians(degrees)
+    masks = render(gl_session, model, rig, pose)[0]
+    lo, hi = root_bounds(rig, masks, model.shape, model.up)
+    assert (lo <= pose[:3]).all() and (pose[:3] <= hi).all(), name
+    assert (hi - lo).max() < 0.95  # a useful box, not the whole room
+
+
+def test_nearest_component_is_the_body_not_a_larger_ghost():
+    """On random 3- and 4-camera rigs the visual hull held ghosts larger than the body, 0.9 to
+    1.3 m from it: the root box takes the connected part nearest the silhouettes' centroid."""
+    from glpose.hull import VOXEL, largest_component, nearest_component
+
+    axis = np.arange(0, 0.3, VOXEL)
+    body = np.stack(np.meshgrid(axis, axis, axis[:5], indexing="ij"), -1).reshape(-1, 3)
+    ghost = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3) + [1.2, 0, 0]
+    points = np.concatenate([ghost, body])
+    assert len(largest_component(points)) == len(ghost)
+    near = nearest_component(points, centre=np.array([0.1, 0.1, 0.05]))
+    np.testing.assert_array_equal(near, body)
+    assert len(nearest_component(points[:0], np.zeros(3))) == 0
 
 
 @pytest.mark.parametrize("coarse", [False, True], ids=["fine", "coarse"])
@@ -1074,7 +1109,7 @@ def test_a_ghost_blob_above_the_head_does_not_lift_the_root_box(gl_session, mode
     assert body[:, 2].max() < head[2] + 0.1  # ... and not in its largest part
     lo, hi = root_bounds(rig, haunted, model.shape, rig.up)
     assert np.all(truth.vector[:3] >= lo) and np.all(truth.vector[:3] <= hi)
-    assert hi[2] - lo[2] < 0.35
+    assert hi[2] - lo[2] < 0.45
 
 
 @pytest.mark.parametrize("body", ["upper", "seated"])
