@@ -260,8 +260,8 @@ def main():
                        draw_fixed_once=not args.draw_everything) as ev:
             ev.set_observed(masks)
             fit, _, bounds = fit_silhouettes(ev, model, rig, masks, args.method,
-                                        seed=args.seed + i + REPEAT_SEED_STEP * repeat,
-                                        particles=args.particles, coarse=args.coarse)
+                                             seed=args.seed + i + REPEAT_SEED_STEP * repeat,
+                                             particles=args.particles, coarse=args.coarse)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
