@@ -22,7 +22,7 @@ from glpose.fitting import (
     get_schedule,
     hold_joints,
 )
-from glpose.hull import SilhouetteTest, root_bounds, triangulate_centroids
+from glpose.hull import HEIGHT_SLACK, SilhouetteTest, root_bounds, triangulate_centroids
 from glpose.pipeline import fit_silhouettes, mpjpe, search_bounds
 from glpose.resources import asset_path
 from glpose.skeleton import DOF_INDEX, DOF_NAMES, JOINT_INDEX, Pose, dof_bounds
@@ -143,6 +143,9 @@ def test_root_bounds_hold_the_waist_when_the_head_is_not_the_top(gl_session, mod
     lo, hi = root_bounds(rig, masks, model.shape, model.up)
     assert (lo <= pose[:3]).all() and (pose[:3] <= hi).all(), name
     assert (hi - lo).max() < 0.95  # a useful box, not the whole room
+    # silhouettes with legs (the seated body): their centroid is no guide, the band is the top's
+    lo, hi = root_bounds(rig, masks, model.shape, model.up, legs=True)
+    assert hi[2] - lo[2] == pytest.approx(2 * HEIGHT_SLACK)
 
 
 def test_nearest_component_is_the_body_not_a_larger_ghost():
