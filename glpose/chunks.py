@@ -30,7 +30,7 @@ from .calibration import load_rig_checked, world_up
 from .config import CONFIG_FILE, config_text
 from .errors import InputError
 from .fileio import json_text, refuse_existing, write_text_atomic
-from .pipeline import MaskPreparation, check_fit_options
+from .pipeline import MaskPreparation, check_fit_options, load_ignore_masks
 from .sequence import (
     RESULTS,
     SHAPE_FILE,
@@ -142,6 +142,7 @@ def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="
                          "would be saved twice); save the masks with a plain glpose track run")
     rig = load_rig_checked(settings.calib, settings.units, settings.size)
     up = world_up(settings.up, rig)
+    ignore = load_ignore_masks(settings.ignore, rig) if settings.ignore else None
     source = FrameSource(settings, rig)
     source.close()
     parts = split_frames(source.indices, chunks, overlap)
@@ -163,7 +164,7 @@ def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="
     if settings.fit_shape:
         if not reuse_shape:
             start = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
-            fit = estimate_shape(settings, rig, up, start, source.indices, progress)
+            fit = estimate_shape(settings, rig, up, start, source.indices, progress, ignore)
             os.makedirs(out, exist_ok=True)
             fit.shape.save(out / SHAPE_FILE, overwrite=overwrite)
         shape_path = str((out / SHAPE_FILE).resolve())

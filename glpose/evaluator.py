@@ -60,6 +60,7 @@ GROUP = 64  # local_size_x of skin.comp and count.comp
 DRAWS_PER_CHUNK = 16  # instanced draws per chunk, each flushed: binning overlaps rasterising
 FIXED_SLOTS = 8  # groups per batch whose fixed parts are drawn once (fixed-part atlas tiles / C)
 FIXED_MEMORY_LIMIT = 64 * 2**20  # bytes of the fixed-part atlas's depth buffer
+IGNORED_TEXEL = 128  # observed-texture value of an ignored pixel (set_ignored; count.comp)
 FIXED_DEPTH = 0.5  # depth of every fixed-part fragment (the fixed atlas is cleared to 1)
 COARSE_MIN_ROWS = 120  # the coarse fidelity halves the scale only while every image keeps these
 # The coarse fidelity's level-0 skin lies this share of the way from its limit points (which
@@ -126,13 +127,19 @@ def triangle_joints(joints, weights, triangles, n_joints):
     return used[np.asarray(triangles)].any(axis=1)
 
 
-def outline_pixels(mask):
+def outline_pixels(mask, ignored=None):
     """Pixels of a (h, w) bool mask with one of their 8 neighbours outside it; the image's
     edge is not an outline (a silhouette cut by it is cut for the model too: OpenCV's
-    erosion treats what lies beyond the border as inside)."""
-    inside = np.asarray(mask, bool).astype(np.uint8)
-    interior = cv2.erode(inside, np.ones((3, 3), np.uint8))
-    return int(np.count_nonzero(inside)) - int(np.count_nonzero(interior))
+    erosion treats what lies beyond the border as inside), nor is the edge of the
+    ``ignored`` pixels (:meth:`Evaluator.set_ignored`): only a neighbour outside both counts."""
+    inside = np.asarray(mask, bool)
+    if ignored is None:
+        outside = ~inside
+    else:
+        ignored = np.asarray(ignored, bool)
+        inside, outside = inside & ~ignored, ~inside & ~ignored
+    near = cv2.dilate(outside.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+    return int(np.count_nonzero(inside & near))
 
 
 def split_triangles(transforms, tri_joints):
@@ -243,7 +250,10 @@ class Evaluator:
     observed_pixels : (C,) int64
         Observed silhouette pixels T_c at the evaluated resolution (:meth:`set_observed`).
     observed_masks : (C, h, w) bool or None
-        The observed silhouettes as uploaded (OpenCV rows, ``(w, h)`` = :attr:`tile_size`).
+        The observed silhouettes as counted (OpenCV rows, ``(w, h)`` = :attr:`tile_size`),
+        ignored pixels left out.
+    ignore_masks : (C, h, w) bool or None
+        The pixels neither count judges (:meth:`set_ignored`), as :attr:`observed_masks`.
     profile : bool
         When True, :meth:`evaluate` waits for the GPU after each stage and stores seconds per
         stage in :attr:`last_timings`: ``kinematics`` (CPU), ``upload_skin``, ``draw``,
@@ -311,7 +321,8 @@ class Evaluator:
         self.profile, self.last_timings = False, {}
         self.observed_pixels = np.zeros(len(self.cameras), dtype=np.int64)
         self.observed_outline = np.zeros(len(self.cameras), dtype=np.int64)
-        self.observed_masks = None
+        self.observed_masks = self.ignore_masks = None
+        self._ignore_source = self._observed_source = None
         self._owns_ctx = ctx is None
         self.ctx = create_context() if ctx is None else ctx
         info = self.ctx.info
@@ -453,6 +464,7 @@ class Evaluator:
                         cull=self.cull, draw_fixed_once=self.draw_fixed_once,
                         cage_share=share)
         try:
+            out.set_ignored(self._ignore_source)
             out.set_observed(masks)
         except BaseException:
             out.release()
@@ -471,6 +483,51 @@ class Evaluator:
 
     # --- observed silhouettes -------------------------------------------------------------
 
+    def _per_camera(self, masks, what, allow_missing=False):
+        """``masks`` (a dict by camera name or a sequence in rig order) as a list in rig order;
+        with ``allow_missing`` a dict may leave cameras out (None for them)."""
+        names = [c.name for c in self.cameras]
+        if isinstance(masks, dict):
+            missing, extra = [n for n in names if n not in masks], sorted(set(masks) - set(names))
+            if (missing and not allow_missing) or extra:
+                raise ValueError(f"{what} masks must be given for exactly the cameras {names}; "
+                                 f"missing {missing}, unknown {extra}")
+            return [masks.get(n) for n in names]
+        masks = list(masks)
+        if len(masks) != len(names):
+            raise ValueError(f"expected {len(names)} {what} masks (cameras {names}), "
+                             f"found {len(masks)}")
+        return masks
+
+    def set_ignored(self, masks):
+        """Pixels of each camera that neither count judges (beyond the paper): a static
+        object the segmentation keeps (a chair, a rig post) or one that hides the person.
+        There the observed silhouette is not counted in ``T_c``, the model's pixels are not
+        counted in its area, and so no pixel there enters the overlap either: eq. 9 and the
+        ``xor`` cost are taken over the rest of the image. It applies to the silhouettes
+        observed from then on and to those observed now (they are uploaded again).
+
+        Parameters
+        ----------
+        masks : dict of str to (h, w) array, sequence of (h, w) arrays in rig order, or None
+            As for :meth:`set_observed` (non-zero = ignored); a dict may leave cameras out,
+            and a None entry (or ``masks`` None) ignores nothing in that camera.
+        """
+        self._check_open()
+        if masks is None:
+            self._ignore_source = self.ignore_masks = None
+        else:
+            masks = self._per_camera(masks, "ignore", allow_missing=True)
+            tw, th = self.tile_size
+            layers = np.zeros((len(self.cameras), th, tw), dtype=bool)
+            for layer, mask, cam in zip(layers, masks, self.cameras):
+                if mask is not None:
+                    layer[: cam.height, : cam.width] = prepare_mask(mask, cam.size, cam.name)
+            self._ignore_source = masks
+            self.ignore_masks = layers if layers.any() else None
+        if self._observed_source is not None:
+            self.set_observed(self._observed_source)
+
     def set_observed(self, masks):
         """Upload the observed silhouettes, one per camera (once per frame).
 
@@ -488,29 +545,29 @@ class Evaluator:
             :attr:`observed_pixels`.
         """
         self._check_open()
-        names = [c.name for c in self.cameras]
-        if isinstance(masks, dict):
-            missing, extra = [n for n in names if n not in masks], sorted(set(masks) - set(names))
-            if missing or extra:
-                raise ValueError(f"observed masks must be given for exactly the cameras {names}; "
-                                 f"missing {missing}, unknown {extra}")
-            masks = [masks[n] for n in names]
-        masks = list(masks)
-        if len(masks) != len(names):
-            raise ValueError(f"expected {len(names)} observed masks (cameras {names}), "
-                             f"found {len(masks)}")
+        masks = self._per_camera(masks, "observed")
         tw, th = self.tile_size
-        layers = np.zeros((len(names), th, tw), dtype=np.uint8)
-        for layer, mask, cam in zip(layers, masks, self.cameras):
-            layer[: cam.height, : cam.width] = prepare_mask(mask, cam.size, cam.name) * 255
+        inside = np.zeros((len(masks), th, tw), dtype=bool)
+        for layer, mask, cam in zip(inside, masks, self.cameras):
+            layer[: cam.height, : cam.width] = prepare_mask(mask, cam.size, cam.name)
+        ignored = self.ignore_masks
+        if ignored is not None:
+            inside &= ~ignored
+        # the texture: 255 = silhouette, IGNORED_TEXEL = ignored (count.comp), 0 = background
+        layers = inside.astype(np.uint8) * 255
+        if ignored is not None:
+            layers[ignored] = IGNORED_TEXEL
         activate(self.ctx)
         self._observed.write(layers.tobytes())
         self._has_observed = True
-        self.observed_masks = layers > 0
-        self.observed_pixels = self.observed_masks.sum(axis=(1, 2)).astype(np.int64)
+        self._observed_source = masks
+        self.observed_masks = inside
+        self.observed_pixels = inside.sum(axis=(1, 2)).astype(np.int64)
         self.observed_outline = np.array(  # within each camera's image, not its tile
-            [outline_pixels(m[: c.height, : c.width])
-             for m, c in zip(self.observed_masks, self.cameras)], dtype=np.int64)
+            [outline_pixels(m[: c.height, : c.width],
+                            None if ignored is None else g[: c.height, : c.width])
+             for m, g, c in zip(inside, ignored if ignored is not None else inside,
+                                self.cameras)], dtype=np.int64)
         return self.observed_pixels
 
     # --- evaluation -----------------------------------------------------------------------
@@ -803,6 +860,7 @@ class Evaluator:
         has_fixed = bool((slots >= 0).any())
         uniforms = {"tile_size": self.tile_size, "tiles_per_row": self._layout[0],
                     "has_observed": self._has_observed, "covered_below": self._covered_below,
+                    "has_ignored": self._has_observed and self.ignore_masks is not None,
                     "n_cameras": C, "count_offset": count_offset, "depth": 0, "observed": 1,
                     "has_fixed": has_fixed, "fixed_depth": 2,
                     "fixed_tiles_per_row": self._fixed[0] if has_fixed else 1,

@@ -28,6 +28,7 @@ from .pipeline import (
     MaskPreparation,
     check_fit_options,
     fit_silhouettes,
+    load_ignore_masks,
     load_masks,
     result_dict,
 )
@@ -118,12 +119,14 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
     check_writable(out, overwrite)
     up = world_up(settings.up, rig)
     shape = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
-    prepare = MaskPreparation(rig, up, shape if settings.crop else None)
+    ignore = load_ignore_masks(settings.ignore, rig) if settings.ignore else None
+    prepare = MaskPreparation(rig, up, shape if settings.crop else None, ignore)
     masks = prepare(load_masks(settings.masks, rig))
     rig = prepare.rig
     model = BodyModel(shape, up=up, max_level=settings.level, body=settings.body)
     try:
         with Evaluator(model, rig, level=settings.level, scale=settings.scale) as ev:
+            ev.set_ignored(prepare.ignore)
             ev.set_observed(masks)
             fit, counts, _ = fit_silhouettes(ev, model, rig, masks, settings.method,
                                              settings.fitness, settings.particles,

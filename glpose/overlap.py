@@ -2,8 +2,8 @@
 overlap figures of eq. 9, and the visual debugging dumps.
 
 Dump colours (RGB): observed only = blue, model only = red, both = white, neither = black, so
-a perfect fit is a white figure on black; with a camera image the model's outline is drawn in
-green over it.
+a perfect fit is a white figure on black; ignored pixels (``--ignore``) are grey and count in
+no figure; with a camera image the model's outline is drawn in green over it.
 """
 
 import os
@@ -18,6 +18,7 @@ OBSERVED_ONLY = (40, 110, 255)  # RGB
 MODEL_ONLY = (230, 40, 40)
 BOTH = (255, 255, 255)
 OUTLINE = (0, 255, 0)
+IGNORED = (96, 96, 96)
 _ASPECT_TOLERANCE = 0.02  # relative; a mask of another size must keep the camera's aspect
 
 
@@ -95,7 +96,7 @@ def _figure_lines(name, model, observed):
             f"model {f['model']}  observed {f['observed']}"]
 
 
-def overlap_image(model, observed, name=""):
+def overlap_image(model, observed, name="", ignored=None):
     """One camera's overlap picture: observed-only, model-only and both pixels in three colours.
 
     Parameters
@@ -105,6 +106,9 @@ def overlap_image(model, observed, name=""):
     name : str
         Camera name, written in the top-left corner with the figures of
         :func:`overlap_figures`.
+    ignored : (h, w) bool, optional
+        Pixels no count judges (:meth:`glpose.evaluator.Evaluator.set_ignored`): grey, and
+        left out of the figures.
 
     Returns
     -------
@@ -113,10 +117,15 @@ def overlap_image(model, observed, name=""):
     model, observed = np.asarray(model, bool), np.asarray(observed, bool)
     if model.shape != observed.shape:
         raise ValueError(f"model {model.shape} and observed {observed.shape} masks differ in size")
+    if ignored is not None:
+        ignored = np.asarray(ignored, bool)
+        model, observed = model & ~ignored, observed & ~ignored
     out = np.zeros(model.shape + (3,), np.uint8)
     out[observed & ~model] = OBSERVED_ONLY
     out[model & ~observed] = MODEL_ONLY
     out[model & observed] = BOTH
+    if ignored is not None:
+        out[ignored] = IGNORED
     return _label(out, _figure_lines(name, model, observed))
 
 
@@ -177,7 +186,7 @@ def dump_paths(out_dir, names, images=False, prefix="overlap_"):
 
 
 def dump_overlaps(out_dir, names, model_masks, observed_masks, images=None, overwrite=False,
-                  prefix="overlap_"):
+                  prefix="overlap_", ignored=None):
     """Write the overlap picture of every camera and a side-by-side sheet of them.
 
     Parameters
@@ -194,6 +203,8 @@ def dump_overlaps(out_dir, names, model_masks, observed_masks, images=None, over
         shows the model outline over it, and the sheet gets a second row of them.
     overwrite : bool
         Replace existing files; otherwise nothing is written when any target exists.
+    ignored : sequence of (h, w) bool, optional
+        Per camera, the pixels no count judges (:func:`overlap_image`).
 
     Returns
     -------
@@ -205,7 +216,9 @@ def dump_overlaps(out_dir, names, model_masks, observed_masks, images=None, over
     images = list(images) if images is not None else [None] * len(names)
     if not len(names) == len(model_masks) == len(observed_masks) == len(images):
         raise ValueError("names, model masks, observed masks and images differ in number")
-    pictures = [overlap_image(m, o, n) for n, m, o in zip(names, model_masks, observed_masks)]
+    ignored = list(ignored) if ignored is not None else [None] * len(names)
+    pictures = [overlap_image(m, o, n, g)
+                for n, m, o, g in zip(names, model_masks, observed_masks, ignored)]
     outlines = [(n, outline_image(m, im, n, o))
                 for n, m, o, im in zip(names, model_masks, observed_masks, images)
                 if im is not None]
@@ -261,4 +274,7 @@ def dump_pose(evaluator, pose, out_dir, observed=None, images=None, visible=None
         obs = [prepare_mask(m, c.size, c.name) for m, c in zip(seq, cams)]
     if isinstance(images, dict):
         images = [images.get(n) for n in names]
-    return dump_overlaps(out_dir, names, model, obs, images, overwrite, prefix)
+    ignored = evaluator.ignore_masks
+    if ignored is not None:
+        ignored = [ignored[i, : c.height, : c.width] for i, c in enumerate(cams)]
+    return dump_overlaps(out_dir, names, model, obs, images, overwrite, prefix, ignored)

@@ -12,7 +12,7 @@ from .errors import InputError
 from .fitness import per_camera_report
 from .fitting import Fitter, get_schedule
 from .hull import SilhouetteTest, crop_to_upper_body, root_bounds
-from .segment import load_mask
+from .segment import load_ignore_mask, load_mask
 from .skeleton import SEATED, Pose, dof_bounds
 
 
@@ -25,7 +25,8 @@ class FitOptions:
     the fit itself: the ``body`` model (``"upper"``, the paper's 20 DOF; ``"seated"``, with
     legs, 28 DOF), schedule ``method``, ``fitness``, swarm size ``particles``, ``seed``,
     evaluator ``scale`` and subdivision ``level``, and ``coarse``, whether the schedule's
-    coarse stages run at the coarse fidelity (:func:`fit_silhouettes`).
+    coarse stages run at the coarse fidelity (:func:`fit_silhouettes`), and ``ignore``, a
+    folder of ``<camera>.png`` masks of the pixels no fit judges (:func:`load_ignore_masks`).
     :class:`glpose.fitframe.FitSettings` and :class:`glpose.sequence.TrackSettings` add what
     each command reads and writes."""
 
@@ -42,6 +43,7 @@ class FitOptions:
     scale: float = 0.5
     level: int = DEFAULT_LEVEL
     coarse: bool = False
+    ignore: str = None
 
 
 def check_fit_options(options, crop=False):
@@ -81,6 +83,37 @@ def load_masks(folder, rig):
                              f"{', '.join(n + '.png' for n in rig.names)})", path)
         masks.append(load_mask(path, camera, require_person=True))
     return masks
+
+
+def load_ignore_masks(folder, rig):
+    """``{camera name: (h, w) bool}`` from ``folder/<camera name>.png`` (white = ignored:
+    :meth:`glpose.evaluator.Evaluator.set_ignored`), one file per camera that has anything to
+    ignore: a camera without a file ignores nothing. A static rig's mask is painted once, as
+    motion-capture systems mask what their cameras see that is not the subject.
+
+    Raises
+    ------
+    InputError
+        If the folder is missing or holds no PNG, a PNG is named for no camera of the rig, a
+        file is unreadable or of another size than its camera's image, or it ignores the
+        whole image.
+    """
+    if not os.path.isdir(folder):
+        raise InputError("ignore-mask folder not found", folder)
+    files = sorted(p for p in os.listdir(folder) if p.lower().endswith(".png"))
+    if not files:
+        raise InputError("no <camera>.png ignore masks in this folder (cameras: "
+                         f"{', '.join(rig.names)})", folder)
+    cameras = {c.name: c for c in rig}
+    out = {}
+    for name in files:
+        path = os.path.join(folder, name)
+        camera = cameras.get(name[:-4])
+        if camera is None:
+            raise InputError(f"an ignore mask named for no camera of the rig (cameras: "
+                             f"{', '.join(rig.names)})", path)
+        out[camera.name] = load_ignore_mask(path, camera)
+    return out
 
 
 def search_bounds(rig, masks, model):
@@ -189,15 +222,24 @@ class MaskPreparation:
         World up (default the rig's, else +z), for the crop.
     crop_shape : glpose.shape.SubjectShape, optional
         Crop below the waist of this subject; None keeps the whole silhouette.
+    ignore : dict of {camera name: (h, w) bool}, optional
+        Pixels of the observed images that no fit judges (:func:`load_ignore_masks`). They
+        are undistorted as the silhouettes are (:attr:`ignore`, for
+        :meth:`glpose.evaluator.Evaluator.set_ignored`) and added to every prepared
+        silhouette before the crop, so that the visual hull and the search box keep what an
+        ignored object may hide; the evaluator then counts neither there.
 
     Attributes
     ----------
     rig : glpose.calibration.Rig
         The pinhole cameras the prepared masks belong to (same K, pose and size).
     undistorters : dict of {camera name: Undistorter}
+    ignore : list of (h, w) bool or None
+        The undistorted ignore masks in rig order (all False for a camera without one), or
+        None when nothing is ignored.
     """
 
-    def __init__(self, rig, up=None, crop_shape=None):
+    def __init__(self, rig, up=None, crop_shape=None, ignore=None):
         from .calibration import Rig
         from .undistort import undistorters
 
@@ -206,6 +248,13 @@ class MaskPreparation:
         self.rig = Rig([self.undistorters[c.name].camera for c in rig],
                        up=up if up is not None else rig.up, source=rig.source)
         self.up = self.rig.up if self.rig.up is not None else np.array([0.0, 0.0, 1.0])
+        self.ignore = None
+        if ignore:
+            unknown = sorted(set(ignore) - set(rig.names))
+            if unknown:
+                raise ValueError(f"ignore masks for cameras {unknown} not in the rig")
+            self.ignore = [self.undistorters[c.name].mask(ignore[c.name]) if c.name in ignore
+                           else np.zeros((c.height, c.width), bool) for c in rig]
 
     def __call__(self, masks):
         """Prepared masks (list of (h, w) bool, rig order) of one frame's observed masks: a
@@ -213,6 +262,8 @@ class MaskPreparation:
         if isinstance(masks, dict):
             masks = [masks[c.name] for c in self.source]
         out = [self.undistorters[c.name].mask(m) for c, m in zip(self.source, masks)]
+        if self.ignore is not None:
+            out = [m | g for m, g in zip(out, self.ignore)]
         if self.crop_shape is not None:
             out, _ = crop_to_upper_body(self.rig, out, self.crop_shape, self.up)
         return out

@@ -383,27 +383,43 @@ def _holds(path, mask):
     return image is not None and np.array_equal(image > 127, np.asarray(mask, bool))
 
 
+def _read_mask(path, camera, what="mask"):
+    """A mask PNG as (h, w) bool (white = set), checked against ``camera.size``."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{what} of camera {camera.name!r} not found", path)
+    image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    if image is None:
+        raise InputError("not a readable image", path)
+    if image.shape[1::-1] != tuple(camera.size):
+        raise InputError(f"{what} is {image.shape[1]}x{image.shape[0]} but camera "
+                         f"{camera.name!r} is {camera.size[0]}x{camera.size[1]}", path)
+    return image > 127
+
+
 def load_mask(path, camera, require_person=False):
     """A mask file as (h, w) bool (white = person), checked against ``camera.size``.
 
     An all-white or inverted mask (:func:`silhouette_problem`) is an InputError naming the
     file; with ``require_person`` so is an empty one.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"mask of camera {camera.name!r} not found", path)
-    image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-    if image is None:
-        raise InputError("not a readable image", path)
-    if image.shape[1::-1] != tuple(camera.size):
-        raise InputError(f"mask is {image.shape[1]}x{image.shape[0]} but camera {camera.name!r} "
-                         f"is {camera.size[0]}x{camera.size[1]}", path)
-    mask = image > 127
+    mask = _read_mask(path, camera)
     problem = silhouette_problem(mask)
     if require_person and not mask.any():
         problem = "the silhouette is empty"
     if problem:
         raise InputError(problem, path)
+    return mask
+
+
+def load_ignore_mask(path, camera):
+    """An ignore mask file as (h, w) bool (white = ignored:
+    :meth:`glpose.evaluator.Evaluator.set_ignored`), checked against ``camera.size``; one that
+    ignores the whole image is an InputError naming the file."""
+    mask = _read_mask(path, camera, "ignore mask")
+    if mask.all():
+        raise InputError("the ignore mask covers the whole image, which leaves this camera "
+                         "nothing to fit: leave the camera out of the rig instead", path)
     return mask
 
 

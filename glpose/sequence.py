@@ -72,7 +72,14 @@ from .fileio import (
 from .fitness import quality_warning
 from .gltf import write_motion_glb
 from .overlap import contact_sheet, outline_image
-from .pipeline import FitOptions, MaskPreparation, check_fit_options, result_dict, search_bounds
+from .pipeline import (
+    FitOptions,
+    MaskPreparation,
+    check_fit_options,
+    load_ignore_masks,
+    result_dict,
+    search_bounds,
+)
 from .plot import quality_plot
 from .segment import (
     Segmenter,
@@ -137,7 +144,7 @@ class TrackSettings(FitOptions):
 # poses, and save_masks (the finished frames' masks were saved, or not, by that run).
 RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up", "segment",
                    "backdrop", "background", "frames", "no_crop", "shape", "body", "method",
-                   "fitness",
+                   "fitness", "ignore",
                    "particles", "seed", "scale", "level", "save_masks", "fit_shape",
                    "shape_rounds", "fps")
 
@@ -150,7 +157,8 @@ def result_settings(settings, rig=None, shape=None, files=()):
     out = {"glpose_version": __version__}
     for key in RESULT_SETTINGS:
         value = getattr(settings, key)
-        if key in ("calib", "masks", "video_dir", "shape", "save_masks") and value is not None:
+        if key in ("calib", "masks", "video_dir", "shape", "save_masks", "ignore") \
+                and value is not None:
             value = os.path.abspath(value)
         elif isinstance(value, dict):
             value = {k: os.path.abspath(v) for k, v in sorted(value.items())}
@@ -575,14 +583,25 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None, 
     up = world_up(settings.up, rig)
     shape = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
     model = BodyModel(shape, up=up, max_level=settings.level, body=settings.body)
+    ignore = load_ignore_masks(settings.ignore, rig) if settings.ignore else None
     source = FrameSource(settings, rig)
     try:
-        return _run(settings, out, overwrite, resume, progress, rig, up, model, source, config)
+        return _run(settings, out, overwrite, resume, progress, rig, up, model, source, config,
+                    ignore)
     finally:
         source.close()
 
 
-def _run(settings, out, overwrite, resume, progress, rig, up, model, source, config):
+def ignore_files(settings, rig):
+    """The ignore-mask files of ``settings.ignore`` (:func:`load_ignore_masks`), for the
+    inputs digest."""
+    if not settings.ignore:
+        return []
+    return [os.path.join(settings.ignore, f"{c.name}.png") for c in rig
+            if os.path.isfile(os.path.join(settings.ignore, f"{c.name}.png"))]
+
+
+def _run(settings, out, overwrite, resume, progress, rig, up, model, source, config, ignore):
     n = len(source)
     fps = frame_rate(settings, source)
     if settings.smooth:  # the cutoff against this sequence's rate, before any work
@@ -605,11 +624,12 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
         model = BodyModel(SubjectShape.load(out / SHAPE_FILE), up=up, max_level=settings.level,
                           body=settings.body)
     elif settings.fit_shape:
-        fit = estimate_shape(settings, rig, up, model.shape, source.indices, progress)
+        fit = estimate_shape(settings, rig, up, model.shape, source.indices, progress, ignore)
         os.makedirs(out, exist_ok=True)
         fit.shape.save(out / SHAPE_FILE, overwrite=overwrite)
         model = BodyModel(fit.shape, up=up, max_level=settings.level, body=settings.body)
-    recorded = result_settings(settings, rig, model.shape, source.files())
+    recorded = result_settings(settings, rig, model.shape,
+                               source.files() + ignore_files(settings, rig))
     part = PartFile.resume(part_path, recorded, rig.names) if leftover and resume else None
     try:
         done = part.rows if part is not None else []
@@ -619,7 +639,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
             # a resumed run's frame in flight may have saved its masks: compared when saved
             for index in source.indices[len(done) + (part is not None):]:
                 refuse_existing([mask_path(settings.save_masks, c.name, index) for c in rig])
-        prepare = MaskPreparation(rig, up, None if no_crop(settings) else model.shape)
+        prepare = MaskPreparation(rig, up, None if no_crop(settings) else model.shape, ignore)
         pinhole = prepare.rig
         undist = prepare.undistorters
         os.makedirs(out, exist_ok=True)
@@ -639,6 +659,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
         with Evaluator(model, pinhole, level=settings.level, scale=settings.scale) as ev, \
                 Evaluator(model, pinhole, level=DEFAULT_LEVEL, scale=1.0, ctx=ev.ctx) as full, \
                 contextlib.ExitStack() as stack:
+            ev.set_ignored(prepare.ignore)
             tracker = Tracker(ev, model, pinhole, settings.fitness, settings.seed, progress,
                               particles=settings.particles, coarse=settings.coarse)
             tracker.restore(part.rows)
@@ -753,11 +774,12 @@ def no_crop(settings):
     return settings.no_crop or settings.body != "upper"
 
 
-def estimate_shape(settings, rig, up, start, indices, progress=None):
+def estimate_shape(settings, rig, up, start, indices, progress=None, ignore=None):
     """The subject's shape (:class:`glpose.shapefit.ShapeEstimator`) from ``settings.fit_shape``
     of the selected frame ``indices`` (:func:`spread_frames`), their silhouettes prepared as
     tracking prepares them (:class:`glpose.pipeline.MaskPreparation`, cropped for the ``start``
-    shape unless ``settings.no_crop``).
+    shape unless ``settings.no_crop``; ``ignore`` the loaded ignore masks of
+    ``settings.ignore``, :func:`glpose.pipeline.load_ignore_masks`).
 
     Returns
     -------
@@ -770,13 +792,13 @@ def estimate_shape(settings, rig, up, start, indices, progress=None):
         For ``--segment mog2`` (its background model needs every frame, not a few spread
         over the sequence) or more than :data:`MAX_SHAPE_FRAMES` frames.
     """
-    prepare = MaskPreparation(rig, up, None if no_crop(settings) else start)
+    prepare = MaskPreparation(rig, up, None if no_crop(settings) else start, ignore)
     chosen, frames = _spread_masks(settings, rig, prepare, indices, settings.fit_shape,
                                    "shape estimation")
     model = BodyModel(start, up=up, max_level=settings.level, body=settings.body)
     with ShapeEstimator(model, prepare.rig, frames, scale=settings.scale, level=settings.level,
                         fitness=settings.fitness, seed=settings.seed, progress=progress,
-                        particles=settings.particles) as estimator:
+                        particles=settings.particles, ignore=prepare.ignore) as estimator:
         fit = estimator.run(rounds=settings.shape_rounds)
     fit.frames = list(chosen)
     if progress is not None:
@@ -801,7 +823,8 @@ def shape_from_sequence(settings, out, report=None, overwrite=False, progress=No
                          f"--frames 0::{-(-len(indices) // MAX_SHAPE_FRAMES)} over these")
     settings = dataclasses.replace(settings, fit_shape=len(indices))
     check_fit_options(settings)
-    fit = estimate_shape(settings, rig, up, start, indices, progress)
+    ignore = load_ignore_masks(settings.ignore, rig) if settings.ignore else None
+    fit = estimate_shape(settings, rig, up, start, indices, progress, ignore)
     fit.shape.save(out, overwrite=overwrite)
     if report is not None:
         write_json(report, fit.summary(), overwrite=overwrite)

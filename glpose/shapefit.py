@@ -160,10 +160,12 @@ class ShapeEstimator:
         (:class:`glpose.progress.StageProgress`), :meth:`run` also counts its
         :meth:`steps` on a bar with an ETA.
     particles : int
+    ignore : list of (h, w) bool, optional
+        Pixels no count judges, per camera (:meth:`glpose.evaluator.Evaluator.set_ignored`).
     """
 
     def __init__(self, model, rig, frames, scale=0.5, level=None, ctx=None, fitness="xor",
-                 seed=0, progress=None, particles=10):
+                 seed=0, progress=None, particles=10, ignore=None):
         if not frames:
             raise ValueError("shape estimation needs at least one frame")
         self.model, self.rig, self.frames = model, rig, [list(f) for f in frames]
@@ -179,6 +181,7 @@ class ShapeEstimator:
                 ev = Evaluator(model, rig, **kwargs)
                 kwargs["ctx"] = ev.ctx
                 self.evaluators.append(ev)
+                ev.set_ignored(ignore)
                 ev.set_observed(masks)
         except BaseException:
             self.release()

@@ -10,6 +10,10 @@
 // moving triangles drawn; its fixed ones were drawn once for its group into tile
 // slot * n_cameras + camera of the fixed-part atlas, at a depth below `fixed_covered_below`
 // on a cleared (depth 1) tile. A pixel is covered when either raster covers it.
+//
+// The observed texture holds 1 (silhouette), 0 (background) or, with `has_ignored`, 128/255
+// (ignored: evaluator.set_ignored, IGNORED_TEXEL); an ignored pixel counts in neither the
+// model nor the overlap.
 #include "glpose_common.glsl"
 
 layout(local_size_x = 64) in;
@@ -22,6 +26,7 @@ layout(std430, binding = BINDING_FIXED_SLOT) readonly buffer FixedSlot { int fix
 uniform sampler2D depth;          // the atlas depth buffer, no comparison, NEAREST
 uniform sampler2DArray observed;  // R8, layer = camera, row 0 = top image row (OpenCV)
 uniform bool has_observed;
+uniform bool has_ignored;
 uniform float covered_below;
 uniform int n_cameras;
 uniform int count_offset;  // global instance number of the chunk's first instance
@@ -67,17 +72,20 @@ void main() {
             drawn = bvec4(uvec4(drawn) | uvec4(lessThan(f, vec4(fixed_covered_below))));
         }
         uvec4 covered = uvec4(inside) & uvec4(drawn);
-        model += covered.x + covered.y + covered.z + covered.w;
         if (has_observed && any(bvec4(covered))) {
             // OpenCV rows run top-down: GL rows y, y + 1 are rows height - 1 - y, height - 2 - y;
             // the 2 x 2 block with lower-left texel (x, height - 2 - y) holds them, flipped.
             vec2 corner = vec2(x + 1, height - 1 - y) / obs_size;
-            vec4 o = textureGather(observed, vec3(corner, camera));
+            vec4 o = textureGather(observed, vec3(corner, camera)).wzyx;
             // Mask gather order: (x, r0), (x + 1, r0), (x + 1, r1), (x, r1) with OpenCV rows
             // r0 = GL row y and r1 = GL row y + 1; reversed it is the depth gather's order.
-            uvec4 both = covered & uvec4(greaterThan(o.wzyx, vec4(0.5)));
+            if (has_ignored) {  // ignored texels (about 0.5) are neither 0 nor 1
+                covered &= uvec4(not(lessThan(abs(o - vec4(0.5)), vec4(0.25))));
+            }
+            uvec4 both = covered & uvec4(greaterThan(o, vec4(0.75)));
             overlap += both.x + both.y + both.z + both.w;
         }
+        model += covered.x + covered.y + covered.z + covered.w;
     }
     int counter = 2 * (count_offset + i);
     if (model > 0u) {

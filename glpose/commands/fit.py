@@ -27,11 +27,12 @@ from ._common import (
 SCALES = (1.0, 0.5, 0.25)
 
 
-def add_fit_args(p, method=True, body=True, coarse=True):
+def add_fit_args(p, method=True, body=True, coarse=True, ignore=True):
     """The fitting options; ``method=False`` leaves out ``--method`` (for a command whose
     schedule is fixed), ``body=False`` leaves out ``--body`` (for a command of the paper's
     upper body only: ``demo``, whose embedded data is the upper body's),
-    ``coarse=False`` leaves out ``--coarse`` (``shape``, whose fits run at one fidelity)."""
+    ``coarse=False`` leaves out ``--coarse`` (``shape``, whose fits run at one fidelity),
+    ``ignore=False`` leaves out ``--ignore`` (``demo``, whose data has nothing to ignore)."""
     if method:
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
                        help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
@@ -59,6 +60,13 @@ def add_fit_args(p, method=True, body=True, coarse=True):
                        help="run combined's stages before its last compass one subdivision "
                        "level down at half the scale: about 1.7 times faster on a CPU, less "
                        "reliable on hard views (default: every stage at --level and --scale)")
+    if ignore:
+        p.add_argument("--ignore", type=Path, metavar="DIR",
+                       help="folder of <camera>.png masks (white = ignored; at the camera's "
+                       "image size, before undistortion) of what the cameras see that is not "
+                       "the person and should not be fitted, such as a chair or a rig post: "
+                       "there neither the silhouette nor the model is counted. A camera "
+                       "without a file ignores nothing")
     p.add_argument("--sequential", action="store_true",
                    help="run independent sub-chains one after another as in the paper "
                    "(default: together in one GPU batch)")
