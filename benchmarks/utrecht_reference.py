@@ -4,10 +4,11 @@
     python benchmarks/utrecht_reference.py compare TRACK_DIR [TRACK_DIR ...]
     python benchmarks/utrecht_reference.py held-out --masks MASKS --out DIR [--frames 100:301:100]
                                                [--fit-shape 3] [--no-crop] [--body seated]
-                                               [--shape SHAPE.json]
+                                               [--shape SHAPE.json] [--ignore-masks DIR]
     python benchmarks/utrecht_reference.py oracle --masks MASKS [--frame 200] [--size 1.3]
                                                [--shape SHAPE.json] [--body seated]
                                                [--below 0.12 | --no-crop]
+    python benchmarks/utrecht_reference.py ignore-masks [--out DIR]
 
 ``triangulate`` reads the hand-marked joints of ``utrecht_reference/annotations.json`` (elbows,
 wrists and the top of the neck in frames 100, 200 and 300, every camera where they are
@@ -191,13 +192,15 @@ def cmd_held_out(args):
     from glpose.evaluator import Evaluator
     from glpose.glcontext import create_context
     from glpose.hull import crop_to_upper_body
-    from glpose.pipeline import MaskPreparation
+    from glpose.pipeline import MaskPreparation, load_ignore_masks
     from glpose.segment import load_mask, mask_path
     from glpose.sequence import TrackSettings, track_sequence
     from glpose.shape import SubjectShape
 
     rig = load_rig(DATA, units="mm")
     prepare = MaskPreparation(rig, UP)
+    ignore = load_ignore_masks(args.ignore_masks, rig) if args.ignore_masks else {}
+    ignored = MaskPreparation(rig, UP, ignore=ignore).ignore if ignore else None
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     ctx = create_context()
@@ -213,11 +216,18 @@ def cmd_held_out(args):
                     if entry.get("name") == held:
                         entry["ignore"] = True
                 calib.write_text(tomli_w.dumps(tables))
+                folder = None
+                if ignore:  # the three cameras' ignore masks
+                    folder = Path(tmp) / "ignore"
+                    folder.mkdir()
+                    for name, mask in ignore.items():
+                        if name != held:
+                            cv2.imwrite(str(folder / f"{name}.png"), mask.astype(np.uint8) * 255)
                 track_sequence(TrackSettings(calib=str(calib), masks=args.masks, up=UP,
                                              frames=args.frames, body=args.body,
                                              shape=args.shape,
                                              fit_shape=args.fit_shape, no_crop=args.no_crop,
-                                             no_overlay=True), str(run))
+                                             ignore_masks=folder, no_overlay=True), str(run))
         rows = track_rows(run)
         frames = sorted(rows)
         shape_file = run / "shape.json"
@@ -233,12 +243,17 @@ def cmd_held_out(args):
             pinhole = prepare.rig.cameras[i]
             with Evaluator(model, Rig([pinhole], up=UP), scale=1.0, ctx=ctx) as ev:
                 m = ev.render_masks(pose[None])[0, 0, : pinhole.height, : pinhole.width]
+            if ignored is not None:  # the chair's pixels in neither silhouette
+                keep = ~ignored[i]
+                m, whole, upper = m & keep, [w & keep for w in whole], [u & keep for u in upper]
             pw, rw = scores(m, whole[i])
             pu, ru = scores(m, upper[i])
             table.append((held, frame, pw, rw, pu, ru))
             print(f"{held} left out, frame {frame}: whole person precision {pw:.3f} recall "
                   f"{rw:.3f}; upper body precision {pu:.3f} recall {ru:.3f}", flush=True)
-    print("\ncamera  precision (whole)  recall (whole)  precision (upper)  recall (upper)")
+    left = " (the ignored pixels left out)" if ignored is not None else ""
+    print(f"\nin the camera left out{left}:")
+    print("camera  precision (whole)  recall (whole)  precision (upper)  recall (upper)")
     for held in CAMERAS:
         t = np.array([r[2:] for r in table if r[0] == held])
         print(f"{held:6s}  {t[:, 0].mean():17.3f}  {t[:, 1].mean():14.3f}  "
@@ -280,14 +295,20 @@ def cmd_oracle(args):
     from glpose.evaluator import Evaluator
     from glpose.fitting import COMPASS, SEATED_COMPASS, Fitter
     from glpose.hull import SilhouetteTest, crop_to_upper_body
-    from glpose.pipeline import MaskPreparation, fit_silhouettes, search_bounds
+    from glpose.pipeline import (
+        MaskPreparation,
+        fit_silhouettes,
+        load_ignore_masks,
+        search_bounds,
+    )
     from glpose.segment import load_mask, mask_path
     from glpose.shape import SubjectShape
     from glpose.skeleton import SEATED, seated_legs
 
     points = {j: r["point"] / 1000.0 for j, r in reference()[args.frame].items()}
     rig = load_rig(DATA, units="mm")
-    prepare = MaskPreparation(rig, UP)
+    ignore = load_ignore_masks(args.ignore_masks, rig) if args.ignore_masks else None
+    prepare = MaskPreparation(rig, UP, ignore=ignore)
     masks = prepare([load_mask(mask_path(args.masks, c.name, args.frame), c) for c in rig])
     base = SubjectShape.load(args.shape) if args.shape else SubjectShape()
     shape = SubjectShape(**{k: v * args.size * (args.head if k.startswith("head") else 1.0)
@@ -306,6 +327,7 @@ def cmd_oracle(args):
         return "  ".join(f"{j} {e[j]:4.0f}" for j in ARM_JOINTS)
 
     with Evaluator(model, prepare.rig, scale=0.5) as ev:
+        ev.set_ignored(prepare.ignore)
         ev.set_observed(masks)
         lo, hi = search_bounds(prepare.rig, masks, model)
         best = None
@@ -325,7 +347,8 @@ def cmd_oracle(args):
               f"{'the shape of ' + args.shape if args.shape else 'default shape'} x{args.size}"
               + (f" (head x{args.head})" if args.head != 1 else "") + ", "
               + ("no crop" if args.no_crop or seated
-                 else f"crop {args.below:+.2f} m below the waist"))
+                 else f"crop {args.below:+.2f} m below the waist")
+              + (f", {args.ignore_masks} ignored" if args.ignore_masks else ""))
         rows_out = [("reference by IK", fitter.costs(best.x[None], None)[0], best.x),
                     (f"torso{' and legs' if seated else ''} fitted, arms held", held.cost,
                      held.pose),
@@ -346,6 +369,20 @@ def cmd_oracle(args):
         print(verdict)
 
 
+def cmd_ignore_masks(args):
+    """``utrecht_reference/chair.json``'s polygons as ``<camera>.png`` ignore masks for
+    ``glpose track --ignore-masks`` (white = ignored, the recording's 644x486 images)."""
+    spec = json.loads((HERE / "chair.json").read_text())
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for camera, polygons in spec["polygons"].items():
+        mask = np.zeros((486, 644), np.uint8)
+        for polygon in polygons:
+            cv2.fillPoly(mask, [np.array(polygon, np.int32)], 255)
+        cv2.imwrite(str(out / f"{camera}.png"), mask)
+        print(f"{out / (camera + '.png')}: {int((mask > 0).sum())} pixels ignored")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -358,6 +395,8 @@ def main():
     h.add_argument("--frames", default="100:301:100", help="frames to track, A:B:C")
     h.add_argument("--fit-shape", type=int, default=0)
     h.add_argument("--no-crop", action="store_true")
+    h.add_argument("--ignore-masks", help="ignore masks (the chair: `ignore-masks` writes "
+                   "them), used by the three cameras' fits and left out of the scores")
     o = sub.add_parser("oracle", help="is a failure the search's or the model's?")
     o.add_argument("--masks", required=True, help="masks saved by glpose track --save-masks")
     o.add_argument("--frame", type=int, default=200, help="an annotated frame")
@@ -366,6 +405,8 @@ def main():
     o.add_argument("--below", type=float, default=0.12,
                    help="crop this far below the waist, metres (track's crop: 0.12)")
     o.add_argument("--no-crop", action="store_true")
+    o.add_argument("--ignore-masks", help="ignore masks (the chair: `ignore-masks` writes "
+                   "them)")
     o.add_argument("--head", type=float, default=1.0,
                    help="the head's height and girth times this as well (a mask, a hat)")
     for q in (h, o):
@@ -373,11 +414,15 @@ def main():
                        help="the paper's upper body (default) or the seated body with legs")
     h.add_argument("--shape", help="a shape JSON file for the fits (default: the average)")
     o.add_argument("--shape", help="a shape JSON file (default: the average), times --size")
+    g = sub.add_parser("ignore-masks", help="the chair's ignore masks from chair.json")
+    g.add_argument("--out", default=str(HERE / "ignore"),
+                   help="folder for <camera>.png (default utrecht_reference/ignore)")
     args = p.parse_args()
     if not DATA.is_dir():
         raise SystemExit(f"the Utrecht recording is not at {DATA}")
     {"triangulate": cmd_triangulate, "compare": cmd_compare,
-     "held-out": cmd_held_out, "oracle": cmd_oracle}[args.command](args)
+     "held-out": cmd_held_out, "oracle": cmd_oracle,
+     "ignore-masks": cmd_ignore_masks}[args.command](args)
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 overlap figures of eq. 9, and the visual debugging dumps.
 
 Dump colours (RGB): observed only = blue, model only = red, both = white, neither = black, so
-a perfect fit is a white figure on black; ignored pixels (``--ignore``) are grey and count in
+a perfect fit is a white figure on black; ignored pixels (``--ignore-masks``) are grey and count in
 no figure; with a camera image the model's outline is drawn in green over it.
 """
 

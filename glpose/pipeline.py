@@ -25,7 +25,7 @@ class FitOptions:
     the fit itself: the ``body`` model (``"upper"``, the paper's 20 DOF; ``"seated"``, with
     legs, 28 DOF), schedule ``method``, ``fitness``, swarm size ``particles``, ``seed``,
     evaluator ``scale`` and subdivision ``level``, and ``coarse``, whether the schedule's
-    coarse stages run at the coarse fidelity (:func:`fit_silhouettes`), and ``ignore``, a
+    coarse stages run at the coarse fidelity (:func:`fit_silhouettes`), and ``ignore_masks``, a
     folder of ``<camera>.png`` masks of the pixels no fit judges (:func:`load_ignore_masks`).
     :class:`glpose.fitframe.FitSettings` and :class:`glpose.sequence.TrackSettings` add what
     each command reads and writes."""
@@ -43,7 +43,7 @@ class FitOptions:
     scale: float = 0.5
     level: int = DEFAULT_LEVEL
     coarse: bool = False
-    ignore: str = None
+    ignore_masks: str = None
 
 
 def check_fit_options(options, crop=False):

@@ -144,7 +144,7 @@ class TrackSettings(FitOptions):
 # poses, and save_masks (the finished frames' masks were saved, or not, by that run).
 RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up", "segment",
                    "backdrop", "background", "frames", "no_crop", "shape", "body", "method",
-                   "fitness", "ignore",
+                   "fitness", "ignore_masks",
                    "particles", "seed", "scale", "level", "save_masks", "fit_shape",
                    "shape_rounds", "fps")
 
@@ -157,7 +157,7 @@ def result_settings(settings, rig=None, shape=None, files=()):
     out = {"glpose_version": __version__}
     for key in RESULT_SETTINGS:
         value = getattr(settings, key)
-        if key in ("calib", "masks", "video_dir", "shape", "save_masks", "ignore") \
+        if key in ("calib", "masks", "video_dir", "shape", "save_masks", "ignore_masks") \
                 and value is not None:
             value = os.path.abspath(value)
         elif isinstance(value, dict):
@@ -583,7 +583,7 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None, 
     up = world_up(settings.up, rig)
     shape = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
     model = BodyModel(shape, up=up, max_level=settings.level, body=settings.body)
-    ignore = load_ignore_masks(settings.ignore, rig) if settings.ignore else None
+    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
     source = FrameSource(settings, rig)
     try:
         return _run(settings, out, overwrite, resume, progress, rig, up, model, source, config,
@@ -593,12 +593,12 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None, 
 
 
 def ignore_files(settings, rig):
-    """The ignore-mask files of ``settings.ignore`` (:func:`load_ignore_masks`), for the
+    """The ignore-mask files of ``settings.ignore_masks`` (:func:`load_ignore_masks`), for the
     inputs digest."""
-    if not settings.ignore:
+    if not settings.ignore_masks:
         return []
-    return [os.path.join(settings.ignore, f"{c.name}.png") for c in rig
-            if os.path.isfile(os.path.join(settings.ignore, f"{c.name}.png"))]
+    return [os.path.join(settings.ignore_masks, f"{c.name}.png") for c in rig
+            if os.path.isfile(os.path.join(settings.ignore_masks, f"{c.name}.png"))]
 
 
 def _run(settings, out, overwrite, resume, progress, rig, up, model, source, config, ignore):
@@ -779,7 +779,7 @@ def estimate_shape(settings, rig, up, start, indices, progress=None, ignore=None
     of the selected frame ``indices`` (:func:`spread_frames`), their silhouettes prepared as
     tracking prepares them (:class:`glpose.pipeline.MaskPreparation`, cropped for the ``start``
     shape unless ``settings.no_crop``; ``ignore`` the loaded ignore masks of
-    ``settings.ignore``, :func:`glpose.pipeline.load_ignore_masks`).
+    ``settings.ignore_masks``, :func:`glpose.pipeline.load_ignore_masks`).
 
     Returns
     -------
@@ -823,7 +823,7 @@ def shape_from_sequence(settings, out, report=None, overwrite=False, progress=No
                          f"--frames 0::{-(-len(indices) // MAX_SHAPE_FRAMES)} over these")
     settings = dataclasses.replace(settings, fit_shape=len(indices))
     check_fit_options(settings)
-    ignore = load_ignore_masks(settings.ignore, rig) if settings.ignore else None
+    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
     fit = estimate_shape(settings, rig, up, start, indices, progress, ignore)
     fit.shape.save(out, overwrite=overwrite)
     if report is not None:

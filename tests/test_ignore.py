@@ -1,4 +1,4 @@
-"""Ignored pixels (``--ignore``, :meth:`Evaluator.set_ignored`): what the cameras see that is
+"""Ignored pixels (``--ignore-masks``, :meth:`Evaluator.set_ignored`): what the cameras see that is
 not the person (a chair) counts in neither the model's nor the observed silhouette. Oracles:
 the numpy count of the evaluator's own read-back masks, and the cost of the true pose on
 silhouettes without the object."""
@@ -145,9 +145,9 @@ def test_load_ignore_masks_and_their_errors(rig, tmp_path):
 
 
 def test_fit_with_a_chair_ignored(gl_session, rig, model, tmp_path):
-    """``glpose fit --ignore``: the person beside a chair post, damaged silhouettes. With the
+    """``glpose fit --ignore-masks``: the person beside a chair post, damaged silhouettes. With the
     post ignored the fit lands on the person, the result's counts and quality leave the post
-    out (without ``--ignore`` the same fit is 10 mm off but flagged poor, at a mean IoU of
+    out (without ``--ignore-masks`` the same fit is 10 mm off but flagged poor, at a mean IoU of
     0.77), and the dump paints it grey."""
     truth = neutral_seated_pose().vector.copy()
     truth[DOF_INDEX["gamma3"]] += np.radians(25)  # the left arm out, towards the post
@@ -159,7 +159,7 @@ def test_fit_with_a_chair_ignored(gl_session, rig, model, tmp_path):
     write_pngs(tmp_path / "ignore", [cv2.dilate(p.astype(np.uint8), np.ones((7, 7))) > 0
                                      for p in post], rig.names)
     out = tmp_path / "result.json"
-    argv = ["fit", "--calib", STUDIO, "--masks", str(tmp_path / "masks"), "--ignore",
+    argv = ["fit", "--calib", STUDIO, "--masks", str(tmp_path / "masks"), "--ignore-masks",
             str(tmp_path / "ignore"), "--scale", "0.25", "--quiet", "--out", str(out),
             "--dump", str(tmp_path / "dump")]
     assert main(argv) == 0

@@ -32,7 +32,7 @@ def add_fit_args(p, method=True, body=True, coarse=True, ignore=True):
     schedule is fixed), ``body=False`` leaves out ``--body`` (for a command of the paper's
     upper body only: ``demo``, whose embedded data is the upper body's),
     ``coarse=False`` leaves out ``--coarse`` (``shape``, whose fits run at one fidelity),
-    ``ignore=False`` leaves out ``--ignore`` (``demo``, whose data has nothing to ignore)."""
+    ``ignore=False`` leaves out ``--ignore-masks`` (``demo``, whose data has nothing to ignore)."""
     if method:
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
                        help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
@@ -61,7 +61,7 @@ def add_fit_args(p, method=True, body=True, coarse=True, ignore=True):
                        "level down at half the scale: about 1.7 times faster on a CPU, less "
                        "reliable on hard views (default: every stage at --level and --scale)")
     if ignore:
-        p.add_argument("--ignore", type=Path, metavar="DIR",
+        p.add_argument("--ignore-masks", type=Path, metavar="DIR",
                        help="folder of <camera>.png masks (white = ignored; at the camera's "
                        "image size, before undistortion) of what the cameras see that is not "
                        "the person and should not be fitted, such as a chair or a rig post: "
