@@ -174,3 +174,19 @@ def test_fit_with_a_chair_ignored(gl_session, rig, model, tmp_path):
                         cv2.COLOR_BGR2RGB)
     grey = (dump == (96, 96, 96)).all(axis=2)
     assert grey.sum() > 100
+
+
+def test_a_track_records_its_ignore_masks(rig, tmp_path):
+    """``--resume`` must notice changed ignore masks: the run's recorded settings name the
+    folder and the inputs digest covers its files."""
+    from glpose.sequence import TrackSettings, ignore_files, result_settings
+
+    write_pngs(tmp_path / "ignore", [chair_back(rig[1])], rig.names[1:2])
+    settings = TrackSettings(calib=STUDIO, masks=str(tmp_path),
+                             ignore_masks=str(tmp_path / "ignore"))
+    files = ignore_files(settings, rig)
+    assert files == [str(tmp_path / "ignore" / f"{rig.names[1]}.png")]
+    before = result_settings(settings, rig, files=files)
+    assert before["ignore_masks"] == str(tmp_path / "ignore")
+    write_pngs(tmp_path / "ignore", [chair_back(rig[1]) | chair_back(rig[0])], rig.names[1:2])
+    assert result_settings(settings, rig, files=files)["inputs"] != before["inputs"]
