@@ -564,10 +564,9 @@ class Evaluator:
         self.observed_masks = inside
         self.observed_pixels = inside.sum(axis=(1, 2)).astype(np.int64)
         self.observed_outline = np.array(  # within each camera's image, not its tile
-            [outline_pixels(m[: c.height, : c.width],
-                            None if ignored is None else g[: c.height, : c.width])
-             for m, g, c in zip(inside, ignored if ignored is not None else inside,
-                                self.cameras)], dtype=np.int64)
+            [outline_pixels(inside[k, : c.height, : c.width],
+                            None if ignored is None else ignored[k, : c.height, : c.width])
+             for k, c in enumerate(self.cameras)], dtype=np.int64)
         return self.observed_pixels
 
     # --- evaluation -----------------------------------------------------------------------

@@ -129,7 +129,7 @@ def overlap_image(model, observed, name="", ignored=None):
     return _label(out, _figure_lines(name, model, observed))
 
 
-def outline_image(model, image, name="", observed=None):
+def outline_image(model, image, name="", observed=None, ignored=None):
     """The model silhouette's outline (green, 1 px) drawn over a camera image.
 
     Parameters
@@ -140,6 +140,8 @@ def outline_image(model, image, name="", observed=None):
     name : str
         Written in the corner, with the overlap figures when ``observed`` is given.
     observed : (h, w) bool, optional
+    ignored : (h, w) bool, optional
+        Pixels left out of the figures (:func:`overlap_image`).
 
     Returns
     -------
@@ -157,7 +159,11 @@ def outline_image(model, image, name="", observed=None):
     contours, _ = cv2.findContours(model.astype(np.uint8), cv2.RETR_EXTERNAL,
                                    cv2.CHAIN_APPROX_NONE)
     cv2.drawContours(out, contours, -1, OUTLINE, 1)
-    lines = [name] if observed is None else _figure_lines(name, model, observed)
+    if observed is None:
+        lines = [name]
+    else:
+        keep = True if ignored is None else ~np.asarray(ignored, bool)
+        lines = _figure_lines(name, model & keep, np.asarray(observed, bool) & keep)
     return _label(out, lines)
 
 
@@ -219,8 +225,8 @@ def dump_overlaps(out_dir, names, model_masks, observed_masks, images=None, over
     ignored = list(ignored) if ignored is not None else [None] * len(names)
     pictures = [overlap_image(m, o, n, g)
                 for n, m, o, g in zip(names, model_masks, observed_masks, ignored)]
-    outlines = [(n, outline_image(m, im, n, o))
-                for n, m, o, im in zip(names, model_masks, observed_masks, images)
+    outlines = [(n, outline_image(m, im, n, o, g))
+                for n, m, o, im, g in zip(names, model_masks, observed_masks, images, ignored)
                 if im is not None]
     files = [(f"{prefix}{n}.png", p) for n, p in zip(names, pictures)]
     files += [(f"{prefix}{n}_outline.png", p) for n, p in outlines]
