@@ -60,7 +60,7 @@ def _correlation(fa, b, r):
     return np.round(full[np.ix_(rows, cols)])
 
 
-def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES):
+def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES, ignore=None):
     """The calibration check (module docstring) over several frames.
 
     Parameters
@@ -69,6 +69,11 @@ def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES):
         Pinhole cameras (masks already undistorted), at least three.
     frames : list of list of (h, w) bool
         Per frame, one silhouette per camera in rig order.
+    ignore : list of (h, w) bool, optional
+        Per camera, pixels left out of its scores (``--ignore-masks``, as
+        :class:`glpose.pipeline.MaskPreparation` prepares them): there neither its silhouette
+        nor the others' hull counts. The silhouettes should already hold them (the hull of
+        the others keeps what they may hide).
 
     Returns
     -------
@@ -90,14 +95,15 @@ def check_rig(rig, frames, voxel=VOXEL, max_shift=MAX_SHIFT_PX, scales=SCALES):
         totals = {s: None for s in scales}
         area = {s: 0.0 for s in scales}
         sil_total = hit = drawn = used = 0
+        keep = True if ignore is None else ~np.asarray(ignore[c], bool)
         for masks in frames:
-            sil = np.asarray(masks[c], bool)
+            sil = np.asarray(masks[c], bool) & keep
             if not sil.any():
                 continue
             hull = visual_hull(sub, [masks[k] for k in others], voxel=voxel)
             if len(hull) < 10:
                 continue
-            proj = splat(camera, hull, 0.5 * voxel, sil.shape)
+            proj = splat(camera, hull, 0.5 * voxel, sil.shape) & keep
             used += 1
             sil_total += sil.sum()
             hit += (sil & proj).sum()

@@ -839,10 +839,12 @@ def check_calibration(settings, out=None, n_frames=CHECK_FRAMES, overwrite=False
 
     _check_outputs([out], overwrite)
     rig = load_rig_checked(settings.calib, settings.units, settings.size)
-    prepare = MaskPreparation(rig, world_up(settings.up, rig))
+    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
+    prepare = MaskPreparation(rig, world_up(settings.up, rig), ignore=ignore)
     chosen, frames = _spread_masks(settings, rig, prepare, _selected_indices(settings, rig),
                                    n_frames, "the calibration check")
-    report = {"frames": chosen, "cameras": check_rig(prepare.rig, frames)}
+    report = {"frames": chosen, "cameras": check_rig(prepare.rig, frames,
+                                                     ignore=prepare.ignore)}
     if out is not None:
         write_json(out, report, overwrite=overwrite)
     return report

@@ -4,6 +4,7 @@ Silhouettes come from the tests' CPU rasteriser (no GL)."""
 import json
 
 import numpy as np
+import pytest
 from _cpu_raster import silhouette
 
 from glpose.body import BodyModel
@@ -43,3 +44,42 @@ def test_a_camera_whose_principal_point_is_off_is_found_by_its_shift(rig, tmp_pa
     assert -10 <= plain[0] <= -5 and abs(plain[1]) <= 3, plain
     for c in ("left", "right"):  # cameras that see it from the side are not blamed
         assert np.abs(reports["off"][c]["shift_px"]).max() <= 2, (c, reports["off"][c])
+
+
+def test_an_occluder_ignored_in_one_camera_blames_no_camera(rig, tmp_path):
+    """A post in front of the person, in the background plate of one camera, cuts a band out of
+    its silhouette: the hull of the others then overshoots that camera's silhouette and its own
+    carving cuts the person for the others. With the post's pixels as that camera's ignore mask
+    (``calib check --ignore-masks``) every camera's recall and shift are as without the post
+    (measured: the top camera's recall 0.92 with the cut, 1.00 with it ignored)."""
+    import cv2
+
+    model = BodyModel(up=rig.up, max_level=2)
+    pose = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    vertices, triangles = model.vertices(pose, 2)[0], model.triangles_at(2)
+    masks = {c.name: silhouette(c, vertices, triangles) for c in rig}
+    post = np.zeros_like(masks[rig.names[1]])
+    columns = np.nonzero(masks[rig.names[1]].any(axis=0))[0]
+    middle = int(columns.mean())
+    post[:, middle - 12 : middle + 12] = True
+    save_masks(tmp_path / "clean", 0, masks)
+    save_masks(tmp_path / "cut", 0, {**masks, rig.names[1]: masks[rig.names[1]] & ~post})
+    (tmp_path / "ignore").mkdir()
+    cv2.imwrite(str(tmp_path / "ignore" / f"{rig.names[1]}.png"), post.astype(np.uint8) * 255)
+    reports = {}
+    for name, folder, extra in (("clean", "clean", []), ("cut", "cut", []),
+                                ("ignored", "cut", ["--ignore-masks", str(tmp_path / "ignore")])):
+        out = tmp_path / f"{name}.json"
+        assert main(["calib", "check", "--calib", str(asset_path("rigs", "studio.toml")),
+                     "--masks", str(tmp_path / folder), "--out", str(out), *extra]) == 0
+        reports[name] = json.loads(out.read_text())["cameras"]
+    cut, ignored, clean = reports["cut"], reports["ignored"], reports["clean"]
+    assert cut[rig.names[1]]["precision"] < clean[rig.names[1]]["precision"] - 0.05
+    assert min(cut[c]["recall"] for c in rig.names if c != rig.names[1]) < 0.95
+    for c in rig.names:
+        assert ignored[c]["recall"] > 0.97 and np.abs(ignored[c]["shift_px"]).max() <= 2, (
+            c, ignored[c])
+        if c != rig.names[1]:  # the post's band above and below the person joins the hull
+            assert ignored[c]["precision"] == pytest.approx(clean[c]["precision"], abs=0.05)
+    # the band left out held the person, where the hull is right: a little less precise
+    assert ignored[rig.names[1]]["precision"] > cut[rig.names[1]]["precision"] + 0.05

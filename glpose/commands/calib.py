@@ -50,6 +50,9 @@ def add_parser(sub):
     a.add_argument("--frames-used", type=positive_int, default=CHECK_FRAMES, metavar="N",
                    help=f"frames spread over the selection to carve (default {CHECK_FRAMES}, "
                    f"at most {MAX_SHAPE_FRAMES})")
+    a.add_argument("--ignore-masks", type=Path, metavar="DIR",
+                   help="folder of <camera>.png masks (white = ignored) of what is not the "
+                   "person: left out of that camera's scores, as fit and track leave them out")
     a.add_argument("--out", type=Path, metavar="REPORT.json", help="also write the report")
     a.add_argument("--overwrite", action="store_true", help="replace REPORT if it exists")
     a.set_defaults(func=run_check)
