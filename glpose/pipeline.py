@@ -85,6 +85,30 @@ def load_masks(folder, rig):
     return masks
 
 
+def ignore_mask_files(folder, rig):
+    """``{camera name: path}`` of the ignore masks in ``folder`` (:func:`load_ignore_masks`).
+
+    Raises
+    ------
+    InputError
+        If the folder is missing or holds no PNG, or a PNG is named for no camera of the rig.
+    """
+    if not os.path.isdir(folder):
+        raise InputError("ignore-mask folder not found", folder)
+    files = sorted(p for p in os.listdir(folder) if p.lower().endswith(".png"))
+    if not files:
+        raise InputError("no <camera>.png ignore masks in this folder (cameras: "
+                         f"{', '.join(rig.names)})", folder)
+    out = {}
+    for name in files:
+        path = os.path.join(folder, name)
+        if name[:-4] not in rig.names:
+            raise InputError(f"an ignore mask named for no camera of the rig (cameras: "
+                             f"{', '.join(rig.names)})", path)
+        out[name[:-4]] = path
+    return out
+
+
 def load_ignore_masks(folder, rig):
     """``{camera name: (h, w) bool}`` from ``folder/<camera name>.png`` (white = ignored:
     :meth:`glpose.evaluator.Evaluator.set_ignored`), one file per camera that has anything to
@@ -98,22 +122,9 @@ def load_ignore_masks(folder, rig):
         file is unreadable or of another size than its camera's image, or it ignores the
         whole image.
     """
-    if not os.path.isdir(folder):
-        raise InputError("ignore-mask folder not found", folder)
-    files = sorted(p for p in os.listdir(folder) if p.lower().endswith(".png"))
-    if not files:
-        raise InputError("no <camera>.png ignore masks in this folder (cameras: "
-                         f"{', '.join(rig.names)})", folder)
     cameras = {c.name: c for c in rig}
-    out = {}
-    for name in files:
-        path = os.path.join(folder, name)
-        camera = cameras.get(name[:-4])
-        if camera is None:
-            raise InputError(f"an ignore mask named for no camera of the rig (cameras: "
-                             f"{', '.join(rig.names)})", path)
-        out[camera.name] = load_ignore_mask(path, camera)
-    return out
+    return {name: load_ignore_mask(path, cameras[name])
+            for name, path in ignore_mask_files(folder, rig).items()}
 
 
 def search_bounds(rig, masks, model):

@@ -76,6 +76,7 @@ from .pipeline import (
     FitOptions,
     MaskPreparation,
     check_fit_options,
+    ignore_mask_files,
     load_ignore_masks,
     result_dict,
     search_bounds,
@@ -597,8 +598,7 @@ def ignore_files(settings, rig):
     inputs digest."""
     if not settings.ignore_masks:
         return []
-    return [os.path.join(settings.ignore_masks, f"{c.name}.png") for c in rig
-            if os.path.isfile(os.path.join(settings.ignore_masks, f"{c.name}.png"))]
+    return list(ignore_mask_files(settings.ignore_masks, rig).values())
 
 
 def _run(settings, out, overwrite, resume, progress, rig, up, model, source, config, ignore):
