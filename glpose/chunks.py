@@ -142,7 +142,7 @@ def track_chunked(settings, out, chunks, overlap=OVERLAP, workers=None, engine="
                          "would be saved twice); save the masks with a plain glpose track run")
     rig = load_rig_checked(settings.calib, settings.units, settings.size)
     up = world_up(settings.up, rig)
-    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
+    ignore = load_ignore_masks(settings.ignore_masks, rig)
     source = FrameSource(settings, rig)
     source.close()
     parts = split_frames(source.indices, chunks, overlap)

@@ -119,7 +119,7 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
     check_writable(out, overwrite)
     up = world_up(settings.up, rig)
     shape = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
-    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
+    ignore = load_ignore_masks(settings.ignore_masks, rig)
     prepare = MaskPreparation(rig, up, shape if settings.crop else None, ignore)
     masks = prepare(load_masks(settings.masks, rig))
     rig = prepare.rig

@@ -112,8 +112,9 @@ def ignore_mask_files(folder, rig):
 def load_ignore_masks(folder, rig):
     """``{camera name: (h, w) bool}`` from ``folder/<camera name>.png`` (white = ignored:
     :meth:`glpose.evaluator.Evaluator.set_ignored`), one file per camera that has anything to
-    ignore: a camera without a file ignores nothing. A static rig's mask is painted once, as
-    motion-capture systems mask what their cameras see that is not the subject.
+    ignore: a camera without a file ignores nothing; None for ``folder`` None. A static rig's
+    mask is painted once, as motion-capture systems mask what their cameras see that is not
+    the subject.
 
     Raises
     ------
@@ -122,6 +123,8 @@ def load_ignore_masks(folder, rig):
         file is unreadable or of another size than its camera's image, or it ignores the
         whole image.
     """
+    if folder is None:
+        return None
     cameras = {c.name: c for c in rig}
     return {name: load_ignore_mask(path, cameras[name])
             for name, path in ignore_mask_files(folder, rig).items()}

@@ -584,7 +584,7 @@ def track_sequence(settings, out, overwrite=False, resume=False, progress=None, 
     up = world_up(settings.up, rig)
     shape = SubjectShape.load(settings.shape) if settings.shape else SubjectShape()
     model = BodyModel(shape, up=up, max_level=settings.level, body=settings.body)
-    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
+    ignore = load_ignore_masks(settings.ignore_masks, rig)
     source = FrameSource(settings, rig)
     try:
         return _run(settings, out, overwrite, resume, progress, rig, up, model, source, config,
@@ -823,7 +823,7 @@ def shape_from_sequence(settings, out, report=None, overwrite=False, progress=No
                          f"--frames 0::{-(-len(indices) // MAX_SHAPE_FRAMES)} over these")
     settings = dataclasses.replace(settings, fit_shape=len(indices))
     check_fit_options(settings)
-    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
+    ignore = load_ignore_masks(settings.ignore_masks, rig)
     fit = estimate_shape(settings, rig, up, start, indices, progress, ignore)
     fit.shape.save(out, overwrite=overwrite)
     if report is not None:
@@ -839,7 +839,7 @@ def check_calibration(settings, out=None, n_frames=CHECK_FRAMES, overwrite=False
 
     _check_outputs([out], overwrite)
     rig = load_rig_checked(settings.calib, settings.units, settings.size)
-    ignore = load_ignore_masks(settings.ignore_masks, rig) if settings.ignore_masks else None
+    ignore = load_ignore_masks(settings.ignore_masks, rig)
     prepare = MaskPreparation(rig, world_up(settings.up, rig), ignore=ignore)
     chosen, frames = _spread_masks(settings, rig, prepare, _selected_indices(settings, rig),
                                    n_frames, "the calibration check")
