@@ -36,6 +36,11 @@ the upper-body model cannot explain them, so recall is bounded well below 1) and
 above the waist as ``track``'s crop keeps it. A run already in ``--out/without_<camera>`` is
 reused as it is (remove the folder to fit again with other options).
 
+``ignore-masks`` writes the chair's ignore masks (``utrecht_reference/chair.json``: rectangles
+drawn by hand where the chair shows beside the person) as ``utrecht_reference/ignore/<camera>.png``
+for ``glpose track --ignore-masks``; ``held-out`` and ``oracle`` take ``--ignore-masks`` too, and
+``held-out`` then leaves those pixels out of its scores as well.
+
 ``oracle`` asks whether a failure is the search's or the model's, as ``random_rigs.py`` does
 with the true pose: on one frame's saved masks it poses the default shape (or a ``--shape``
 file, e.g. the ``shape.json`` of ``track --fit-shape``) scaled by ``--size`` onto the
