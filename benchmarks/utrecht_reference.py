@@ -204,8 +204,8 @@ def cmd_held_out(args):
 
     rig = load_rig(DATA, units="mm")
     prepare = MaskPreparation(rig, UP)
-    ignore = load_ignore_masks(args.ignore_masks, rig) if args.ignore_masks else {}
-    ignored = MaskPreparation(rig, UP, ignore=ignore).ignore if ignore else None
+    ignore = load_ignore_masks(args.ignore_masks, rig)  # None without --ignore-masks
+    ignored = MaskPreparation(rig, UP, ignore=ignore).ignore
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     ctx = create_context()
@@ -312,8 +312,7 @@ def cmd_oracle(args):
 
     points = {j: r["point"] / 1000.0 for j, r in reference()[args.frame].items()}
     rig = load_rig(DATA, units="mm")
-    ignore = load_ignore_masks(args.ignore_masks, rig) if args.ignore_masks else None
-    prepare = MaskPreparation(rig, UP, ignore=ignore)
+    prepare = MaskPreparation(rig, UP, ignore=load_ignore_masks(args.ignore_masks, rig))
     masks = prepare([load_mask(mask_path(args.masks, c.name, args.frame), c) for c in rig])
     base = SubjectShape.load(args.shape) if args.shape else SubjectShape()
     shape = SubjectShape(**{k: v * args.size * (args.head if k.startswith("head") else 1.0)
