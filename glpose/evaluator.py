@@ -825,15 +825,17 @@ class Evaluator:
         C = len(self.cameras)
         per_row, rows = self._layout
         fbo = self._atlas[3]
-        if write_mask:
-            fbo = self._mask_target()
         self._epoch += 1
-        if write_mask or self._epoch * DEPTH_STEP >= 1.0:  # out of depth values: start over
+        if self._epoch * DEPTH_STEP >= 1.0:  # out of depth values: start over
             fbo.clear(depth=1.0)
             self._epoch = 1
         depth = 1.0 - self._epoch * DEPTH_STEP
-        fbo.use()
         viewport = (per_row * self.tile_size[0], rows * self.tile_size[1])  # the batch's layout
+        if write_mask:  # the depth attachment is the atlas's: its draw depths stay valid
+            fbo = self._mask_target()
+            self._mask_fbo[0].write(bytes(viewport[0] * viewport[1]), viewport=(0, 0, *viewport),
+                                    alignment=1)  # the colour of the batch's tiles only
+        fbo.use()
         fbo.viewport = (0, 0, *viewport)
         self._set_draw_state(depth)
         try:
@@ -889,9 +891,11 @@ class Evaluator:
 
     def _read_masks(self, out):
         """Cut the chunk's tiles out of the R8 atlas into ``out`` (n, C, h, w), OpenCV rows."""
-        color, per_row, (tw, th), C = (self._mask_fbo[0], self._layout[0], self.tile_size,
-                                       len(out[0]))
-        image = np.frombuffer(color.read(alignment=1), np.uint8).reshape(color.height, -1)
+        (per_row, rows), (tw, th), C = self._layout, self.tile_size, len(out[0])
+        width, height = per_row * tw, rows * th  # the batch's tiles, not the whole texture
+        image = np.frombuffer(self._mask_fbo[1].read(viewport=(0, 0, width, height),
+                                                     components=1, alignment=1),
+                              np.uint8).reshape(height, width)
         for i in range(out.shape[0] * C):
             x0, y0, cam = (i % per_row) * tw, (i // per_row) * th, self.cameras[i % C]
             tile = image[y0 : y0 + cam.height, x0 : x0 + cam.width][::-1]

@@ -115,9 +115,12 @@ def test_counts_do_not_depend_on_earlier_larger_batches(gl_ctx, rig, model):
         ev.evaluate(random_poses(300, seed=12))  # more tiles than one row holds
         assert ev._atlas[0] * ev._atlas[1] > small_atlas[0] * small_atlas[1]
         after = ev.evaluate(poses)
+        ev.render_masks(random_poses(40, seed=13))  # masks left in more tiles than the next
         masks = ev.render_masks(poses)
+        again = ev.evaluate(poses)
     assert np.array_equal(before[0], after[0]) and np.array_equal(before[1], after[1])
     assert np.array_equal(masks.sum(axis=(2, 3)), after[0])  # read back from the same layout
+    assert np.array_equal(again[0], after[0]) and np.array_equal(again[1], after[1])
 
 
 def stage_group(model, base, dofs, visible, n, seed, spread_deg=30):
