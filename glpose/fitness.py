@@ -14,6 +14,7 @@ All take per-particle, per-camera counts and return a **cost to minimise** (P,):
     union; -C for a perfect match.
 """
 
+import cv2
 import numpy as np
 
 
@@ -93,6 +94,21 @@ POOR_OUTLINE_PX = 2.0
 # poor) a mean IoU of at most 0.894 held 5 of those 7 and 4 of the 77 good fits not poor. Chosen
 # there, rounded up, before seeds 2-5 were scored (ARCHITECTURE.md, "Doubtful fits").
 DOUBTFUL_MEAN_IOU = 0.895
+# A fit the poor rules pass is also *doubtful* where a piece of silhouette is left unexplained,
+# or a piece of model lies outside the silhouette, thicker than the outlines' own disagreement:
+# what is left of model XOR silhouette after a morphological opening by a disc of radius
+# RESIDUAL_OPEN_PX pixels of the camera's image (residual_pieces). The boundary damage, holes
+# and the model's mismatch leave bands and blobs a few pixels wide, which the opening removes; a
+# limb in the wrong place leaves pieces as wide as the limb. The largest 8-connected piece of
+# either kind, as a share of the camera's silhouette, in the camera where it is largest, is
+# reported (``residual_share``); above DOUBTFUL_RESIDUAL_SHARE the fit is doubtful. Chosen on
+# benchmarks/random_rigs.py seeds 0-2 (2026-12-23; 150 fits, 37 failures) before seeds 4 and 5
+# were scored: at 6 px the true poses leave no piece in any camera (at 4 px, 6 of 150 do, up to
+# 7 % of a silhouette: a hole of the damage) and the good fits at most 0.4 %; with the IoU rule
+# above, the warning then marks 35 of the 37 failures (33 without) and the same 9 of the 113
+# good fits (ARCHITECTURE.md, "Doubtful fits").
+RESIDUAL_OPEN_PX = 6.0
+DOUBTFUL_RESIDUAL_SHARE = 0.005
 
 
 # Outline pixels (a pixel with one of its 8 neighbours outside) per unit length of an edge
@@ -113,8 +129,46 @@ def outline_distances(model, overlap, observed, outline, scale=1.0):
     return (m + t - 2.0 * o) / length / float(scale)
 
 
+def residual_pieces(model_masks, observed_masks, ignored=None, scale=1.0,
+                    radius_px=RESIDUAL_OPEN_PX):
+    """The largest piece of silhouette a pose leaves unexplained, and of model outside the
+    silhouette, in each camera (see :data:`DOUBTFUL_RESIDUAL_SHARE`).
+
+    Parameters
+    ----------
+    model_masks, observed_masks : sequence of (h, w) bool
+        Per camera, the model's silhouette and the observed one, at the evaluated resolution.
+    ignored : sequence of (h, w) bool or None, optional
+        Pixels neither kind counts (:meth:`glpose.evaluator.Evaluator.set_ignored`).
+    scale : float
+        The evaluated resolution's share of the cameras' own.
+    radius_px : float
+        The opening disc's radius in pixels of the camera's image (at least 1 pixel at the
+        evaluated resolution).
+
+    Returns
+    -------
+    (C, 2) float
+        Per camera, the largest 8-connected piece of (silhouette and not model) and of (model
+        and not silhouette) that an opening by the disc leaves, each over the camera's
+        silhouette pixels (ignored pixels left out).
+    """
+    r = max(1, int(round(radius_px * scale)))
+    disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    out = np.zeros((len(model_masks), 2))
+    for c, (m, o) in enumerate(zip(model_masks, observed_masks)):
+        m, o = np.asarray(m, bool), np.asarray(o, bool)
+        keep = ~np.asarray(ignored[c], bool) if ignored is not None else np.ones_like(o)
+        total = max(int((o & keep).sum()), 1)
+        for k, piece in enumerate((o & ~m & keep, m & ~o & keep)):
+            opened = cv2.morphologyEx(piece.astype(np.uint8), cv2.MORPH_OPEN, disc)
+            n, _, stats, _ = cv2.connectedComponentsWithStats(opened, connectivity=8)
+            out[c, k] = stats[1:, cv2.CC_STAT_AREA].max() / total if n > 1 else 0.0
+    return out
+
+
 def quality_report(names, model, overlap, observed, parts, part_model, part_overlap,
-                   outline=None, scale=1.0):
+                   outline=None, scale=1.0, pieces=None):
     """How well a fitted pose explains the silhouettes, without ground truth.
 
     Parameters
@@ -134,6 +188,11 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
         makes the fit poor.
     scale : float
         The evaluated resolution's share of the cameras' (for ``outline``).
+    pieces : (C, 2) array_like, optional
+        :func:`residual_pieces` of the pose; with it the report has ``residual_share`` (the
+        largest, of either kind in any camera), ``residual_kind`` and ``residual_camera``
+        (None where no piece is left), and a share above :data:`DOUBTFUL_RESIDUAL_SHARE`
+        makes a fit that is not poor doubtful.
 
     Returns
     -------
@@ -175,6 +234,16 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
     doubts = []
     if not reasons and iou.mean() < DOUBTFUL_MEAN_IOU:
         doubts.append(f"mean IoU {iou.mean():.2f} < {DOUBTFUL_MEAN_IOU}")
+    if pieces is not None:
+        pieces = np.asarray(pieces, float)
+        c, k = np.unravel_index(int(np.argmax(pieces)), pieces.shape)
+        kind = ("silhouette left unexplained", "model outside the silhouette")[k]
+        left = pieces[c, k] > 0  # kind and camera only for a piece that is there
+        extra.update(residual_share=float(pieces[c, k]), residual_kind=kind if left else None,
+                     residual_camera=names[c] if left else None)
+        if not reasons and pieces[c, k] > DOUBTFUL_RESIDUAL_SHARE:
+            doubts.append(f"a piece of {kind} in camera {names[c]}, "
+                          f"{pieces[c, k]:.1%} of its silhouette")
     return {"score": float(iou.mean()), "worst_camera": names[worst],
             "worst_camera_iou": float(iou[worst]),
             "precision": float(o.sum() / max(m.sum(), 1.0)),

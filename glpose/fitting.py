@@ -18,7 +18,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .body import ALL_PARTS, JOINT_INDEX, PART_NAMES, descends
-from .fitness import get_fitness, quality_report
+from .fitness import get_fitness, quality_report, residual_pieces
 from .hull import SilhouetteTest
 from .optimisers import PSOOptimiser
 from .pso import PSOResult, run_swarms_batched
@@ -1188,12 +1188,21 @@ class Fitter:
         items += [(pose[None], tuple(q for q in self.whole if q != p)) for p in others]
         with self._fidelity(False):
             _, (m, o) = self.costs_batch(items, counts=True)
-        names = [c.name for c in self.evaluator.cameras]
+        ev = self.evaluator
+        names = [c.name for c in ev.cameras]
         part_m = np.concatenate([m[1:2], m[0] - m[2:]])
         part_o = np.concatenate([o[1:2], o[0] - o[2:]])
-        return quality_report(names, m[0], o[0], self.evaluator.observed_pixels,
-                              ["torso"] + others, part_m, part_o,
-                              self.evaluator.observed_outline, self.evaluator.scale)
+        pieces = None
+        if ev.observed_masks is not None:  # where the model and the silhouettes disagree
+            drawn = ev.render_masks(pose[None], self.whole)[0]
+            crop = [(slice(0, c.height), slice(0, c.width)) for c in ev.cameras]
+            pieces = residual_pieces(
+                [d[s] for d, s in zip(drawn, crop)],
+                [o_[s] for o_, s in zip(ev.observed_masks, crop)],
+                None if ev.ignore_masks is None else [i[s] for i, s in
+                                                      zip(ev.ignore_masks, crop)], ev.scale)
+        return quality_report(names, m[0], o[0], ev.observed_pixels, ["torso"] + others,
+                              part_m, part_o, ev.observed_outline, ev.scale, pieces)
 
 
 def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1e-4,

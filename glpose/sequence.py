@@ -854,15 +854,17 @@ def confidence_columns(rows):
     """Per-frame confidence of a fit, as columns ``{name: values}`` for ``joints.csv``: the
     ``quality`` of each row (:func:`glpose.fitness.quality_report`): ``quality_score`` (mean
     camera IoU), ``quality_recall``, ``quality_outline_px`` (the outlines' mean distance),
-    ``poor`` and ``doubtful`` (0/1) and ``<part>_precision`` for every body
-    part (empty where the part was hidden in every view and not judged); the seated body's
-    leg parts where the rows have them."""
+    ``quality_residual_share`` (the largest piece of silhouette left unexplained or of model
+    outside it, over the silhouette), ``poor`` and ``doubtful`` (0/1) and
+    ``<part>_precision`` for every body part (empty where the part was hidden in every view and
+    not judged); the seated body's leg parts where the rows have them."""
     parts = list(PARTS) + [p for p in LEG_PARTS
                            if any(p in ((r.get("quality") or {}).get("parts") or {}) for r in rows)]
     q = [r.get("quality") or {} for r in rows]
     columns = {"quality_score": [x.get("score") for x in q],
                "quality_recall": [x.get("recall") for x in q],
                "quality_outline_px": [x.get("outline_px") for x in q],
+               "quality_residual_share": [x.get("residual_share") for x in q],
                "poor": [x.get("poor") for x in q],
                "doubtful": [x.get("doubtful") for x in q]}
     for part in parts:

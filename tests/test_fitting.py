@@ -4,6 +4,7 @@ import argparse
 import dataclasses
 import json
 
+import cv2
 import numpy as np
 import pytest
 
@@ -884,6 +885,80 @@ def test_a_fit_between_poor_and_good_is_doubtful_and_warned_about(caplog):
     with caplog.at_level(logging.WARNING, logger="glpose"):
         warn_if_poor(doubtful, "frame 3: ")
     assert caplog.records[-1].getMessage().startswith("frame 3: the fit may be wrong (mean IoU")
+
+
+def test_residual_pieces_keep_a_limb_and_drop_the_boundary_noise():
+    """residual_pieces: a band of boundary disagreement a pixel or two wide is opened away; a
+    limb-sized piece of silhouette the model leaves out, or of model outside the silhouette,
+    survives with its area as a share of the silhouette; ignored pixels are neither."""
+    from glpose.fitness import RESIDUAL_OPEN_PX, residual_pieces
+
+    rng = np.random.default_rng(3)
+    body = np.zeros((120, 160), bool)
+    body[20:100, 50:90] = True  # 3,200 pixels
+    noisy = body.copy()
+    for _ in range(4):  # a ragged outline: pixels flipped along the edges, one or two deep
+        edge = body ^ cv2.erode(body.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+        noisy[np.roll(edge, rng.integers(-1, 2), axis=int(rng.integers(0, 2)))] ^= (
+            rng.random(edge.sum()) < 0.5)
+    arm = np.zeros_like(body)
+    arm[30:40, 90:130] = True  # 400 pixels, 10 wide
+    scale = 0.5  # the opening's radius is then RESIDUAL_OPEN_PX / 2 pixels here
+    assert max(1, round(RESIDUAL_OPEN_PX * scale)) < 5
+    assert np.allclose(residual_pieces([noisy], [body], scale=scale), 0.0)
+    (unexplained, outside), = residual_pieces([noisy], [body | arm], scale=scale)
+    assert outside == 0.0 and abs(unexplained - 400 / 3600) < 0.02
+    (unexplained, outside), = residual_pieces([noisy | arm], [body], scale=scale)
+    assert unexplained == 0.0 and abs(outside - 400 / 3200) < 0.02
+    assert np.allclose(residual_pieces([noisy], [body | arm], [arm], scale=scale), 0.0)
+    # two pieces: the larger is the camera's figure
+    small = np.zeros_like(body)
+    small[105:115, 10:30] = True
+    (unexplained, _), = residual_pieces([noisy], [body | arm | small], scale=scale)
+    assert abs(unexplained - 400 / 3800) < 0.02
+
+
+def test_a_fit_with_a_piece_left_over_is_doubtful():
+    """quality_report with residual pieces: above DOUBTFUL_RESIDUAL_SHARE a fit that is not
+    poor is doubtful, and the doubt names the piece and the camera; a poor fit stays poor."""
+    from glpose.fitness import DOUBTFUL_RESIDUAL_SHARE, quality_report
+
+    names, parts, t = ["a", "b"], ["torso"], np.array([1000, 1000])
+    o = np.array([960, 960])  # IoU 0.92: not doubtful by the IoU
+
+    def report(pieces, overlap=o):
+        return quality_report(names, t, overlap, t, parts, t[None], overlap[None], pieces=pieces)
+
+    clean = report([[0.0, 0.001], [0.002, 0.0]])
+    assert not clean["doubtful"] and clean["residual_share"] == 0.002
+    piece = report([[0.0, 0.001], [0.0, 2 * DOUBTFUL_RESIDUAL_SHARE]])
+    assert piece["doubtful"] and not piece["poor"]
+    assert piece["residual_camera"] == "b"
+    assert piece["residual_kind"] == "model outside the silhouette"
+    assert "camera b" in piece["doubts"][0] and "model outside" in piece["doubts"][0]
+    poor = report([[0.3, 0.0], [0.0, 0.0]], overlap=np.array([700, 700]))
+    assert poor["poor"] and not poor["doubtful"]
+    assert "residual_share" not in report(None)
+    none = report([[0.0, 0.0], [0.0, 0.0]])
+    assert (none["residual_share"], none["residual_kind"], none["residual_camera"]) == (
+        0.0, None, None)
+
+
+def test_assess_finds_the_piece_a_bent_forearm_leaves(gl_session, model, rig, truth):
+    """Fitter.assess: the true pose against its own damaged silhouettes leaves no piece; with
+    a forearm bent 45 degrees from the truth, the forearm's piece is left over."""
+    from glpose.fitness import DOUBTFUL_RESIDUAL_SHARE
+
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    bent = truth.vector.copy()
+    bent[DOF_INDEX["alpha7"]] += np.radians(45)
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=0)
+        good, bad = fitter.assess(truth.vector), fitter.assess(bent)
+    assert good["residual_share"] < DOUBTFUL_RESIDUAL_SHARE / 2 and not good["doubtful"]
+    assert bad["residual_share"] > 2 * DOUBTFUL_RESIDUAL_SHARE
+    assert bad["poor"] or bad["doubtful"]
 
 
 def test_a_fit_facing_backwards_is_turned_round(gl_session, model, rig, truth):

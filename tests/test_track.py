@@ -48,12 +48,14 @@ def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
     assert header.startswith("frame,time_s,root_x") and second.startswith("10,0.200000,")
     table = {k: [float(r[k]) for r in csv.DictReader(open(out / "joints.csv"))]
              for k in ("head_top_y", "root_y", "head_top_z", "root_z", "quality_score",
-                       "quality_outline_px", "torso_precision")}
+                       "quality_outline_px", "quality_residual_share", "torso_precision")}
     assert min(np.subtract(table["head_top_y"], table["root_y"])) > 0.5  # Y-up by default
     assert max(np.abs(np.subtract(table["head_top_z"], table["root_z"]))) < 0.3
     assert table["quality_score"] == pytest.approx([r["quality"]["score"] for r in rows])
     assert table["quality_outline_px"] == pytest.approx(
         [r["quality"]["outline_px"] for r in rows], abs=1e-6)
+    assert table["quality_residual_share"] == pytest.approx(
+        [r["quality"]["residual_share"] for r in rows], abs=1e-6)
     assert table["torso_precision"] == pytest.approx(
         [r["quality"]["parts"]["torso"] for r in rows])
     assert "time_s" in json.loads((out / "smoothed.jsonl").read_text().splitlines()[1])
