@@ -1182,7 +1182,9 @@ class Fitter:
         seated body: 1 + 10) evaluations: the whole body; the torso alone; and for every
         other part the body without it (hiding a part hides the parts hanging from it),
         whose difference to the whole body is what the part, with its children, adds to
-        each camera's picture."""
+        each camera's picture. Then one draw of the whole body read back for
+        :func:`glpose.fitness.residual_pieces` (not counted among the evaluations: it moves no
+        pose, so the fit and its budget are those without it)."""
         others = [p for p in self.whole if p != "torso"]
         items = [(pose[None], self.whole), (pose[None], ("torso",))]
         items += [(pose[None], tuple(q for q in self.whole if q != p)) for p in others]
