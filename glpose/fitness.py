@@ -94,19 +94,19 @@ POOR_OUTLINE_PX = 2.0
 # poor) a mean IoU of at most 0.894 held 5 of those 7 and 4 of the 77 good fits not poor. Chosen
 # there, rounded up, before seeds 2-5 were scored (ARCHITECTURE.md, "Doubtful fits").
 DOUBTFUL_MEAN_IOU = 0.895
-# A fit the poor rules pass is also *doubtful* where a piece of silhouette is left unexplained,
-# or a piece of model lies outside the silhouette, thicker than the outlines' own disagreement:
-# what is left of model XOR silhouette after a morphological opening by a disc of radius
-# RESIDUAL_OPEN_PX pixels of the camera's image (residual_pieces). The boundary damage, holes
-# and the model's mismatch leave bands and blobs a few pixels wide, which the opening removes; a
-# limb in the wrong place leaves pieces as wide as the limb. The largest 8-connected piece of
-# either kind, as a share of the camera's silhouette, in the camera where it is largest, is
-# reported (``residual_share``); above DOUBTFUL_RESIDUAL_SHARE the fit is doubtful. Chosen on
-# benchmarks/random_rigs.py seeds 0-2 (2026-12-23; 150 fits, 37 failures) before seeds 4 and 5
-# were scored: at 6 px the true poses leave no piece in any camera (at 4 px, 6 of 150 do, up to
-# 7 % of a silhouette: a hole of the damage) and the good fits at most 0.4 %; with the IoU rule
-# above, the warning then marks 35 of the 37 failures (33 without) and the same 9 of the 113
-# good fits. On seeds 3-5: 26 -> 27 of the 28 failures, 20 -> 21 of the 122 good fits
+# A fit the poor rules pass is also *doubtful* where a piece of silhouette is left unexplained, or a
+# piece of model lies outside the silhouette, thicker than the outlines' own disagreement: what is
+# left of model XOR silhouette after a morphological opening by a disc of radius RESIDUAL_OPEN_PX
+# pixels of the camera's image (residual_pieces). The boundary damage, holes and the model's
+# mismatch leave bands and blobs a few pixels wide, which the opening removes; a limb in the wrong
+# place leaves pieces as wide as the limb. The largest 8-connected piece of either kind, as a share
+# of the camera's silhouette, in the camera where it is largest, is reported (``residual_share``);
+# above DOUBTFUL_RESIDUAL_SHARE the fit is doubtful. Chosen on benchmarks/random_rigs.py seeds 0-2
+# (2026-12-23; 150 fits, 37 failures; seed 3 was looked at once, with a 4 px opening, before 6 px
+# was chosen; seeds 4 and 5 not at all): at 6 px the true poses leave no piece in any camera (at 4
+# px, 6 of 150 do, up to 7 % of a silhouette: a hole of the damage) and the good fits at most 0.4 %;
+# with the IoU rule above, the warning then marks 35 of the 37 failures (33 without) and the same 9
+# of the 113 good fits. On seeds 3-5: 26 -> 27 of the 28 failures, 20 -> 21 of the 122 good fits
 # (ARCHITECTURE.md, "Doubtful fits").
 RESIDUAL_OPEN_PX = 6.0
 DOUBTFUL_RESIDUAL_SHARE = 0.005
