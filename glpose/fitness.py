@@ -106,7 +106,7 @@ DOUBTFUL_MEAN_IOU = 0.895
 # was chosen; seeds 4 and 5 not at all): at 6 px the true poses leave no piece in any camera (at 4
 # px, 6 of 150 do, up to 7 % of a silhouette: a hole of the damage) and the good fits at most 0.4 %;
 # with the IoU rule above, the warning then marks 35 of the 37 failures (33 without) and the same 9
-# of the 113 good fits. On seeds 3-5: 26 -> 27 of the 28 failures, 20 -> 21 of the 122 good fits
+# of the 113 good fits. On seeds 3-5: 22 -> 25 of the 28 failures, 17 -> 18 of the 122 good fits
 # (ARCHITECTURE.md, "Doubtful fits").
 RESIDUAL_OPEN_PX = 6.0
 DOUBTFUL_RESIDUAL_SHARE = 0.005
