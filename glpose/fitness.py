@@ -86,13 +86,24 @@ MIN_PART_SHARE = 0.01  # parts adding less than this share of the body's pixels 
 # 1.21), the failures' median 2.38; above 2.0 px, of the fits the rules above pass, were 5
 # failures (a facing half round on 4) and 1 of the 97 good fits. Chosen on all three seeds.
 POOR_OUTLINE_PX = 2.0
-# A fit the rules above pass is *doubtful* below this mean IoU: reported and warned about, but
-# not acted on (Fitter.recover runs on poor fits only, and Fitter.polish on the others, doubtful
-# ones included). The failures no poor rule sees are mostly near misses (the worst joint 52-89
-# mm off, a shoulder or a wrist) whose silhouettes are explained almost as well as a good fit's;
-# on benchmarks/random_rigs.py seeds 0 and 1 (2026-12-18: 100 fits, 20 failures, 7 of them not
-# poor) a mean IoU of at most 0.894 held 5 of those 7 and 4 of the 77 good fits not poor. Chosen
-# there, rounded up, before seeds 2-5 were scored (ARCHITECTURE.md, "Doubtful fits").
+# A fit the rules above pass is *doubtful* where its outlines lie more than DOUBTFUL_OUTLINE_PX
+# apart on average (outline_distances): reported and warned about, but not acted on
+# (Fitter.recover runs on poor fits only, and Fitter.polish on the others, doubtful ones
+# included). The failures no poor rule sees are mostly near misses (the worst joint 52-140 mm
+# off, a shoulder or a wrist) whose silhouettes are explained almost as well as a good fit's.
+# The outline distance is the IoU's shortfall set against the silhouette's outline, so a small
+# or slender silhouette, which boundary damage alone keeps far from IoU 1, is not held to a
+# large one's figure: on benchmarks/random_rigs.py seeds 0-5 (2026-12-23, 300 fits, 248 not
+# poor, 19 of them failures) it separates those failures from the good fits better than the
+# mean IoU does (area under the ROC curve 0.905 against 0.824). Between the good fits' usual
+# 1.2-1.4 px (1.5 px damage) and the poor line of POOR_OUTLINE_PX, 1.5 px with the piece rule
+# below held 59 of the 65 failures and 18 of the 235 good fits (a mean IoU under 0.895 in its
+# place: 60 and 27). Chosen there, before seeds 6 and 7 were run (ARCHITECTURE.md, "Doubtful
+# fits").
+DOUBTFUL_OUTLINE_PX = 1.5
+# A report without the silhouettes' outlines (quality_report(outline=None)) is doubtful below
+# this mean IoU instead: the rule of 2026-12-18, chosen on random_rigs.py seeds 0 and 1 (a mean
+# IoU of at most 0.894 held 5 of the 7 failures no poor rule saw and 4 of the 77 good fits).
 DOUBTFUL_MEAN_IOU = 0.895
 # A fit the poor rules pass is also *doubtful* where a piece of silhouette is left unexplained, or a
 # piece of model lies outside the silhouette, thicker than the outlines' own disagreement: what is
@@ -185,8 +196,9 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
     outline : (C,) array_like, optional
         The silhouettes' outline pixels at the evaluated resolution; with it the report has
         ``outline_px`` (:func:`outline_distances`, their mean over the cameras) and
-        ``outline_px_cameras`` (by camera name), and a mean above :data:`POOR_OUTLINE_PX`
-        makes the fit poor.
+        ``outline_px_cameras`` (by camera name); a mean above :data:`POOR_OUTLINE_PX`
+        makes the fit poor, one above :data:`DOUBTFUL_OUTLINE_PX` a fit that is not poor
+        doubtful. Without it, a mean IoU under :data:`DOUBTFUL_MEAN_IOU` does.
     scale : float
         The evaluated resolution's share of the cameras' (for ``outline``).
     pieces : (C, 2) array_like, optional
@@ -233,7 +245,10 @@ def quality_report(names, model, overlap, observed, parts, part_model, part_over
         extra = {"outline_px": float(distance.mean()),
                  "outline_px_cameras": {n: float(d) for n, d in zip(names, distance)}}
     doubts = []
-    if not reasons and iou.mean() < DOUBTFUL_MEAN_IOU:
+    if not reasons and outline is not None and extra["outline_px"] > DOUBTFUL_OUTLINE_PX:
+        doubts.append(f"outlines {extra['outline_px']:.2f} px apart on average > "
+                      f"{DOUBTFUL_OUTLINE_PX} px")
+    elif not reasons and outline is None and iou.mean() < DOUBTFUL_MEAN_IOU:
         doubts.append(f"mean IoU {iou.mean():.2f} < {DOUBTFUL_MEAN_IOU}")
     if pieces is not None:
         pieces = np.asarray(pieces, float)

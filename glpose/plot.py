@@ -147,8 +147,8 @@ def _quality_series(rows):
 
 def quality_figure(rows, size=(1090, 320)):
     """The matplotlib Figure of :func:`quality_plot` (for tests and notebooks): one axes whose
-    lines are the mean IoU, the worst camera's IoU, then the three thresholds."""
-    from .fitness import DOUBTFUL_MEAN_IOU, POOR_CAMERA_IOU, POOR_MEAN_IOU
+    lines are the mean IoU, the worst camera's IoU, then the two "poor" thresholds."""
+    from .fitness import POOR_CAMERA_IOU, POOR_MEAN_IOU
 
     if not rows:
         raise ValueError("a quality plot needs at least one result row")
@@ -162,8 +162,6 @@ def quality_figure(rows, size=(1090, 320)):
                label=f"poor below {POOR_MEAN_IOU:g} (mean)")
     ax.axhline(POOR_CAMERA_IOU, color=_colour(1), linewidth=0.8, linestyle="--",
                label=f"poor below {POOR_CAMERA_IOU:g} (camera)")
-    ax.axhline(DOUBTFUL_MEAN_IOU, color=_colour(0), linewidth=0.8, linestyle=":",
-               label=f"doubtful below {DOUBTFUL_MEAN_IOU:g} (mean)")
     if poor.any():
         ax.plot(t[poor], np.where(np.isfinite(mean[poor]), mean[poor], 0.0), "x",
                 color=_colour(3), markersize=6, markeredgewidth=1.5,
@@ -188,8 +186,9 @@ def quality_figure(rows, size=(1090, 320)):
 def quality_plot(rows, size=(1090, 320)):
     """Image (h, w, 3) BGR uint8 of a tracked sequence's fit quality over time: per frame the
     mean IoU over the cameras and the worst camera's IoU (:func:`glpose.fitness.
-    quality_report`), their "poor" thresholds and the "doubtful" one, the frames flagged poor
-    or doubtful and those re-fitted from scratch.
+    quality_report`), their "poor" thresholds, the frames flagged poor or doubtful (a doubt
+    comes from the outlines' distance or a residual piece, not from these IoUs) and those
+    re-fitted from scratch.
 
     Parameters
     ----------

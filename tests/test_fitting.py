@@ -887,6 +887,38 @@ def test_a_fit_between_poor_and_good_is_doubtful_and_warned_about(caplog):
     assert caplog.records[-1].getMessage().startswith("frame 3: the fit may be wrong (mean IoU")
 
 
+def test_with_outlines_the_doubt_is_the_outlines_distance_not_the_iou():
+    """quality_report with the silhouettes' outlines: a fit that is not poor is doubtful where
+    its outlines lie more than DOUBTFUL_OUTLINE_PX apart on average, whatever its IoU (a
+    slender silhouette's IoU is low under the same boundary damage), and poor beyond
+    POOR_OUTLINE_PX; the mean IoU judges doubt only without outlines."""
+    from glpose.fitness import (
+        DOUBTFUL_MEAN_IOU,
+        DOUBTFUL_OUTLINE_PX,
+        POOR_MEAN_IOU,
+        POOR_OUTLINE_PX,
+        quality_report,
+    )
+
+    names, parts, t = ["a", "b"], ["torso"], np.array([1000, 1000])
+
+    def report(px, overlap):  # the outline length that puts the outlines px apart
+        outline = (2 * (1000 - overlap)) / px / (np.pi / 4)
+        return quality_report(names, t, overlap, t, parts, t[None], overlap[None],
+                              outline=outline)
+
+    o = np.array([920, 920])  # model = silhouette in size: IoU 0.85, doubtful by the IoU alone
+    assert POOR_MEAN_IOU <= 920 / 1080 < DOUBTFUL_MEAN_IOU
+    slender = report(1.3, o)
+    assert slender["outline_px"] == pytest.approx(1.3)
+    assert not slender["poor"] and not slender["doubtful"]
+    ragged = report((DOUBTFUL_OUTLINE_PX + POOR_OUTLINE_PX) / 2, o)
+    assert not ragged["poor"] and ragged["doubtful"] and "outlines" in ragged["doubts"][0]
+    assert report(POOR_OUTLINE_PX + 0.1, o)["poor"]
+    plain = quality_report(names, t, o, t, parts, t[None], o[None])  # no outlines: the IoU
+    assert plain["doubtful"] and "mean IoU" in plain["doubts"][0]
+
+
 def test_residual_pieces_keep_a_limb_and_drop_the_boundary_noise():
     """residual_pieces: a band of boundary disagreement a pixel or two wide is opened away; a
     limb-sized piece of silhouette the model leaves out, or of model outside the silhouette,
