@@ -2,7 +2,7 @@
 
     python benchmarks/random_rigs.py [--poses 50] [--seed 0] [--method combined]
         [--scale 0.5] [--noise 1.5] [--particles 10] [--json FILE] [--only I,J,...]
-        [--body upper|seated] [--coarse] [--repeats K]
+        [--body upper|seated] [--coarse] [--repeats K] [--attempts K]
 
 Nothing here is tuned to glpose's studio: for every pose (seeded by ``--seed`` and the pose
 number, so a second seed draws a different set of rigs, facings and poses)
@@ -24,7 +24,8 @@ number, so a second seed draws a different set of rigs, facings and poses)
   ``glpose demo`` (``--noise`` px of boundary noise, 3 holes, 6 specks).
 
 Each pose is fitted exactly as ``glpose fit`` fits it (:func:`glpose.pipeline.fit_silhouettes`,
-default options; ``--coarse`` as ``glpose fit --coarse``). Reported: mean and median
+default options; ``--coarse`` as ``glpose fit --coarse``, ``--attempts`` as ``glpose fit
+--attempts``, each attempt's worst joint in the JSON). Reported: mean and median
 MPJPE (mm), the share of poses with every joint within 50 mm, evaluations and seconds per
 pose, and every failure (worst joint > 50 mm) with its cause (:func:`failure_cause`) and its
 kind: ``search`` when the true pose costs less than the fit (the optimiser missed it), ``cost``
@@ -244,10 +245,15 @@ def main():
                    "(glpose fit --coarse)")
     p.add_argument("--repeats", type=int, default=1,
                    help="fit every pose this many times with other fitter seeds (default 1)")
+    p.add_argument("--attempts", type=int, default=1,
+                   help="fit a pose still poor after its recovery from scratch again, up to "
+                   "this many times in all (glpose fit --attempts; default 1)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     if args.repeats < 1:
         p.error("--repeats must be at least 1")
+    if args.attempts < 1:
+        p.error("--attempts must be at least 1")
     model = BodyModel(up=UP, body=args.body)
     ctx = create_context()
     rows = []
@@ -261,7 +267,8 @@ def main():
             ev.set_observed(masks)
             fit, _, bounds = fit_silhouettes(ev, model, rig, masks, args.method,
                                              seed=args.seed + i + REPEAT_SEED_STEP * repeat,
-                                             particles=args.particles, coarse=args.coarse)
+                                             particles=args.particles, coarse=args.coarse,
+                                             attempts=args.attempts)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
@@ -276,6 +283,10 @@ def main():
                "fit_dof": Pose(fit.pose).to_dict(), "truth_dof": Pose(truth).to_dict(),
                "hypotheses": fit.hypotheses, "restarts": fit.restarts,
                "polish": fit.polish,
+               "attempts": [dict(a, worst_joint_mm=max(mpjpe(model.joint_positions(q),
+                                                             model.joint_positions(truth))[1]
+                                                       .values()))
+                            for a, q in zip(fit.attempts, fit.attempt_poses)],
                "evaluations": int(fit.evaluations),
                "coarse_evaluations": int(fit.coarse_evaluations), "seconds": seconds,
                "cost": fit.cost,

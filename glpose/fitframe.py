@@ -44,12 +44,14 @@ class FitSettings(FitOptions):
     :class:`~glpose.pipeline.FitOptions` and ``masks``, a folder of ``<camera>.png``
     silhouettes (white = person). ``crop`` removes what lies below the waist, as ``track``
     does by default; ``sequential`` runs independent sub-chains one after another instead of
-    in one batch.
+    in one batch; ``attempts`` is how many times a fit that stays poor is fitted from scratch
+    in all (:class:`glpose.fitting.Fitter`).
     """
 
     masks: str
     crop: bool = False
     sequential: bool = False
+    attempts: int = 1
 
 
 def config_path(out):
@@ -132,7 +134,8 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
                                              settings.fitness, settings.particles,
                                              settings.seed, progress,
                                              batched=not settings.sequential,
-                                             coarse=settings.coarse)
+                                             coarse=settings.coarse,
+                                             attempts=settings.attempts)
             if progress is not None:
                 progress.close()
             result = result_dict(fit, model, rig, counts, ev.observed_pixels, settings.method,

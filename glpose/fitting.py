@@ -473,6 +473,8 @@ class FitResult:
     restarts: list = field(default_factory=list)
     alternatives: list = field(default_factory=list)  # poses (D,) of the hypotheses not kept
     polish: list = field(default_factory=list)  # what Fitter.polish tried
+    attempts: list = field(default_factory=list)  # Fitter.fit's attempts (Fitter.attempts)
+    attempt_poses: list = field(default_factory=list)  # their poses (D,), not in result JSON
     coarse_evaluations: int = 0  # of ``evaluations``, those at the coarse fidelity (fit)
 
 
@@ -502,6 +504,10 @@ class Fitter:
         The stage optimiser (:mod:`glpose.optimisers`): default the paper's PSO
         (:class:`~glpose.optimisers.PSOOptimiser`); e.g. ``CMAOptimiser(budgets)`` runs the
         same schedule, screens, holds and preselection with CMA-ES.
+    attempts : int
+        How many times :meth:`fit` may fit a pose that stays poor, each attempt from scratch
+        within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`); the cheapest is kept. 1 (the
+        default) keeps a whole fit within that budget.
     coarse : glpose.evaluator.Evaluator, optional
         Evaluates the stages marked ``coarse`` (:func:`coarse_stages`), with the same
         observed silhouettes as ``evaluator`` (:meth:`glpose.evaluator.Evaluator.coarser`);
@@ -519,7 +525,7 @@ class Fitter:
 
     def __init__(self, evaluator, model, bounds, fitness="xor", n_particles=10, seed=0,
                  progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET,
-                 coarse=None):
+                 coarse=None, attempts=1):
         self.evaluator, self.model = evaluator, model
         self.coarse = coarse
         self._active = evaluator  # the evaluator of the stage group running now
@@ -537,6 +543,9 @@ class Fitter:
         self.hull = hull
         self.optimiser = optimiser if optimiser is not None else PSOOptimiser()
         self.restart_budget = int(restart_budget)
+        if int(attempts) < 1:
+            raise ValueError(f"attempts must be at least 1, got {attempts}")
+        self.attempts = int(attempts)
         self.evaluations = 0
         # The evaluation count a schedule's compasses may not take the fit past (None: no
         # limit); fit() sets it so that the whole fit keeps to FIT_BUDGET.
@@ -878,11 +887,33 @@ class Fitter:
         clipped to the bounds). The result carries its :meth:`assess` ``quality``; a poor fit
         is recovered (:meth:`recover`), and one that is not poor, then or after its recovery,
         polished (:meth:`polish`), both within :data:`FIT_BUDGET`; the schedule's compasses
-        too stop short of it (:attr:`compass_limit`)."""
+        too stop short of it (:attr:`compass_limit`).
+
+        A fit still poor after all that is fitted again from scratch, the schedule, recovery
+        and polish again within a budget of their own (its screens and swarms drawn afresh
+        from the Fitter's random state), up to :attr:`attempts` times in all, stopping at the
+        first attempt that is not poor; the attempt with the lowest whole-body cost is kept
+        (beyond the paper). ``attempts`` on the result lists each one's cost, evaluations and
+        poor flag; its ``evaluations`` are all the attempts'."""
         stages = get_schedule(method, self.model.body)
         if start_pose is None:
             start_pose = default_start(self.bounds)
-        coarse0 = self.coarse_evaluations
+        coarse0, evals0, t0 = self.coarse_evaluations, self.evaluations, time.perf_counter()
+        tried = []
+        while len(tried) < self.attempts and (not tried or tried[-1].quality["poor"]):
+            tried.append(self._attempt(stages, start_pose, batched))
+        fit = min(tried, key=lambda f: f.cost)  # the first of equals
+        fit.attempts = [{"cost": f.cost, "evaluations": f.evaluations,
+                         "poor": f.quality["poor"], "kept": f is fit} for f in tried]
+        fit.attempt_poses = [f.pose for f in tried]
+        fit.evaluations = self.evaluations - evals0
+        fit.coarse_evaluations = self.coarse_evaluations - coarse0
+        fit.seconds = time.perf_counter() - t0
+        return fit
+
+    def _attempt(self, stages, start_pose, batched):
+        """One attempt of :meth:`fit`: the schedule, its assessment, then the recovery of a
+        poor fit or the polish of one that is not, within :meth:`_fit_budget`."""
         # The schedule's compasses stop where the rest of the fit (the final counts and the
         # assessment) would pass the budget: a schedule's swarms run as long as eq. 10 says,
         # and on random rigs one fit in a hundred ended 40-60 evaluations past it.
@@ -891,13 +922,14 @@ class Fitter:
             fit = self.run_stages(stages, start_pose, batched=batched)
         finally:
             self.compass_limit = None
+        evals1 = self.evaluations
         fit.quality = self.assess(fit.pose)
+        fit.evaluations += self.evaluations - evals1  # counted against the budget too
         if self.restart_budget and any(s.screen for s in stages):
             if fit.quality["poor"]:
                 fit = self.recover(fit)
             if not fit.quality["poor"]:
                 fit = self.polish(fit)
-        fit.coarse_evaluations = self.coarse_evaluations - coarse0
         return fit
 
     def recover(self, fit):

@@ -140,11 +140,13 @@ def search_bounds(rig, masks, model):
 
 def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xor",
                     particles=10, seed=0, progress=None, batched=True, bounds=None,
-                    start_pose=None, coarse=False):
+                    start_pose=None, coarse=False, attempts=1):
     """Fit the model to observed masks already set on ``evaluator``. With ``coarse``, a
     schedule's coarse stages (:func:`glpose.fitting.coarse_stages`: ``combined`` up to its
     last compass) run on :func:`coarse_evaluator`, one subdivision level down at half the
-    scale; by default every stage runs at the evaluator's own fidelity.
+    scale; by default every stage runs at the evaluator's own fidelity. ``attempts``: how
+    many times a fit that stays poor is fitted from scratch in all
+    (:class:`glpose.fitting.Fitter`).
 
     Returns
     -------
@@ -158,7 +160,7 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     try:
         fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles,
                         seed=seed, progress=progress, hull=SilhouetteTest(rig, masks),
-                        coarse=second)
+                        coarse=second, attempts=attempts)
         fit = fitter.fit(method, start_pose=start_pose, batched=batched)
     finally:
         if second is not None:
@@ -202,6 +204,7 @@ def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale,
         "facing_hypotheses": list(fit.hypotheses),
         "restarts": list(fit.restarts),
         "polish": list(fit.polish),
+        "attempts": list(fit.attempts),
         "stages": [{"name": r.stage, "iterations": int(r.iterations),
                     "evaluations": int(r.evaluations), "best_cost": float(r.best_cost),
                     "coarse": bool(r.coarse),

@@ -373,6 +373,8 @@ def test_fit_command_writes_result_and_dumps(gl_session, model, rig, truth, tmp_
         assert {"parts", "evaluations", "cost_before", "cost_after", "kept"} <= set(r)
         assert r["kept"] == (r["cost_after"] < r["cost_before"])
     assert len(result["polish"]) == 2  # not poor, within the budget: both clavicles again
+    (attempt,) = result["attempts"]  # not poor: one attempt (--attempts 1, the default)
+    assert attempt["kept"] and attempt["evaluations"] == result["evaluations"]
     for r in result["polish"]:
         assert {"parts", "clavicle_deg", "evaluations", "cost_before", "cost_after",
                 "kept"} <= set(r)
@@ -1160,6 +1162,46 @@ def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, ri
     assert abs(turn) < 8
     error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 20, per_joint
+
+
+def test_a_fit_still_poor_is_fitted_again_and_the_cheapest_attempt_kept(model, truth,
+                                                                        monkeypatch):
+    """Fitter.fit with attempts: an attempt that stays poor is followed by another from
+    scratch (drawn from the Fitter's random state, not repeated), up to ``attempts`` in all;
+    it stops at the first attempt that is not poor, keeps the cheapest, and reports every
+    attempt and all their evaluations. attempts=1 runs one attempt whatever its quality."""
+    from glpose.fitting import FitResult
+
+    def scripted(costs_poor):
+        calls = []
+
+        def attempt(self, stages, start_pose, batched):
+            cost, poor = costs_poor[len(calls)]
+            calls.append(self.rng.random())  # what a fresh screen would draw
+            self.evaluations += 100
+            return FitResult(truth.vector + cost, cost, evaluations=100,
+                             quality={"poor": poor})
+        return attempt, calls
+
+    bounds = dof_bounds(np.full(3, -1.0), np.full(3, 1.0))
+
+    def fit(attempts, script):
+        attempt, calls = scripted(script)
+        monkeypatch.setattr(Fitter, "_attempt", attempt)
+        fitter = Fitter(None, model, bounds, seed=1, attempts=attempts)
+        return fitter.fit(), calls
+
+    out, calls = fit(3, [(0.9, True), (0.5, True), (0.7, True)])  # all poor: all three
+    assert [a["cost"] for a in out.attempts] == [0.9, 0.5, 0.7]
+    assert out.cost == 0.5 and [a["kept"] for a in out.attempts] == [False, True, False]
+    assert np.allclose(out.pose, truth.vector + 0.5) and out.evaluations == 300
+    assert len(set(calls)) == 3  # each attempt drew afresh
+    out, calls = fit(3, [(0.9, True), (0.95, False), (0.1, False)])  # stops when not poor
+    assert len(out.attempts) == 2 and out.cost == 0.9 and out.evaluations == 200
+    out, calls = fit(1, [(0.9, True), (0.1, False)])  # the default: one attempt
+    assert len(out.attempts) == 1 and out.cost == 0.9 and out.evaluations == 100
+    with pytest.raises(ValueError, match="attempts"):
+        Fitter(None, model, bounds, attempts=0)
 
 
 def test_a_limb_restart_fits_its_own_budget():

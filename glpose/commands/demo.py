@@ -29,7 +29,7 @@ def add_parser(sub):
         "ground-truth seated pose in the default studio rig, fits them and reports the error.")
     p.add_argument("--out", type=Path, default=Path("glpose-demo"), help="output folder "
                    "(default ./glpose-demo)")
-    add_fit_args(p, body=False, ignore=False)
+    add_fit_args(p, body=False, ignore=False, attempts=True)
     p.add_argument("--overwrite", action="store_true", help="replace files in --out")
     p.set_defaults(func=run)
 

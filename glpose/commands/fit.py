@@ -27,12 +27,13 @@ from ._common import (
 SCALES = (1.0, 0.5, 0.25)
 
 
-def add_fit_args(p, method=True, body=True, coarse=True, ignore=True):
+def add_fit_args(p, method=True, body=True, coarse=True, ignore=True, attempts=False):
     """The fitting options; ``method=False`` leaves out ``--method`` (for a command whose
     schedule is fixed), ``body=False`` leaves out ``--body`` (for a command of the paper's
     upper body only: ``demo``, whose embedded data is the upper body's),
     ``coarse=False`` leaves out ``--coarse`` (``shape``, whose fits run at one fidelity),
-    ``ignore=False`` leaves out ``--ignore-masks`` (``demo``, whose data has nothing to ignore)."""
+    ``ignore=False`` leaves out ``--ignore-masks`` (``demo``, whose data has nothing to ignore),
+    ``attempts=True`` adds ``--attempts`` (``fit`` and ``demo``: one frame fitted from scratch)."""
     if method:
         p.add_argument("--method", choices=tuple(SCHEDULES), default="combined",
                        help="fitting schedule: the 7-stage hierarchy (Table II), one 20-D PSO, "
@@ -67,6 +68,11 @@ def add_fit_args(p, method=True, body=True, coarse=True, ignore=True):
                        "the person and should not be fitted, such as a chair or a rig post: "
                        "there neither the silhouette nor the model is counted. A camera "
                        "without a file ignores nothing")
+    if attempts:
+        p.add_argument("--attempts", type=positive_int, default=1,
+                       help="fit a pose whose quality figure is still poor after its "
+                       "recovery again from scratch, up to this many times in all (each "
+                       "within 8,000 evaluations), and keep the cheapest (default 1)")
     p.add_argument("--sequential", action="store_true",
                    help="run independent sub-chains one after another as in the paper "
                    "(default: together in one GPU batch)")
@@ -87,7 +93,7 @@ def add_parser(sub):
     p.add_argument("--crop", action="store_true",
                    help="remove silhouette parts below the waist (legs, chair), as track does "
                    "by default")
-    add_fit_args(p)
+    add_fit_args(p, attempts=True)
     p.add_argument("--out", type=Path, required=True, metavar="RESULT.json")
     p.add_argument("--dump", type=Path, metavar="DIR",
                    help="also write overlap images of the final pose and a convergence plot")
@@ -111,7 +117,8 @@ def fit_with_args(ev, model, rig, masks, args):
     progress = StageProgress(args.quiet, schedule=args.method)  # a bar over its stages
     fit, counts, _ = fit_silhouettes(ev, model, rig, masks, args.method, args.fitness,
                                      args.particles, args.seed, progress,
-                                     batched=not args.sequential, coarse=args.coarse)
+                                     batched=not args.sequential, coarse=args.coarse,
+                                     attempts=args.attempts)
     progress.close()
     return fit, counts
 
@@ -119,7 +126,7 @@ def fit_with_args(ev, model, rig, masks, args):
 def settings_from_args(args):
     """The :class:`glpose.fitframe.FitSettings` of the command line's options."""
     return FitSettings(**fit_options(args), masks=args.masks, crop=args.crop,
-                       sequential=args.sequential)
+                       sequential=args.sequential, attempts=args.attempts)
 
 
 def run(args):
