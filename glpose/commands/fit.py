@@ -72,7 +72,8 @@ def add_fit_args(p, method=True, body=True, coarse=True, ignore=True, attempts=F
         p.add_argument("--attempts", type=positive_int, default=1,
                        help="fit a pose whose quality figure is still poor after its "
                        "recovery again from scratch, up to this many times in all (each "
-                       "within 8,000 evaluations), and keep the cheapest (default 1)")
+                       "within 8,000 evaluations, 12,500 for the seated body), and keep the "
+                       "cheapest (default 1)")
     p.add_argument("--sequential", action="store_true",
                    help="run independent sub-chains one after another as in the paper "
                    "(default: together in one GPU batch)")
