@@ -338,6 +338,25 @@ def repeat_agreement(rows, limit_mm=50.0):
     return always, never, len(runs) - always - never
 
 
+CLOSE_CALL = 1.2  # the beam's other hypothesis costing less than this times the kept one
+
+
+def close_calls(rows, ratio=CLOSE_CALL, limit_mm=50.0):
+    """Fits split by how close the beam's decision was (``hypotheses``: the other facing
+    hypothesis's cost under ``ratio`` times the kept one's, or not): ``((close fits, of them
+    failed), (other fits, of them failed))``, failed = a joint more than ``limit_mm`` off.
+    Fits without two hypotheses are left out."""
+    out = {True: [0, 0], False: [0, 0]}
+    for r in rows:
+        costs = sorted(h["cost"] for h in r.get("hypotheses") or ())
+        if len(costs) < 2:
+            continue
+        tally = out[bool(costs[1] < ratio * costs[0])]
+        tally[0] += 1
+        tally[1] += r["worst_joint_mm"] > limit_mm
+    return tuple(out[True]), tuple(out[False])
+
+
 def report(rows):
     err = np.array([r["mpjpe_mm"] for r in rows])
     good = np.array([r["worst_joint_mm"] <= 50 for r in rows])
@@ -368,6 +387,11 @@ def report(rows):
         print(f"failures the search missed (the true pose costs less than the fit): {search}/"
               f"{len(failed)}; failures the fitness prefers (the fit costs less than the true "
               f"pose): {len(failed) - search}/{len(failed)}")
+    (close, close_failed), (clear, clear_failed) = close_calls(rows)
+    if close + clear:
+        print(f"close calls at the beam (the other facing within {CLOSE_CALL:g} times the kept "
+              f"one's cost): {close} fits, {close_failed} of them failed; the other {clear} "
+              f"fits: {clear_failed} failed")
     if rows and rows[0]["quality"] is not None:
         poor = np.array([r["quality"]["poor"] for r in rows])
         warned = poor | np.array([bool(r["quality"].get("doubtful")) for r in rows])

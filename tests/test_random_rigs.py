@@ -6,7 +6,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
-from random_rigs import repeat_agreement, within_share  # noqa: E402
+from random_rigs import close_calls, repeat_agreement, within_share  # noqa: E402
 
 
 def rows(*worst, poses=None):
@@ -31,3 +31,14 @@ def test_repeat_agreement_counts_poses_by_how_their_repeats_agree():
     fits = rows(10, 12, 90, 95, 10, 90, 20, poses=[0, 0, 1, 1, 2, 2, 3])
     assert repeat_agreement(fits) == (1, 1, 1)  # pose 3 was fitted once: not counted
     assert repeat_agreement(rows(10, 90)) == (0, 0, 0)
+
+
+def test_close_calls_split_the_fits_by_the_beams_margin():
+    def fit(worst, kept, other):
+        return {"worst_joint_mm": worst, "hypotheses": [{"cost": kept, "kept": True},
+                                                        {"cost": other, "kept": False}]}
+
+    fits = [fit(10, 1.0, 1.1), fit(90, 0.5, 0.55), fit(20, 1.0, 3.0), fit(80, 1.0, 1.2),
+            {"worst_joint_mm": 200, "hypotheses": []}]  # no beam: left out
+    assert close_calls(fits) == ((2, 1), (2, 1))  # 1.2 times is not a close call
+    assert close_calls(fits, ratio=1.25) == ((3, 2), (1, 0))
