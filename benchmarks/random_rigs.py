@@ -272,7 +272,8 @@ def main():
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
-        error, per = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth))
+        true_joints = model.joint_positions(truth)
+        error, per = mpjpe(model.joint_positions(fit.pose), true_joints)
         worst = max(per.values())
         quality = getattr(fit, "quality", None)
         row = {"pose": i, "repeat": repeat, "family": family, "cameras": len(rig),
@@ -283,9 +284,8 @@ def main():
                "fit_dof": Pose(fit.pose).to_dict(), "truth_dof": Pose(truth).to_dict(),
                "hypotheses": fit.hypotheses, "restarts": fit.restarts,
                "polish": fit.polish,
-               "attempts": [dict(a, worst_joint_mm=max(mpjpe(model.joint_positions(q),
-                                                             model.joint_positions(truth))[1]
-                                                       .values()))
+               "attempts": [dict(a, worst_joint_mm=max(
+                   mpjpe(model.joint_positions(q), true_joints)[1].values()))
                             for a, q in zip(fit.attempts, fit.attempt_poses)],
                "evaluations": int(fit.evaluations),
                "coarse_evaluations": int(fit.coarse_evaluations), "seconds": seconds,
