@@ -282,8 +282,7 @@ def main():
                "facing_deg": float(np.degrees(truth[DOF_INDEX["beta0"]])),
                "mpjpe_mm": error, "worst_joint_mm": worst, "joint_errors_mm": per,
                "fit_dof": Pose(fit.pose).to_dict(), "truth_dof": Pose(truth).to_dict(),
-               "hypotheses": fit.hypotheses, "facing_screen": fit.facing_screen,
-               "restarts": fit.restarts,
+               "hypotheses": fit.hypotheses, "restarts": fit.restarts,
                "polish": fit.polish,
                "attempts": [dict(a, worst_joint_mm=max(
                    mpjpe(model.joint_positions(q), true_joints)[1].values()))

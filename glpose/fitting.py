@@ -85,15 +85,6 @@ class Stage:
         front from its back; the arms, which bend only forwards at the elbow, and the head
         do. The hypothesis with the lower whole-body cost is kept at the first ``decide``
         stage (or at the end of the schedule): a beam of two, not a prior on the facing.
-    facing_screen : int
-        With ``mirror`` (and a :attr:`Fitter.hull`): before the beam starts, this many
-        facings, the stage's result turned about the torso's centre by whole multiples of
-        360 / ``facing_screen`` degrees (an even number, so each facing's mirror is among
-        them), are each given limbs from the hull screens of the beam's stages (CPU only)
-        and :data:`FACING_SCREEN_KEEP` such whole bodies evaluated per facing, all in one
-        batch (:meth:`Fitter.facing_screen`). The beam starts from the facing whose pair
-        (it and its mirror) holds the lowest cost. A torso seen alone fits a quarter turn
-        as well as its own facing; its limbs do not (beyond the paper). 0 = no screen.
     decide : bool
         Keep the best hypothesis of the beam before this stage runs (see ``mirror``).
     coarse : bool
@@ -116,7 +107,6 @@ class Stage:
     hold: tuple = ()
     hold_by: tuple = ()
     mirror: bool = False
-    facing_screen: int = 0
     decide: bool = False
     coarse: bool = False
 
@@ -142,21 +132,10 @@ class Stage:
 # ``paper-hierarchical`` and ``paper-combined`` are Table II as printed: one swarm per stage,
 # uniform starts, the waist fixed in stage 2.
 TORSO_CENTRE = ("root", "clavicle_neck")  # joints whose mean is the torso's centre
-# The facing screen before the beam (Stage.facing_screen): facings 45 degrees apart, 5 whole
-# bodies each (40 evaluations). On 22 random-rig poses whose stage 2 had settled a quarter
-# turn off, each fitted with 2 fitter seeds, the pair the beam starts from held the true
-# facing (within 45 degrees) in 30 of 44 fits against 13 without; on 28 other poses it
-# kept 47 of the 48 right ones (4 facings: 24 of 44; 10 bodies a facing: 31 of 44).
-FACING_SCREEN = 8
-FACING_SCREEN_KEEP = 5
-# A turned facing is taken only where its pair costs less than this share of the stage's own
-# facing's pair: the stage fitted its torso's lean and place for its own facing, and on random
-# rigs seeds 8-9 the turns within 3 % of it turned 6 right facings wrong and 1 wrong one right.
-FACING_SCREEN_MARGIN = 0.97
 HIERARCHICAL = (
     Stage("root location", ("root_x", "root_y", "root_z"), ("torso",), 20, "torso-location"),
     Stage("root orientation", ("alpha0", "beta0", "gamma0"), ("torso",), 20, "torso-orientation",
-          pivot=TORSO_CENTRE, mirror=True, facing_screen=FACING_SCREEN),
+          pivot=TORSO_CENTRE, mirror=True),
     Stage("neck and head", ("alpha1", "gamma1"), ("head",), 20, "upper"),
     Stage("left upper arm", ("alpha2", "gamma2", "alpha3", "gamma3"), ("left_upper_arm",), 35,
           "upper", screen=2000),
@@ -168,7 +147,7 @@ HIERARCHICAL = (
           screen=500, preselect=40),
 )
 PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, preselect=0, pivot=(),
-                                   mirror=False, facing_screen=0) for s in HIERARCHICAL)
+                                   mirror=False) for s in HIERARCHICAL)
 FULL = (Stage("full", DOF_NAMES, PART_NAMES, 60, "full"),)
 COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start=0.5,
                       init_sigma=0.03)
@@ -216,7 +195,6 @@ def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
                            group=f"{label} {s.group}", w_start=0.5, init_sigma=sigma,
                            restarts=1, screen=0, preselect=0, hold=tuple(dict.fromkeys(hold)),
                            hold_by=tuple(dict.fromkeys(hold_by)), mirror=False,
-                           facing_screen=0,
                            decide=False))
     out[0] = replace(out[0], decide=True)  # the facing hypotheses are decided by now
     return tuple(out)
@@ -491,7 +469,6 @@ class FitResult:
     seconds: float = 0.0
     counts: tuple = None
     hypotheses: list = field(default_factory=list)
-    facing_screen: list = field(default_factory=list)  # Fitter.facing_screen's facings
     quality: dict = None
     restarts: list = field(default_factory=list)
     alternatives: list = field(default_factory=list)  # poses (D,) of the hypotheses not kept
@@ -757,14 +734,9 @@ class Fitter:
         decide = next((j for j in range(k + 1, len(stages)) if stages[j].decide), len(stages))
         head = self._run_stages(stages[: k + 1], start_pose, batched, fitted)
         seen = set(fitted) | {p for st in stages[: k + 1] for p in st.parts}
-        facing, screened = head.pose, []
-        if stages[k].facing_screen:
-            with self._fidelity(stages[k].coarse):
-                facing, screened = self.facing_screen(stages[k], stages[k + 1 : decide],
-                                                      head.pose)
         branches = []
         for turn in (0.0, np.pi):
-            start = facing.copy()
+            start = head.pose.copy()
             start[BETA0] = wrap_angle(start[BETA0] + turn)
             branches.append(self._run_stages(stages[k + 1 : decide], start, batched, seen))
         best = min(range(len(branches)), key=lambda b: branches[b].cost)
@@ -777,67 +749,9 @@ class Fitter:
         fit.hypotheses = [{"beta0_deg": float(np.degrees(b.pose[BETA0])), "cost": b.cost,
                            "kept": j == best} for j, b in enumerate(branches)]
         fit.alternatives = [b.pose for j, b in enumerate(branches) if j != best]
-        fit.facing_screen = screened
         fit.evaluations = self.evaluations - evals0
         fit.seconds = time.perf_counter() - t0
         return fit
-
-    def facing_screen(self, stage, limbs, pose):
-        """Which facing the beam of the ``mirror`` stage ``stage`` starts from
-        (``Stage.facing_screen``; beyond the paper).
-
-        The torso of ``pose`` is turned about its centre (``stage.pivot``) to each of
-        ``stage.facing_screen`` facings; each facing gets :data:`FACING_SCREEN_KEEP` whole
-        bodies whose limbs come from the hull screens of the ``limbs`` stages that screen
-        (:meth:`_hull_screen`, CPU only): body ``a`` takes the ``a``-th best of the screen of
-        a limb's first stage (an upper arm, a thigh) and the best of the screens below it
-        given that. Every body is evaluated with every part visible, in one batch.
-
-        Returns
-        -------
-        pose : (D,) float
-            ``pose`` turned to the better facing of the pair (a facing and its mirror) that
-            holds the lowest cost, where that cost is below :data:`FACING_SCREEN_MARGIN`
-            times the lowest of ``pose``'s own pair (else ``pose`` itself); the beam adds
-            the mirror itself.
-        screened : list of dict
-            Each facing's ``beta0_deg`` and the lowest ``cost`` of its bodies.
-        """
-        n = int(stage.facing_screen)
-        if n < 2 or n % 2:
-            raise ValueError(f"stage {stage.name}: facing_screen must be an even number of "
-                             f"facings (each with its mirror), got {n}")
-        if self.hull is None:  # a setting that cannot apply is an error, not a no-op
-            raise ValueError(f"stage {stage.name} screens the beam's facing against the "
-                             "silhouettes (Stage.facing_screen) but this Fitter has no hull: "
-                             "pass Fitter(hull=SilhouetteTest(rig, masks)) or set "
-                             "facing_screen=0")
-        screens = [st for st in limbs if st.screen]
-        first = [not any(descends(p, q) for p in st.parts for t in screens if t is not st
-                         for q in t.parts) for st in screens]
-        keep = FACING_SCREEN_KEEP
-        turn = replace(stage, dofs=("beta0",), hold=(), hold_by=())
-        facings = self._place(turn, pose, wrap_angle(
-            pose[BETA0] + 2 * np.pi * np.arange(n)[:, None] / n))
-        bodies = []
-        for torso in facings:
-            limbs_first = {id(st): self._hull_screen(st, torso, None, keep)
-                           for st, f in zip(screens, first) if f}
-            for a in range(keep):
-                body = torso.copy()
-                for st, f in zip(screens, first):
-                    X = limbs_first[id(st)][a] if f else self._hull_screen(st, body, None, 1)[0]
-                    body[[DOF_INDEX[name] for name in st.dofs]] = X
-                bodies.append(body)
-        costs = self.costs(np.array(bodies), self.whole).reshape(n, keep).min(axis=1)
-        screened = [{"beta0_deg": float(np.degrees(f[BETA0])), "cost": float(c)}
-                    for f, c in zip(facings, costs)]
-        pair = np.minimum(costs, np.roll(costs, n // 2))
-        best = int(np.argmin(pair))
-        if pair[best] >= FACING_SCREEN_MARGIN * pair[0]:  # not clearly better: the stage's own
-            return pose.copy(), screened
-        best = best if costs[best] <= costs[(best + n // 2) % n] else (best + n // 2) % n
-        return facings[best], screened
 
     def _run_stages(self, stages, start_pose, batched=True, fitted=()):
         t0, evals0 = time.perf_counter(), self.evaluations

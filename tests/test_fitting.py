@@ -638,8 +638,8 @@ def test_a_start_facing_backwards_recovers_through_the_mirror_hypothesis(
     facing backwards: only the mirror hypothesis of the beam can face the right way, and the
     whole-body cost must pick it."""
     masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
-    stages = list(HIERARCHICAL)  # (the facing screen would turn the start round itself)
-    stages[1] = dataclasses.replace(stages[1], dofs=("alpha0", "gamma0"), facing_screen=0)
+    stages = list(HIERARCHICAL)
+    stages[1] = dataclasses.replace(stages[1], dofs=("alpha0", "gamma0"))
     assert stages[1].mirror
     beta0 = DOF_INDEX["beta0"]
     with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
@@ -658,57 +658,6 @@ def test_a_start_facing_backwards_recovers_through_the_mirror_hypothesis(
     assert abs(np.degrees(turn)) < 15
     error, _ = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 40
-
-
-def test_the_facing_screen_finds_the_facing_a_quarter_turn_away(gl_session, model, rig, truth):
-    """The torso stages settled a quarter turn off (the limbs not fitted yet): the beam's two
-    facings would both be wrong. The facing screen tries 8 facings about the torso's centre,
-    each with limbs from the hull screens, and starts the beam from the pair that holds the
-    true facing; stage 2 kept from turning the torso, the whole fit then faces the right way."""
-    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
-    beta0 = DOF_INDEX["beta0"]
-    stages = list(HIERARCHICAL)
-    stages[1] = dataclasses.replace(stages[1], dofs=("alpha0", "gamma0"))
-    assert stages[1].facing_screen == 8
-    centre = [JOINT_INDEX[j] for j in stages[1].pivot]
-    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
-        ev.set_observed(masks)
-        bounds = search_bounds(rig, masks, model)
-        fitter = Fitter(ev, model, bounds, seed=1, hull=SilhouetteTest(rig, masks))
-        torso = np.clip(np.zeros(len(DOF_NAMES)), *bounds)
-        torso[:6] = truth.vector[:6]
-        torso[beta0] += np.pi / 2
-        pose, screened = fitter.facing_screen(stages[1], stages[2:], torso)
-        assert fitter.evaluations == 8 * 5  # FACING_SCREEN_KEEP bodies a facing, one batch
-        start = torso.copy()
-        start[:3] = bounds[:, :3].mean(axis=0)
-        fit = fitter.run_stages(tuple(stages), start)
-    turns = np.array([s["beta0_deg"] for s in screened])
-    assert np.allclose(np.diff(np.unwrap(np.radians(turns))), np.pi / 4)
-    joints = model.joint_positions(pose)
-    assert np.allclose(joints[centre].mean(axis=0),  # turned about the torso's centre
-                       model.joint_positions(torso)[centre].mean(axis=0), atol=1e-9)
-    off = np.degrees(np.angle(np.exp(1j * (pose[beta0] - truth.vector[beta0]))))
-    assert min(abs(off), 180 - abs(off)) < 45 + 1e-6  # nearer than the quarter turn (90)
-    assert len(fit.facing_screen) == 8
-    turn = np.angle(np.exp(1j * (fit.pose[beta0] - truth.vector[beta0])))
-    assert abs(np.degrees(turn)) < 15
-    error, _ = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
-    assert error < 40
-
-
-def test_a_facing_screen_that_cannot_apply_is_an_error(gl_session, model, rig, truth):
-    masks = render(gl_session, model, rig, truth.vector, noise=0.0)[0]
-    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
-        ev.set_observed(masks)
-        bounds = search_bounds(rig, masks, model)
-        pose = np.clip(truth.vector, *bounds)
-        with pytest.raises(ValueError, match="no hull"):
-            Fitter(ev, model, bounds).facing_screen(HIERARCHICAL[1], HIERARCHICAL[2:], pose)
-        odd = dataclasses.replace(HIERARCHICAL[1], facing_screen=3)
-        with pytest.raises(ValueError, match="even number"):
-            Fitter(ev, model, bounds, hull=SilhouetteTest(rig, masks)).facing_screen(
-                odd, HIERARCHICAL[2:], pose)
 
 
 def clavicle_moved(model, truth, bounds, **degrees):

@@ -138,10 +138,9 @@ def test_fit_stage_bar_counts_the_fitters_stage_runs(batched):
     from glpose.fitting import HIERARCHICAL, Fitter, default_start
     from glpose.skeleton import dof_bounds
 
-    # the hierarchy with its beam of two facings, without the hull screens (no silhouettes:
-    # neither the limbs' nor the facing's); the neck stage ends before the upper arms
-    # batched with it, so the label shrinks
-    stages = tuple(dataclasses.replace(s, screen=0, preselect=0, facing_screen=0,
+    # the hierarchy with its beam of two facings, without the hull screens (no silhouettes);
+    # the neck stage ends before the upper arms batched with it, so the label shrinks
+    stages = tuple(dataclasses.replace(s, screen=0, preselect=0,
                                        n_changes=1 if s.name == "neck and head" else 3)
                    for s in HIERARCHICAL)
     model = BodyModel()
