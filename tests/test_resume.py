@@ -7,6 +7,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 import tomllib
 from pathlib import Path
@@ -88,6 +89,37 @@ def interrupt_when(process, ready, sig, timeout=300, stop_timeout=None):
     process.send_signal(sig)
     _, err = process.communicate(timeout=timeout if stop_timeout is None else stop_timeout)
     return process.returncode, err
+
+
+def interrupt_on_stderr(process, marker, sig, timeout=300):
+    """Send ``sig`` once ``marker`` (bytes) has appeared on the process's stderr, read as it
+    comes (a progress bar rewrites its line with carriage returns, so not by lines), then wait
+    for the process to stop; returns (exit code, stderr). Unlike a timer, this is mid-run on
+    a machine of any speed."""
+    seen, found = bytearray(), threading.Event()
+    fd = process.stderr.fileno()
+
+    def read():
+        while data := os.read(fd, 4096):
+            seen.extend(data)
+            if marker in seen:
+                found.set()
+        found.set()  # the stream ended: the process is done either way
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    if not found.wait(timeout):
+        process.kill()
+        raise AssertionError(f"{marker!r} never appeared on stderr")
+    if marker not in seen or process.poll() is not None:
+        process.wait(timeout)
+        raise AssertionError(f"finished before the signal: {seen.decode(errors='replace')}")
+    process.send_signal(sig)
+    process.wait(timeout)
+    reader.join(timeout)
+    process.stdout.close()
+    process.stderr.close()
+    return process.returncode, seen.decode(errors="replace")
 
 
 def lines(path):
@@ -180,9 +212,10 @@ def test_fit_signal_leaves_nothing_behind(sequence, tmp_path, sig, code):
     before = sorted(p.name for p in tmp_path.iterdir())
     process = cli("fit", "--calib", STUDIO, "--masks", frame, "--scale", "0.25", "--out",
                   tmp_path / "result.json", "--dump", tmp_path / "dump")
-    t0 = time.monotonic()
-    # the progress line on stderr says the fit has started; signal it mid-fit
-    returncode, err = interrupt_when(process, lambda: time.monotonic() - t0 > 4.0, sig)
+    # signal it mid-fit: once the progress line on stderr says the fit has started (to a pipe
+    # the bar writes a line at the start and then every 30 s; a 4 s timer fired after the
+    # fit's end on a machine where the fit takes about 2 s)
+    returncode, err = interrupt_on_stderr(process, b"fit: ", sig)
     assert returncode == code and "Traceback" not in err
     assert sorted(p.name for p in tmp_path.iterdir()) == before
 
