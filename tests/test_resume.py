@@ -212,9 +212,9 @@ def test_fit_signal_leaves_nothing_behind(sequence, tmp_path, sig, code):
     before = sorted(p.name for p in tmp_path.iterdir())
     process = cli("fit", "--calib", STUDIO, "--masks", frame, "--scale", "0.25", "--out",
                   tmp_path / "result.json", "--dump", tmp_path / "dump")
-    # signal it mid-fit: once the progress line on stderr says the fit has started (to a pipe
-    # the bar writes a line at the start and then every 30 s; a 4 s timer fired after the
-    # fit's end on a machine where the fit takes about 2 s)
+    # signal it mid-run, once its progress bar is on stderr (to a pipe the bar writes a line
+    # when it starts and then every 30 s), seconds before any output is written: a 4 s timer
+    # fired after the end on a machine where the whole run takes 3 s
     returncode, err = interrupt_on_stderr(process, b"fit: ", sig)
     assert returncode == code and "Traceback" not in err
     assert sorted(p.name for p in tmp_path.iterdir()) == before
