@@ -40,6 +40,7 @@ fragment shader, for tests and dumps. Lens distortion is not modelled: cameras a
 
 import logging
 import math
+import os
 import time
 
 import cv2
@@ -69,6 +70,15 @@ COARSE_MIN_ROWS = 120  # the coarse fidelity halves the scale only while every i
 # scale, against level-3 silhouettes: area ratio 0.949 at the limit points, 0.992 at 0.3,
 # 1.007 at 0.4; IoU 0.947, 0.975 and 0.974 (level 1: 0.980, 0.980).
 COARSE_CAGE_SHARE = 0.3
+# How silhouettes are rasterised (Evaluator(raster=...), $GLPOSE_RASTER): "draw", GL's own
+# pipeline (instanced draws into a depth atlas, count.comp); "compute", raster.comp's coverage
+# bitmasks counted by count_bits.comp; "auto", compute on Mesa's software rasterisers (llvmpipe,
+# softpipe), where setting up and binning each triangle on the calling thread is most of a
+# draw, and draw elsewhere (a GPU's rasteriser is hardware). ARCHITECTURE.md, "The compute
+# rasteriser".
+RASTERS = ("auto", "draw", "compute")
+RASTER_ENV = "GLPOSE_RASTER"
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe")
 _GL_CLIP_DISTANCE0 = 0x3000
 _N_CLIP = 5  # clip distances written by silhouette.vert
 
@@ -287,8 +297,15 @@ class Evaluator:
 
     def __init__(self, model, rig, level=DEFAULT_LEVEL, scale=1.0, ctx=None, max_tiles=None,
                  memory_limit=ATLAS_MEMORY_LIMIT, cull=True, draw_fixed_once=True,
-                 cage_share=0.0):
+                 cage_share=0.0, raster=None):
         self.model, self.level, self.scale, self.cull = model, int(level), float(scale), cull
+        source = f" (from ${RASTER_ENV})" if raster is None else ""
+        raster = os.environ.get(RASTER_ENV, "auto") if raster is None else raster
+        if raster not in RASTERS:
+            raise ValueError(f"raster must be one of {', '.join(RASTERS)}, found {raster!r}"
+                             + source)
+        if raster == "compute" and not cull:
+            raise ValueError("the compute rasteriser always culls back faces: use raster='draw'")
         self.draw_fixed_once = bool(draw_fixed_once)
         rig = list(rig)
         if not rig:
@@ -329,6 +346,7 @@ class Evaluator:
         self._max_size = min(int(info["GL_MAX_TEXTURE_SIZE"]),
                              int(info["GL_MAX_RENDERBUFFER_SIZE"]),
                              *map(int, info["GL_MAX_VIEWPORT_DIMS"]))
+        self.raster = choose_raster(raster, info) if cull else "draw"
         self._objects, self._atlas, self._mask_fbo, self._epoch = [], None, None, 0
         self._layout = None  # (tiles per row, rows) of the current batch
         self._chunk, self._counts_size, self._has_observed = 0, 0, False
@@ -357,6 +375,16 @@ class Evaluator:
         self._programs = programs
         tw, th = self.tile_size
         self._observed = self._new(ctx.texture_array((tw, th, len(self.cameras)), 1))
+        # the compute rasteriser's bitmask tiles: rows of 32-pixel words (raster.comp)
+        self._words_per_row = -(-tw // 32)
+        self._tile_words = th * self._words_per_row
+        self._coverage = self._fixed_bits = self._observed_bits = None
+        if self.raster == "compute":
+            self._raster = load_program(ctx, compute="raster.comp", defines=C)
+            self._count_bits = load_program(ctx, compute="count_bits.comp", defines=C)
+            self._observed_bits = self._new(ctx.buffer(reserve=2 * len(self.cameras)
+                                                       * self._tile_words * 4))
+            self._observed_bits.clear()
 
     # --- resources ------------------------------------------------------------------------
 
@@ -394,6 +422,8 @@ class Evaluator:
         changes float rounding, which flips pixels whose centres lie within about 1e-4 px of
         an edge: a few pixels in a million, enough to send a swarm down another path.)"""
         C, ctx = len(self.cameras), self.ctx
+        if self.raster == "compute":
+            return self._prepare_buffers(n_particles, self._compute_chunk(n_particles))
         want = max(min(n_particles * C, self.max_tiles or n_particles * C), C)
         per_row, rows = atlas_layout(want, self.tile_size, self._max_size, self.memory_limit)
         if per_row * rows < C:
@@ -414,13 +444,31 @@ class Evaluator:
             self._atlas, self._epoch = (per_row, rows, self._new(depth), self._new(fbo)), 0
             log.debug("atlas %dx%d px: %d tiles of %s", *size, per_row * rows, self.tile_size)
         chunk = min(self._layout[0] * self._layout[1] // C, n_particles, self._max_chunk)
+        return self._prepare_buffers(n_particles, chunk)
+
+    def _compute_chunk(self, n_particles):
+        """Particles per chunk of the compute rasteriser: what a uniform block of joints, the
+        tile limit and the bitmask's share of the memory limit allow, at least one."""
+        C = len(self.cameras)
+        by_memory = self.memory_limit // (C * self._tile_words * 4)
+        by_tiles = (self.max_tiles or n_particles * C) // C
+        return max(min(n_particles, self._max_chunk, by_memory, by_tiles), 1)
+
+    def _prepare_buffers(self, n_particles, chunk):
+        """(Re)allocate the per-chunk buffers for ``chunk`` particles and the counters for
+        ``n_particles``; returns ``chunk``."""
+        C, ctx = len(self.cameras), self.ctx
         if chunk > self._chunk:
-            self._free(self._joints, self._skinned, self._boxes, self._slots)
+            self._free(self._joints, self._skinned, self._boxes, self._slots, self._coverage)
+            self._coverage = None
             # the whole declared uniform block, whatever the chunk
             self._joints = self._new(ctx.buffer(reserve=self._max_chunk * self.n_joints * 64))
             self._slots = self._new(ctx.buffer(reserve=chunk * 4))  # per particle
             self._skinned = self._new(ctx.buffer(reserve=chunk * self.n_vertices * 16))
             self._boxes = self._new(ctx.buffer(reserve=chunk * C * 16))
+            if self.raster == "compute":  # empty: count_bits.comp clears what it counted
+                self._coverage = self._new(ctx.buffer(reserve=chunk * C * self._tile_words * 4))
+                self._coverage.clear()
             self._chunk = chunk
         if 8 * n_particles * C > self._counts_size:
             self._free(self._counts)
@@ -462,7 +510,7 @@ class Evaluator:
         out = Evaluator(self.model, self._rig, level=level, scale=scale, ctx=self.ctx,
                         max_tiles=self.max_tiles, memory_limit=self.memory_limit,
                         cull=self.cull, draw_fixed_once=self.draw_fixed_once,
-                        cage_share=share)
+                        cage_share=share, raster=self.raster)
         try:
             out.set_ignored(self._ignore_source)
             out.set_observed(masks)
@@ -559,6 +607,9 @@ class Evaluator:
             layers[ignored] = IGNORED_TEXEL
         activate(self.ctx)
         self._observed.write(layers.tobytes())
+        if self._observed_bits is not None:
+            tiles = np.concatenate([inside, np.zeros_like(inside) if ignored is None else ignored])
+            self._observed_bits.write(pack_rows(tiles, self._words_per_row).tobytes())
         self._has_observed = True
         self._observed_source = masks
         self.observed_masks = inside
@@ -660,21 +711,29 @@ class Evaluator:
         previous = self.ctx.fbo  # rebound afterwards
         chunk = self._prepare(P)
         draws, slots, fixed = self._plan(T, groups, write_mask)
+        compute = self.raster == "compute"
         for first in range(0, len(fixed), chunk):  # fixed parts not drawn for an earlier batch
             jobs = fixed[first : first + chunk]
             self._skin_chunk(gl_T[[p for p, _, _ in jobs]])
             lap("upload_skin")
-            self._draw_fixed(jobs)
+            (self._raster_fixed if compute else self._draw_fixed)(jobs)
             lap("draw")
         for p0 in range(0, P, chunk):
             n = min(chunk, P - p0)
             self._skin_chunk(gl_T[p0 : p0 + n])
             lap("upload_skin")
-            self._draw_chunk(p0, n, draws, write_mask)
-            lap("draw")
-            self._count_chunk(n, p0 * C, slots[p0 : p0 + n])
-            if write_mask:
-                self._read_masks(masks[p0 : p0 + n])
+            if compute:
+                self._raster_chunk(p0, n, draws)
+                lap("draw")
+                if write_mask:
+                    self._read_coverage(masks[p0 : p0 + n])
+                self._count_chunk_bits(n, p0 * C, slots[p0 : p0 + n])
+            else:
+                self._draw_chunk(p0, n, draws, write_mask)
+                lap("draw")
+                self._count_chunk(n, p0 * C, slots[p0 : p0 + n])
+                if write_mask:
+                    self._read_masks(masks[p0 : p0 + n])
             lap("count")
         counts = np.frombuffer(self._counts.read(size=8 * P * C), dtype=np.uint32)
         if previous is None or isinstance(previous.mglo, moderngl.InvalidObject):
@@ -713,7 +772,9 @@ class Evaluator:
         return draws, slots, fixed
 
     def _subset(self, mask):
-        """(vao, number of triangles) drawing the triangles of ``mask`` (T,) bool, cached."""
+        """(what draws them, number of triangles) for the triangles of ``mask`` (T,) bool,
+        cached: the vertex arrays of the GL draw (plain, writing the mask), or for the compute
+        rasteriser the buffer of their vertex indices (raster.comp's ``tri``); None for none."""
         key = mask.tobytes()
         if key not in self._subsets:
             tri = np.ascontiguousarray(self._triangles[mask])
@@ -721,10 +782,13 @@ class Evaluator:
                 self._subsets[key] = (None, 0)
             else:
                 ibo = self._new(self.ctx.buffer(tri.tobytes()))
-                vaos = tuple(self._new(self.ctx.vertex_array(p, [], index_buffer=ibo,
-                                                             index_element_size=4))
-                             for p in self._programs)
-                self._subsets[key] = (vaos, len(tri))
+                if self.raster == "compute":
+                    self._subsets[key] = (ibo, len(tri))
+                else:
+                    vaos = tuple(self._new(self.ctx.vertex_array(p, [], index_buffer=ibo,
+                                                                 index_element_size=4))
+                                 for p in self._programs)
+                    self._subsets[key] = (vaos, len(tri))
         return self._subsets[key]
 
     def _fixed_capacity(self):
@@ -732,6 +796,12 @@ class Evaluator:
         fit its memory limit); allocates the fixed-part atlas on first use. Its layout is a
         constant of the evaluator (slots of C tiles, in order), so a slot's raster never
         depends on what was drawn before."""
+        if self._fixed is None and self.raster == "compute":
+            C = len(self.cameras)
+            slots = min(FIXED_SLOTS, FIXED_MEMORY_LIMIT // (C * self._tile_words * 4))
+            self._fixed_bits = self._new(self.ctx.buffer(reserve=max(slots, 1) * C
+                                                         * self._tile_words * 4))
+            self._fixed = (0, 0, None, None, slots)
         if self._fixed is None:
             C, (tw, th) = len(self.cameras), self.tile_size
             slots = min(FIXED_SLOTS, FIXED_MEMORY_LIMIT // (C * tw * th * 4))
@@ -880,6 +950,77 @@ class Evaluator:
         prog.run(math.ceil(self.tile_size[1] / (2 * GROUP)), n * C)  # 2 rows per invocation
         ctx.memory_barrier()
 
+    # --- the compute rasteriser (raster="compute") ------------------------------------------
+
+    def _dispatch_raster(self, triangles, n_tri, first_instance, n_instances, tile_shift=0):
+        """raster.comp over ``n_tri`` triangles (index buffer ``triangles``) of the chunk-local
+        instances ``first_instance ..`` + ``n_instances``, into the bound coverage tiles."""
+        prog = self._raster
+        triangles.bind_to_storage_buffer(10)
+        uniforms = {"n_vertices": self.n_vertices, "n_cameras": len(self.cameras),
+                    "n_triangles": n_tri, "first_instance": first_instance,
+                    "tile_shift": tile_shift, "words_per_row": self._words_per_row,
+                    "rows": self.tile_size[1], "z_near": DEFAULT_Z_NEAR}
+        for name, value in uniforms.items():
+            prog[name].value = value
+        prog.run(math.ceil(n_tri / GROUP), n_instances)
+
+    def _raster_fixed(self, jobs):
+        """:meth:`_draw_fixed` for the compute rasteriser: each job's fixed triangles into its
+        slot's C tiles of the fixed-part bitmask, cleared first."""
+        C, words = len(self.cameras), self._tile_words * 4
+        for _, slot, _ in jobs:
+            self._fixed_bits.clear(size=C * words, offset=slot * C * words)
+        self._skinned.bind_to_storage_buffer(3)
+        self._cameras_buf.bind_to_uniform_block(4)
+        self._fixed_bits.bind_to_storage_buffer(11)
+        for r, (_, slot, (triangles, n_tri)) in enumerate(jobs):
+            if triangles is not None:
+                self._dispatch_raster(triangles, n_tri, r * C, C, tile_shift=(slot - r) * C)
+        self.ctx.memory_barrier()
+
+    def _raster_chunk(self, p0, n, draws):
+        """:meth:`_draw_chunk` for the compute rasteriser: the moving triangles of the chunk's
+        poses ``p0 .. p0 + n`` into their coverage tiles (left empty by the last count)."""
+        C = len(self.cameras)
+        self._skinned.bind_to_storage_buffer(3)
+        self._cameras_buf.bind_to_uniform_block(4)
+        self._coverage.bind_to_storage_buffer(11)
+        for start, stop, triangles, n_tri in draws:
+            start, stop = max(start, p0) - p0, min(stop, p0 + n) - p0  # chunk-local
+            if triangles is not None and start < stop:
+                self._dispatch_raster(triangles, n_tri, start * C, (stop - start) * C)
+        self.ctx.memory_barrier()
+
+    def _read_coverage(self, out):
+        """The chunk's coverage tiles into ``out`` (n, C, h, w) bool, OpenCV rows."""
+        n, C, th, tw = out.shape
+        words = np.frombuffer(self._coverage.read(size=n * C * self._tile_words * 4),
+                              dtype="<u4").reshape(n, C, th, self._words_per_row)
+        bits = np.unpackbits(words.view(np.uint8), axis=-1, bitorder="little")
+        out[:] = bits[..., :tw].astype(bool)
+
+    def _count_chunk_bits(self, n, count_offset, slots):
+        """:meth:`_count_chunk` for the compute rasteriser (count_bits.comp), which also
+        clears the chunk's coverage tiles for the next chunk."""
+        C, prog = len(self.cameras), self._count_bits
+        has_fixed = bool((slots >= 0).any())
+        if has_fixed:
+            self._slots.write(np.ascontiguousarray(slots, dtype=np.int32).tobytes())
+        uniforms = {"has_observed": self._has_observed, "clear_after": True,
+                    "has_ignored": self._has_observed and self.ignore_masks is not None,
+                    "has_fixed": has_fixed, "n_cameras": C, "count_offset": count_offset,
+                    "words_per_row": self._words_per_row, "rows": self.tile_size[1]}
+        for name, value in uniforms.items():
+            prog[name].value = value
+        self._cameras_buf.bind_to_uniform_block(4)
+        for binding, buf in ((5, self._counts), (6, self._boxes), (9, self._slots),
+                             (11, self._coverage), (13, self._observed_bits),
+                             (12, self._fixed_bits if has_fixed else self._coverage)):
+            buf.bind_to_storage_buffer(binding)
+        prog.run(math.ceil(self.tile_size[1] / GROUP), n * C)
+        self.ctx.memory_barrier()
+
     def _mask_target(self):
         if self._mask_fbo is None:
             depth = self._atlas[2]
@@ -900,6 +1041,25 @@ class Evaluator:
             x0, y0, cam = (i % per_row) * tw, (i // per_row) * th, self.cameras[i % C]
             tile = image[y0 : y0 + cam.height, x0 : x0 + cam.width][::-1]
             out[i // C, i % C, : cam.height, : cam.width] = tile > 0
+
+
+def choose_raster(raster, info):
+    """``"draw"`` or ``"compute"`` for ``raster`` (:data:`RASTERS`) on the context whose
+    ``ctx.info`` is ``info``: ``"auto"`` is compute on Mesa's software rasterisers
+    (:data:`SOFTWARE_RENDERERS`) and draw on anything else."""
+    if raster != "auto":
+        return raster
+    renderer = str(info.get("GL_RENDERER", "")).lower()
+    return "compute" if any(name in renderer for name in SOFTWARE_RENDERERS) else "draw"
+
+
+def pack_rows(masks, words_per_row):
+    """(..., h, w) bool masks as (..., h, words_per_row) little-endian uint32 words, bit k of
+    word j being pixel 32 j + k of its row (raster.comp's bitmask layout)."""
+    masks = np.asarray(masks, dtype=bool)
+    padded = np.zeros(masks.shape[:-1] + (32 * words_per_row,), dtype=bool)
+    padded[..., : masks.shape[-1]] = masks
+    return np.packbits(padded, axis=-1, bitorder="little").view("<u4")
 
 
 def coarse_fidelity(level, scale, rig):

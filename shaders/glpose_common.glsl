@@ -15,6 +15,11 @@
 #define BINDING_CAGE_JOINT 7   // (N) int: joint of each base-mesh vertex
 #define BINDING_CAGE 8         // (N) vec4: base-mesh vertex in its joint's frame, w = 1
 #define BINDING_FIXED_SLOT 9   // (P) int: fixed-part slot of each particle of the chunk, -1 none
+// the compute rasteriser (raster.comp, count_bits.comp; evaluator.py, raster="compute")
+#define BINDING_TRIANGLES 10   // (3 T) uint: vertex indices of the triangles to rasterise
+#define BINDING_COVERAGE 11    // coverage bitmask tiles of the chunk's instances (raster.comp)
+#define BINDING_FIXED_COVERAGE 12  // coverage bitmask tiles of the fixed parts' slots
+#define BINDING_OBSERVED_BITS 13   // (2 C) bitmask tiles: observed silhouettes, ignored pixels
 
 #ifndef N_JOINTS  // joints of the body model (12: the paper's; 18 with legs), set by the loader
 #define N_JOINTS 12

@@ -12,6 +12,7 @@ from glpose.evaluator import (
     Evaluator,
     atlas_layout,
     blend_table,
+    choose_raster,
     split_triangles,
     triangle_joints,
 )
@@ -35,18 +36,27 @@ def random_poses(n, seed, spread_deg=25.0, root_spread=0.05):
     return poses
 
 
+RASTERS = ("draw", "compute")  # both rasterisers face every oracle; "auto" picks one
+EDGE_PIXELS = 4  # per silhouette: pixel centres on an edge, where the two rasterisers may differ
+
+
+@pytest.fixture(scope="module", params=RASTERS)
+def raster(request):
+    return request.param
+
+
 @pytest.fixture(scope="module")
-def evaluator(gl_session, rig, model):
-    with Evaluator(model, rig, ctx=gl_session) as ev:
+def evaluator(gl_session, rig, model, raster):
+    with Evaluator(model, rig, ctx=gl_session, raster=raster) as ev:
         yield ev
 
 
-def test_counts_equal_numpy_count_of_read_back_masks(gl_ctx, rig, model):
+def test_counts_equal_numpy_count_of_read_back_masks(gl_ctx, rig, model, raster):
     """Exactness: every covered pixel counted once, in every tile, chunked or not."""
     observed_pose = random_poses(1, seed=99)
     for P, max_tiles in ((1, None), (7, None), (23, 12)):  # 12 tiles: 3 particles per draw
         poses = random_poses(P, seed=P)
-        with Evaluator(model, rig, ctx=gl_ctx, max_tiles=max_tiles) as ev:
+        with Evaluator(model, rig, raster=raster, ctx=gl_ctx, max_tiles=max_tiles) as ev:
             observed = ev.render_masks(observed_pose)[0]
             ev.set_observed(list(observed))
             assert np.array_equal(ev.observed_pixels, observed.sum(axis=(1, 2)))
@@ -61,10 +71,10 @@ def test_counts_equal_numpy_count_of_read_back_masks(gl_ctx, rig, model):
             assert fit_model.dtype == np.int64
 
 
-def test_more_particles_than_one_uniform_block_holds(gl_ctx, rig, model):
+def test_more_particles_than_one_uniform_block_holds(gl_ctx, rig, model, raster):
     """The chunk's joint transforms are a uniform block (at most ``_max_chunk`` particles):
     a larger batch is skinned and counted chunk by chunk, exactly."""
-    with Evaluator(model, rig, ctx=gl_ctx, scale=0.25) as ev:
+    with Evaluator(model, rig, raster=raster, ctx=gl_ctx, scale=0.25) as ev:
         P = ev._max_chunk + 7
         assert 1 < ev._max_chunk < P <= 2 * ev._max_chunk
         poses = random_poses(P, seed=61)
@@ -76,12 +86,12 @@ def test_more_particles_than_one_uniform_block_holds(gl_ctx, rig, model):
         assert model_px.min() > 300
 
 
-def test_count_boxes_are_tight_around_the_silhouettes(gl_ctx, rig, model):
+def test_count_boxes_are_tight_around_the_silhouettes(gl_ctx, rig, model, raster):
     """bounds.comp boxes each silhouette from the control cage (its convex hull holds the
     limit-surface skin): every covered pixel inside, and no more than a few pixels of slack
     beyond the silhouette's own bounding box (a loose box costs count.comp time)."""
     poses = random_poses(5, seed=7)
-    with Evaluator(model, rig, ctx=gl_ctx) as ev:
+    with Evaluator(model, rig, raster=raster, ctx=gl_ctx) as ev:
         masks = ev.render_masks(poses)
         boxes = np.frombuffer(ev._boxes.read(size=5 * 4 * 16), np.int32).reshape(5, 4, 4)
     for p in range(5):
@@ -93,27 +103,31 @@ def test_count_boxes_are_tight_around_the_silhouettes(gl_ctx, rig, model):
             assert slack < 0.1 * max(cam.width, cam.height), (p, c, boxes[p, c])
 
 
-def test_many_draws_reuse_depth_epochs_and_restart(gl_ctx, evaluator):
+def test_many_draws_reuse_depth_epochs_and_restart(gl_ctx, rig, model):
     poses = random_poses(3, seed=5)
-    expected = evaluator.evaluate(poses)
-    evaluator._epoch = int(1 / DEPTH_STEP) - 2  # two draws before the depth values run out
-    for _ in range(4):
-        got = evaluator.evaluate(poses)
-        assert np.array_equal(got[0], expected[0]) and np.array_equal(got[1], expected[1])
-    assert evaluator._epoch < 5  # the atlas was cleared and the epochs restarted
+    with Evaluator(model, rig, ctx=gl_ctx, raster="draw") as evaluator:  # the depth atlas's
+        expected = evaluator.evaluate(poses)
+        evaluator._epoch = int(1 / DEPTH_STEP) - 2  # two draws before the depth values run out
+        for _ in range(4):
+            got = evaluator.evaluate(poses)
+            assert np.array_equal(got[0], expected[0]) and np.array_equal(got[1], expected[1])
+        assert evaluator._epoch < 5  # the atlas was cleared and the epochs restarted
 
 
-def test_counts_do_not_depend_on_earlier_larger_batches(gl_ctx, rig, model):
+def test_counts_do_not_depend_on_earlier_larger_batches(gl_ctx, rig, model, raster):
     """Reproducibility: a larger batch grows the atlas, but a later small batch is drawn in
     its own layout, so its counts are the same as before (a seeded fit must not depend on
     what the evaluator evaluated earlier)."""
     poses = random_poses(10, seed=11)
-    with Evaluator(model, rig, scale=0.5, ctx=gl_ctx) as ev:
+    with Evaluator(model, rig, scale=0.5, ctx=gl_ctx, raster=raster) as ev:
         ev.set_observed(list(ev.render_masks(poses[:1])[0]))
         before = ev.evaluate(poses)
-        small_atlas = ev._atlas[:2]
+        small_atlas, small_chunk = (ev._atlas or (1, 1))[:2], ev._chunk
         ev.evaluate(random_poses(300, seed=12))  # more tiles than one row holds
-        assert ev._atlas[0] * ev._atlas[1] > small_atlas[0] * small_atlas[1]
+        if raster == "draw":
+            assert ev._atlas[0] * ev._atlas[1] > small_atlas[0] * small_atlas[1]
+        else:  # the bitmask holds a larger chunk
+            assert ev._chunk > small_chunk
         after = ev.evaluate(poses)
         ev.render_masks(random_poses(40, seed=13))  # masks left in more tiles than the next
         masks = ev.render_masks(poses)
@@ -135,23 +149,26 @@ def stage_group(model, base, dofs, visible, n, seed, spread_deg=30):
 
 def record_fixed_draws(ev):
     """Record the slots of every fixed-part draw of ``ev`` in the returned list."""
-    slots, draw = [], ev._draw_fixed
+    name = "_raster_fixed" if ev.raster == "compute" else "_draw_fixed"
+    slots, draw = [], getattr(ev, name)
 
     def recording(jobs):
         slots.extend(slot for _, slot, _ in jobs)
         return draw(jobs)
 
-    ev._draw_fixed = recording
+    setattr(ev, name, recording)
     return slots
 
 
-def test_fixed_parts_drawn_once_count_what_drawing_everything_counts(gl_ctx, rig, model):
+def test_fixed_parts_drawn_once_count_what_drawing_everything_counts(gl_ctx, rig, model, raster):
     """Drawing only what moves: a batch of sub-chain swarms (head, left upper arm with the
     forearm hidden, right lower arm with all visible), a single-particle group and an empty
     one. Oracle: the numpy count of the read-back masks of the same poses, every triangle
-    drawn in its own tile (``render_masks`` never uses the fixed-part atlas). The fixed parts
-    lie in another tile, so a pixel whose centre is within float rounding of a fixed edge may
-    flip: at most 2 per silhouette. Chunked (2 particles per chunk) and not."""
+    drawn in its own tile (``render_masks`` never uses the fixed-part atlas). The GL draw
+    rasterises the fixed parts in another tile, so a pixel whose centre is within float
+    rounding of a fixed edge may flip: at most 2 per silhouette; the compute rasteriser works
+    in each camera's own pixels, so its union is exact. Chunked (2 particles per chunk) and
+    not."""
     base = random_poses(1, seed=41)[0]
     groups = [stage_group(model, base, ("alpha1", "gamma1"), ("torso", "head"), 6, 1),
               stage_group(model, base, ("alpha2", "gamma2", "alpha3", "gamma3"),
@@ -161,27 +178,29 @@ def test_fixed_parts_drawn_once_count_what_drawing_everything_counts(gl_ctx, rig
               np.zeros((0, 12, 4, 4))]
     T, sizes = np.concatenate(groups), [len(g) for g in groups]
     for max_tiles in (None, 8):
-        with Evaluator(model, rig, ctx=gl_ctx, scale=0.5, max_tiles=max_tiles) as ev:
+        with Evaluator(model, rig, raster=raster, ctx=gl_ctx, scale=0.5,
+                       max_tiles=max_tiles) as ev:
             ev.set_observed(list(ev.render_masks(random_poses(1, seed=42))[0]))
             observed = ev.observed_masks
             masks = ev._run(T, write_mask=True)[1]
             drawn = record_fixed_draws(ev)
+            flips = 0 if raster == "compute" else 2
             for _ in range(2):  # the second time every slot holds its fixed parts already
                 model_px, overlap_px = ev.evaluate_transforms(T, groups=sizes)
-                assert np.abs(model_px - masks.sum(axis=(2, 3))).max() <= 2
-                assert np.abs(overlap_px - (masks & observed).sum(axis=(2, 3))).max() <= 2
+                assert np.abs(model_px - masks.sum(axis=(2, 3))).max() <= flips
+                assert np.abs(overlap_px - (masks & observed).sum(axis=(2, 3))).max() <= flips
                 assert model_px.min() > 500
             assert drawn == [0, 1, 2]  # one slot per group of two or more, drawn once
-            drawn_all = Evaluator(model, rig, ctx=gl_ctx, scale=0.5, max_tiles=max_tiles,
-                                  draw_fixed_once=False)
+            drawn_all = Evaluator(model, rig, raster=raster, ctx=gl_ctx, scale=0.5,
+                                  max_tiles=max_tiles, draw_fixed_once=False)
             with drawn_all:
                 drawn_all.set_observed(list(observed))
                 every = drawn_all.evaluate_transforms(T, groups=sizes)
             assert np.array_equal(every[0], masks.sum(axis=(2, 3)))  # the same layout
-            assert np.abs(every[1] - overlap_px).max() <= 2
+            assert np.abs(every[1] - overlap_px).max() <= flips
 
 
-def test_fixed_parts_are_drawn_again_when_they_move(gl_ctx, rig, model):
+def test_fixed_parts_are_drawn_again_when_they_move(gl_ctx, rig, model, raster):
     """A slot's fixed tiles are reused only for bit-identical fixed transforms: the next
     stage (the torso moved, the same arm DOF varied) is counted against the new torso, and
     a pose's counts do not depend on what the evaluator counted before."""
@@ -193,7 +212,7 @@ def test_fixed_parts_are_drawn_again_when_they_move(gl_ctx, rig, model):
     second = stage_group(model, moved, arm, PART_NAMES, 6, 5)
     root = JOINT_INDEX["root"]
     assert np.abs(first[0, root] - second[0, root]).max() > 0.01  # the torso moved
-    with Evaluator(model, rig, ctx=gl_ctx, scale=0.5) as ev:
+    with Evaluator(model, rig, raster=raster, ctx=gl_ctx, scale=0.5) as ev:
         fresh = ev.evaluate_transforms(second)[0]
         expected = ev._run(second, write_mask=True)[1].sum(axis=(2, 3))
         drawn = record_fixed_draws(ev)
@@ -201,7 +220,7 @@ def test_fixed_parts_are_drawn_again_when_they_move(gl_ctx, rig, model):
         again = ev.evaluate_transforms(second)[0]
         assert drawn == [0, 0]  # the first stage's torso, then the second's again
     assert np.array_equal(again, fresh)
-    assert np.abs(again - expected).max() <= 2
+    assert np.abs(again - expected).max() <= (0 if raster == "compute" else 2)
 
 
 def test_split_triangles_moving_fixed_and_degenerate(model):
@@ -265,13 +284,16 @@ def test_partly_outside_the_image_stays_in_its_tile(gl_ctx, evaluator, model):
     assert masks[1, centre, :, -1].any()  # it really crosses the border
 
 
-def test_back_face_culling_changes_no_count(gl_ctx, rig, model):
+def test_back_face_culling_changes_no_count(gl_ctx, rig, model, raster):
+    """The GL draw of every face counts what the front faces alone count (the compute
+    rasteriser culls always: it is held to that draw up to pixels on an edge)."""
     poses = random_poses(6, seed=21, spread_deg=40)
     with Evaluator(model, rig, ctx=gl_ctx, cull=False) as ev:
+        assert ev.raster == "draw"
         both = ev.evaluate(poses)[0]
-    with Evaluator(model, rig, ctx=gl_ctx, cull=True) as ev:
+    with Evaluator(model, rig, raster=raster, ctx=gl_ctx, cull=True) as ev:
         front = ev.evaluate(poses)[0]
-    assert np.array_equal(both, front)
+    assert np.abs(both - front).max() <= (0 if raster == "draw" else EDGE_PIXELS)
 
 
 def test_hidden_parts_contribute_no_pixels(gl_ctx, evaluator, model):
@@ -302,13 +324,13 @@ def test_hidden_parts_contribute_no_pixels(gl_ctx, evaluator, model):
 
 
 @pytest.mark.parametrize("scale,tolerance", [(0.5, 0.02), (0.25, 0.05)])
-def test_counts_scale_with_resolution(gl_ctx, rig, model, evaluator, scale, tolerance):
+def test_counts_scale_with_resolution(gl_ctx, rig, model, evaluator, scale, tolerance, raster):
     """At scale s the silhouette has s^2 as many pixels up to sampling along its boundary:
     for these ~18,000-pixel silhouettes that is within 2 % at 1/2 and 5 % at 1/4."""
     poses = random_poses(4, seed=31)
     full_masks = evaluator.render_masks(poses[:1])[0]
     full, _ = evaluator.evaluate(poses)
-    with Evaluator(model, rig, ctx=gl_ctx, scale=scale) as ev:
+    with Evaluator(model, rig, raster=raster, ctx=gl_ctx, scale=scale) as ev:
         assert ev.tile_size == (round(640 * scale), round(480 * scale))
         small, _ = ev.evaluate(poses)
         np.testing.assert_allclose(small / (full * scale**2), 1.0, atol=tolerance)
@@ -317,6 +339,45 @@ def test_counts_scale_with_resolution(gl_ctx, rig, model, evaluator, scale, tole
         m, o = ev.evaluate(poses[:1])
         assert np.all(o / np.maximum(m, T) > 1 - 2 * tolerance)  # the same silhouette
         assert_matches_cpu(ev, model, poses[1:2])
+
+
+def test_the_two_rasterisers_agree_but_on_edge_pixels(gl_ctx, rig, model):
+    """The compute rasteriser against the GL draw, two independent rasters of the same
+    triangles: wide poses, full and half scale, a body partly out of frame. They may differ
+    only where a pixel centre lies on an edge (GL's fill rule and 1/256 px vertex snapping
+    against a float test), so every differing pixel lies on both silhouettes' boundary band."""
+    poses = random_poses(12, seed=71, spread_deg=45)
+    poses[3, 0] += 0.9  # partly out of the centre camera's frame
+    for scale in (1.0, 0.5):
+        with (Evaluator(model, rig, ctx=gl_ctx, scale=scale, raster="draw") as gl,
+              Evaluator(model, rig, ctx=gl_ctx, scale=scale, raster="compute") as compute):
+            assert (gl.raster, compute.raster) == ("draw", "compute")
+            drawn, mine = gl.render_masks(poses), compute.render_masks(poses)
+            differ = drawn ^ mine
+            assert differ.sum(axis=(2, 3)).max() <= EDGE_PIXELS
+            assert drawn.sum() > 12 * 4 * 3000 * scale**2
+            for p, c in zip(*np.nonzero(differ.any(axis=(2, 3)))):
+                band = boundary(drawn[p, c]) | boundary(mine[p, c])
+                assert band[differ[p, c]].all()
+            assert np.array_equal(compute.evaluate(poses)[0], mine.sum(axis=(2, 3)))
+
+
+def test_choose_raster(gl_ctx, rig, model, monkeypatch):
+    """auto: compute on Mesa's software rasterisers, the GL draw on anything else; the
+    environment variable stands in for the argument; a bad name is refused."""
+    assert choose_raster("auto", {"GL_RENDERER": "llvmpipe (LLVM 15.0.6, 256 bits)"}) == "compute"
+    assert choose_raster("auto", {"GL_RENDERER": "softpipe"}) == "compute"
+    assert choose_raster("auto", {"GL_RENDERER": "NVIDIA H100 80GB HBM3/PCIe/SSE2"}) == "draw"
+    assert choose_raster("draw", {"GL_RENDERER": "llvmpipe"}) == "draw"
+    monkeypatch.setenv("GLPOSE_RASTER", "draw")
+    with Evaluator(model, rig, ctx=gl_ctx, scale=0.25) as ev:
+        assert ev.raster == "draw"
+    monkeypatch.setenv("GLPOSE_RASTER", "fast")
+    with pytest.raises(ValueError, match=r"one of auto, draw, compute.*GLPOSE_RASTER"):
+        Evaluator(model, rig, ctx=gl_ctx, scale=0.25)
+    monkeypatch.delenv("GLPOSE_RASTER")
+    with pytest.raises(ValueError, match="always culls back faces"):
+        Evaluator(model, rig, ctx=gl_ctx, raster="compute", cull=False)
 
 
 def test_blend_table_and_atlas_layout(model):
@@ -349,9 +410,9 @@ def test_input_errors(gl_ctx, evaluator):
     assert m.shape == o.shape == (0, 4)
 
 
-def test_release_frees_gl_objects_and_the_context_stays_usable(gl_ctx, rig, model):
+def test_release_frees_gl_objects_and_the_context_stays_usable(gl_ctx, rig, model, raster):
     poses = random_poses(2, seed=1)
-    ev = Evaluator(model, rig, ctx=gl_ctx)
+    ev = Evaluator(model, rig, raster=raster, ctx=gl_ctx)
     expected = ev.evaluate(poses)
     ev.render_masks(poses)
     objects = list(ev._objects)
@@ -363,17 +424,17 @@ def test_release_frees_gl_objects_and_the_context_stays_usable(gl_ctx, rig, mode
     with pytest.raises(RuntimeError, match="released"):
         ev.evaluate(poses)
     for _ in range(3):  # the context is reusable, and nothing lingers between evaluators
-        with Evaluator(model, rig, ctx=gl_ctx) as again:
+        with Evaluator(model, rig, raster=raster, ctx=gl_ctx) as again:
             got = again.evaluate(poses)
         assert np.array_equal(got[0], expected[0])
     # an evaluator that makes its own context releases it
-    with Evaluator(model, rig, level=1) as own:
+    with Evaluator(model, rig, level=1, raster=raster) as own:
         own.evaluate(poses)
         own_ctx = own.ctx
     assert own.ctx is None and type(own_ctx.mglo).__name__ == "InvalidObject"
 
 
-def test_cameras_of_different_sizes_and_a_body_at_the_near_plane(gl_ctx, rig, model):
+def test_cameras_of_different_sizes_and_a_body_at_the_near_plane(gl_ctx, rig, model, raster):
     """Tiles take the largest camera; a smaller camera fills the corner of its tile. A body
     reaching behind a camera is clipped at the near plane, and its box covers the image.
     (Culling assumes no camera inside the body: from inside, every face is a back face.)"""
@@ -386,7 +447,7 @@ def test_cameras_of_different_sizes_and_a_body_at_the_near_plane(gl_ctx, rig, mo
     poses[2, :3] = centre + 0.1 * left.R[2] + 0.3 * left.R[0] + np.array([0.0, 0.0, -0.3])
     depth = left.world_to_camera(model.vertices(poses[2], DEFAULT_LEVEL)[0])[:, 2]
     assert (depth < 0.05).mean() > 0.5  # nearer than the near plane
-    with Evaluator(model, small, ctx=gl_ctx) as ev:
+    with Evaluator(model, small, ctx=gl_ctx, raster=raster) as ev:
         assert ev.tile_size == (640, 480)
         masks, m, o = ev.render_masks(poses, with_counts=True)
         assert np.array_equal(m, masks.sum(axis=(2, 3)))
@@ -396,5 +457,5 @@ def test_cameras_of_different_sizes_and_a_body_at_the_near_plane(gl_ctx, rig, mo
         ev.set_observed([np.ones((480, 640), bool), np.ones((480, 640), bool)])
         assert np.array_equal(ev.observed_pixels, [640 * 480, 320 * 240])
         assert np.array_equal(ev.evaluate(poses)[1], m)
-    with Evaluator(model, small, ctx=gl_ctx, cull=False) as ev:
-        assert np.array_equal(ev.evaluate(poses)[0], m)
+    with Evaluator(model, small, ctx=gl_ctx, cull=False) as ev:  # the GL draw, every face
+        assert np.abs(ev.evaluate(poses)[0] - m).max() <= (0 if raster == "draw" else EDGE_PIXELS)

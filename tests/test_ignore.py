@@ -39,7 +39,8 @@ def chair_back(camera):
     return out > 0
 
 
-def test_ignored_pixels_count_in_neither_silhouette(gl_ctx, rig, model):
+@pytest.mark.parametrize("raster", ["draw", "compute"])
+def test_ignored_pixels_count_in_neither_silhouette(gl_ctx, rig, model, raster):
     """Every count, through the full draw and through the fixed-part atlas of a swarm (one
     forearm moving), equals the numpy count of the read-back masks with the ignored pixels
     left out; clearing the ignore masks restores the counts before."""
@@ -48,7 +49,7 @@ def test_ignored_pixels_count_in_neither_silhouette(gl_ctx, rig, model):
     poses = np.repeat(base[None], 6, axis=0)
     poses[:, DOF_INDEX["alpha4"]] += np.radians(rng.uniform(-40, 40, 6))
     poses[:, DOF_INDEX["beta3"]] += np.radians(rng.uniform(-40, 40, 6))
-    with Evaluator(model, rig, level=1, scale=0.5, ctx=gl_ctx) as ev:
+    with Evaluator(model, rig, level=1, scale=0.5, ctx=gl_ctx, raster=raster) as ev:
         ev.set_observed(list(ev.render_masks(base)[0]))
         before = ev.evaluate(poses)
         ignored = []
@@ -76,7 +77,8 @@ def test_ignored_pixels_count_in_neither_silhouette(gl_ctx, rig, model):
     assert np.array_equal(after[0], before[0]) and np.array_equal(after[1], before[1])
 
 
-def test_an_ignored_object_costs_the_true_pose_nothing(gl_ctx, rig, model):
+@pytest.mark.parametrize("raster", ["draw", "compute"])
+def test_an_ignored_object_costs_the_true_pose_nothing(gl_ctx, rig, model, raster):
     """A chair post beside the person is silhouette the body cannot explain: it raises the
     true pose's ``xor`` cost. Ignored, the cost is exactly the one on silhouettes without the
     post (the post's pixels count nowhere), and the observed outline no longer includes it."""
@@ -84,7 +86,7 @@ def test_an_ignored_object_costs_the_true_pose_nothing(gl_ctx, rig, model):
     person = camera_images(model, rig, truth[None], ctx=gl_ctx)[0]
     post = [chair_back(c) for c in rig]
     assert all(p.sum() > 500 for p in post)
-    with Evaluator(model, rig, level=1, scale=0.5, ctx=gl_ctx) as ev:
+    with Evaluator(model, rig, level=1, scale=0.5, ctx=gl_ctx, raster=raster) as ev:
         def cost(masks, ignore=None):
             ev.set_ignored(ignore)
             ev.set_observed(masks)
