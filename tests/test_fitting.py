@@ -714,7 +714,7 @@ def test_polish_moves_a_clavicle_the_compass_leaves_in_the_wrong_basin(gl_sessio
         ev.set_observed(masks)
         bounds = search_bounds(rig, masks, model)
         fitter = Fitter(ev, model, bounds, hull=SilhouetteTest(rig, masks))
-        start = clavicle_moved(model, truth.vector, bounds, alpha2=-18, gamma2=-13)
+        start = clavicle_moved(model, truth.vector, bounds, alpha2=-20, gamma2=-14)
         pose, out = fitter._compass(dataclasses.replace(COMPASS, budget=600), start)
         off = np.linalg.norm(model.joint_positions(pose)[shoulder] - want[shoulder])
         assert off > 0.02  # the compass alone leaves the shoulder in the wrong basin

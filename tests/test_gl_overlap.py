@@ -145,6 +145,10 @@ def test_bench_quick_prints_the_table_and_json(gl_ctx, tmp_path, capsys):
     report = json.loads((tmp_path / "b.json").read_text())
     assert len(report["results"]) == 9 and report["triangles_per_view"] == 1952
     assert all(r["ratio"] > 1 for r in report["results"])
+    assert {(r["raster"], r["other_raster"]) for r in report["results"]} in (
+        {("compute", "draw")}, {("draw", "compute")})  # both rasterisers, side by side
+    assert all(r["other_raster_evals_per_s"] > 0 for r in report["results"])
+    assert "other ev/s" in out
     stages = {r["stage"] for r in report["stages"]}
     assert {"root location", "combined"} <= stages and len(report["stages"]) == 2 * len(stages)
     assert all(r["draw_fixed_once_evals_per_s"] > 0 for r in report["stages"])

@@ -220,6 +220,11 @@ def _pyrender_worker():
     print(json.dumps(result))
 
 
+def other_raster(raster):
+    """The rasteriser that ``raster`` (``"draw"`` or ``"compute"``) is not."""
+    return "draw" if raster == "compute" else "compute"
+
+
 def machine():
     model = platform.processor() or platform.machine()
     try:
@@ -251,13 +256,19 @@ def run(args):
         with Evaluator(model, rig, ctx=ctx) as ev:
             observed = list(ev.render_masks(neutral_seated_pose())[0])
             triangles = ev.n_triangles
-        for scale in SCALES:
-            with Evaluator(model, rig, scale=scale, ctx=ctx) as ev:
-                ev.set_observed(observed)
+        for scale in SCALES:  # the default rasteriser and the other one, side by side
+            with (Evaluator(model, rig, scale=scale, ctx=ctx) as ev,
+                  Evaluator(model, rig, scale=scale, ctx=ctx,
+                            raster=other_raster(ev.raster)) as other):
+                for e in (ev, other):
+                    e.set_observed(observed)
                 for P in PARTICLES:
                     rate, ms = measure(ev, poses[:P], seconds)
                     rows.append({"scale": scale, "size": list(ev.tile_size), "particles": P,
-                                 "glpose_evals_per_s": rate, "ms_per_batch": ms})
+                                 "raster": ev.raster, "glpose_evals_per_s": rate,
+                                 "ms_per_batch": ms, "other_raster": other.raster,
+                                 "other_raster_evals_per_s": measure(other, poses[:P],
+                                                                     seconds)[0]})
                     step_done(bar, f"glpose scale {scale:g} P={P}")
                 if scale == 1.0:
                     for P in SPLIT_PARTICLES:
@@ -340,13 +351,18 @@ def print_report(r):
           "cameras")
     print(f"machine: {m['cpu']}, {m['cpus']} CPUs; GL: {gl['renderer']} ({gl['version']}, "
           f"{gl['backend']})")
+    first = r["results"][0] if r["results"] else {"raster": "-", "other_raster": "-"}
+    print(f"glpose ev/s with the default rasteriser ({first['raster']}; ratio against "
+          f"pyrender) and with the other one ({first['other_raster']}; speed-up of the "
+          "default against it)")
     print(f"{'scale':>5} {'size':>9} {'P':>4} {'glpose ev/s':>12} {'ms/batch':>9} "
-          f"{'pyrender ev/s':>14} {'ratio':>7}")
+          f"{'pyrender ev/s':>14} {'ratio':>7} {'other ev/s':>11} {'speed-up':>8}")
     for row in r["results"]:
-        base = row["pyrender_evals_per_s"]
+        base, other = row["pyrender_evals_per_s"], row["other_raster_evals_per_s"]
         print(f"{row['scale']:>5g} {'x'.join(map(str, row['size'])):>9} {row['particles']:>4} "
               f"{row['glpose_evals_per_s']:>12.1f} {row['ms_per_batch']:>9.1f} "
-              + (f"{base:>14.1f} {row['ratio']:>6.1f}x" if base else f"{'-':>14} {'-':>7}"))
+              + (f"{base:>14.1f} {row['ratio']:>6.1f}x" if base else f"{'-':>14} {'-':>7}")
+              + f" {other:>11.1f} {row['glpose_evals_per_s'] / other:>7.2f}x")
     for P, s in r["time_split_ms"].items():
         total = sum(s.values())
         parts = ", ".join(f"{k} {v:.1f}" for k, v in s.items())
