@@ -27,6 +27,20 @@ A chunk is then at most ``GL_MAX_UNIFORM_BLOCK_SIZE / 768`` particles (85 with 6
    the pixels at depth ``d`` (each pixel once, however many triangles covered it) and those
    of them inside the observed silhouette. Only the (P, C, 2) counters are read back.
 
+**The compute rasteriser** (``raster="compute"``; ``"auto"``, the default, picks it on Mesa's
+software rasterisers): steps 2 and 3 without GL's draw pipeline. ``raster.comp`` runs one
+invocation per (triangle, instance), projects, clips at the near plane, culls back faces and
+ORs every pixel whose centre the triangle covers into a coverage bitmask (one bit per pixel,
+a tile per instance); ``count_bits.comp`` counts each row's words inside the instance's box
+with ``bitCount``, against bitmasks of the observed and ignored pixels, and clears them for the
+next chunk. On llvmpipe the draw sets up and bins every triangle of every view on the calling
+thread; the compute pass spreads them over all of its threads, 8 to a SIMD row (measured on
+two cores: a batch of 10 whole bodies 2.1x faster at scale 1, 2.4x at 1/2). The two rasters
+differ only at pixel centres on an edge (GL's fill rule, its 1/256 px vertex snapping); with
+the compute raster a pose's counts depend on nothing but the pose (a fixed part's bits are
+the same in any slot), with the draw on its tile too. The GL draw stays the path for GPUs,
+whose rasteriser is hardware.
+
 Why not count in the fragment shader (``atomicAdd`` per surviving fragment)? It is exact too,
 but on llvmpipe the per-fragment atomics (and the varyings they need) cost more than the whole
 depth-only draw; the compute pass touches each box pixel once with no atomics per pixel.
