@@ -360,7 +360,19 @@ class Evaluator:
         self._max_size = min(int(info["GL_MAX_TEXTURE_SIZE"]),
                              int(info["GL_MAX_RENDERBUFFER_SIZE"]),
                              *map(int, info["GL_MAX_VIEWPORT_DIMS"]))
+        # the compute rasteriser's bitmask tiles: rows of 32-pixel words (raster.comp)
+        self._words_per_row = -(-self.tile_size[0] // 32)
+        self._tile_words = self.tile_size[1] * self._words_per_row
         self.raster = choose_raster(raster, info) if cull else "draw"
+        self._max_block = block = storage_block_size(info)
+        if self.raster == "compute" and 2 * len(self.cameras) * self._tile_words * 4 > block:
+            message = (f"the compute rasteriser's bitmasks of {len(self.cameras)} cameras of "
+                       f"{self.tile_size[0]}x{self.tile_size[1]} px exceed this GL's storage "
+                       f"block limit of {block} bytes")
+            if raster != "auto":
+                raise ValueError(message + ": use raster='draw' or a smaller scale")
+            log.info("%s: drawing with GL instead", message)
+            self.raster = "draw"
         self._objects, self._atlas, self._mask_fbo, self._epoch = [], None, None, 0
         self._layout = None  # (tiles per row, rows) of the current batch
         self._chunk, self._counts_size, self._has_observed = 0, 0, False
@@ -389,13 +401,19 @@ class Evaluator:
         self._programs = programs
         tw, th = self.tile_size
         self._observed = self._new(ctx.texture_array((tw, th, len(self.cameras)), 1))
-        # the compute rasteriser's bitmask tiles: rows of 32-pixel words (raster.comp)
-        self._words_per_row = -(-tw // 32)
-        self._tile_words = th * self._words_per_row
         self._coverage = self._fixed_bits = self._observed_bits = None
         if self.raster == "compute":
-            self._raster = load_program(ctx, compute="raster.comp", defines=C)
-            self._count_bits = load_program(ctx, compute="count_bits.comp", defines=C)
+            try:
+                self._raster = load_program(ctx, compute="raster.comp", defines=C)
+                self._count_bits = load_program(ctx, compute="count_bits.comp", defines=C)
+            except moderngl.Error as error:
+                if raster != "auto":
+                    raise
+                log.warning("the compute rasteriser does not compile here (%s): drawing "
+                            "with GL instead", str(error).splitlines()[0] if str(error) else
+                            type(error).__name__)
+                self.raster = "draw"
+        if self.raster == "compute":
             self._observed_bits = self._new(ctx.buffer(reserve=2 * len(self.cameras)
                                                        * self._tile_words * 4))
             self._observed_bits.clear()
@@ -463,8 +481,8 @@ class Evaluator:
     def _compute_chunk(self, n_particles):
         """Particles per chunk of the compute rasteriser: what a uniform block of joints, the
         tile limit and the bitmask's share of the memory limit allow, at least one."""
-        C = len(self.cameras)
-        by_memory = self.memory_limit // (C * self._tile_words * 4)
+        C, tile = len(self.cameras), self._tile_words * 4
+        by_memory = min(self.memory_limit, self._max_block) // (C * tile)
         by_tiles = (self.max_tiles or n_particles * C) // C
         return max(min(n_particles, self._max_chunk, by_memory, by_tiles), 1)
 
@@ -812,7 +830,8 @@ class Evaluator:
         depends on what was drawn before."""
         if self._fixed is None and self.raster == "compute":
             C = len(self.cameras)
-            slots = min(FIXED_SLOTS, FIXED_MEMORY_LIMIT // (C * self._tile_words * 4))
+            slots = min(FIXED_SLOTS, min(FIXED_MEMORY_LIMIT, self._max_block)
+                        // (C * self._tile_words * 4))
             self._fixed_bits = self._new(self.ctx.buffer(reserve=max(slots, 1) * C
                                                          * self._tile_words * 4))
             self._fixed = (0, 0, None, None, slots)
@@ -1065,6 +1084,12 @@ def choose_raster(raster, info):
         return raster
     renderer = str(info.get("GL_RENDERER", "")).lower()
     return "compute" if any(name in renderer for name in SOFTWARE_RENDERERS) else "draw"
+
+
+def storage_block_size(info):
+    """Bytes a shader storage block may hold on the context whose ``ctx.info`` is ``info``
+    (GL guarantees 16 MiB; llvmpipe allows 128 MiB)."""
+    return int(info.get("GL_MAX_SHADER_STORAGE_BLOCK_SIZE", 2**24))
 
 
 def pack_rows(masks, words_per_row):

@@ -378,6 +378,12 @@ def test_choose_raster(gl_ctx, rig, model, monkeypatch):
     monkeypatch.delenv("GLPOSE_RASTER")
     with pytest.raises(ValueError, match="always culls back faces"):
         Evaluator(model, rig, ctx=gl_ctx, raster="compute", cull=False)
+    # bitmasks larger than a storage block: auto draws with GL, compute is refused
+    monkeypatch.setattr("glpose.evaluator.storage_block_size", lambda info: 4096)
+    with Evaluator(model, rig, ctx=gl_ctx, scale=0.25) as ev:
+        assert ev.raster == "draw"
+    with pytest.raises(ValueError, match="exceed this GL's storage block limit of 4096 bytes"):
+        Evaluator(model, rig, ctx=gl_ctx, scale=0.25, raster="compute")
 
 
 def test_blend_table_and_atlas_layout(model):
