@@ -36,10 +36,10 @@ with ``bitCount``, against bitmasks of the observed and ignored pixels, and clea
 next chunk. On llvmpipe the draw sets up and bins every triangle of every view on the calling
 thread; the compute pass spreads them over all of its threads, 8 to a SIMD row (measured on
 two cores: a batch of 10 whole bodies 2.1x faster at scale 1, 2.4x at 1/2). The two rasters
-differ only at pixel centres on an edge (GL's fill rule, its 1/256 px vertex snapping); with
-the compute raster a pose's counts depend on nothing but the pose (a fixed part's bits are
-the same in any slot), with the draw on its tile too. The GL draw stays the path for GPUs,
-whose rasteriser is hardware.
+differ only at pixel centres on an edge (GL's fill rule, its 1/256 px vertex snapping). The
+compute raster works in each camera's own pixels, so a pose's counts depend on the pose alone
+(the draw's also on its tile), and a fixed part's bits are the same in any slot. The GL draw
+stays the path for GPUs, whose rasteriser is hardware.
 
 Why not count in the fragment shader (``atomicAdd`` per surviving fragment)? It is exact too,
 but on llvmpipe the per-fragment atomics (and the varyings they need) cost more than the whole
@@ -262,9 +262,16 @@ class Evaluator:
         surface, for a model with ``limit``) to its place on the subdivided control mesh
         (0: where the model puts it). :meth:`coarser` uses :data:`COARSE_CAGE_SHARE` at
         level 0.
+    raster : {"auto", "draw", "compute"}, optional
+        How silhouettes are rasterised (:data:`RASTERS`): GL's draw into a depth atlas, or the
+        compute rasteriser's bitmasks; ``"auto"`` picks compute on Mesa's software
+        rasterisers (:func:`choose_raster`). Default: ``$GLPOSE_RASTER``, else ``"auto"``.
+        ``cull=False`` always draws.
 
     Attributes
     ----------
+    raster : str
+        The rasteriser in use, ``"draw"`` or ``"compute"``.
     cameras : list of Camera
         The scaled, undistorted cameras rendered, in rig order (C).
     tile_size : (2,) int
