@@ -132,7 +132,7 @@ class Stage:
 # ``paper-hierarchical`` and ``paper-combined`` are Table II as printed: one swarm per stage,
 # uniform starts, the waist fixed in stage 2.
 TORSO_CENTRE = ("root", "clavicle_neck")  # joints whose mean is the torso's centre
-TABLE_II_STAGES = (
+HIERARCHICAL = (
     Stage("root location", ("root_x", "root_y", "root_z"), ("torso",), 20, "torso-location"),
     Stage("root orientation", ("alpha0", "beta0", "gamma0"), ("torso",), 20, "torso-orientation",
           pivot=TORSO_CENTRE, mirror=True),
@@ -146,19 +146,8 @@ TABLE_II_STAGES = (
     Stage("right lower arm", ("beta6", "alpha7"), ("right_lower_arm",), 20, "lower",
           screen=500, preselect=40),
 )
-# The upper body's stages end sooner: N of eq. 10 is 14 for the 2-3 DOF stages and 25 for the
-# 4-DOF upper arms, against 20 and 35 in TABLE_II_STAGES (which the paper's schedules and the
-# seated body keep). Eq. 10 ends a stage after N + 1 iterations that fail to improve, so most
-# of a stage's evaluations are that tail; a shorter one leaves the 8,000-evaluation budget of
-# a fit (FIT_BUDGET) more for Fitter.recover. Measured with benchmarks/random_rigs.py
-# --poses 50 on seeds 12-17 (2026-12-24, against N = 20 and 35): every joint within 50 mm in
-# 234 -> 249 of the 300 poses (no seed worse; 35 mended, 20 broken), median MPJPE 8.0 -> 7.3
-# mm, 7,735 -> 6,947 evaluations per pose; N = 10 and 18 gave 154 -> 154 of seeds 12-15's 200
-# (ARCHITECTURE.md, "The search on any rig").
-HIERARCHICAL = tuple(replace(s, n_changes=n)
-                     for s, n in zip(TABLE_II_STAGES, (14, 14, 14, 25, 25, 14, 14)))
 PAPER_HIERARCHICAL = tuple(replace(s, restarts=1, screen=0, preselect=0, pivot=(),
-                                   mirror=False) for s in TABLE_II_STAGES)
+                                   mirror=False) for s in HIERARCHICAL)
 FULL = (Stage("full", DOF_NAMES, PART_NAMES, 60, "full"),)
 COMBINED_STEP = Stage("combined", DOF_NAMES, PART_NAMES, 40, "combined", w_start=0.5,
                       init_sigma=0.03)
@@ -178,8 +167,7 @@ LEG_STAGES = (
 # within 50 mm against 5 without; only the location stage seeing them, the legs starting
 # seated: the same 2 of 7, and 3 of the first 8 of seed 1 as without. The thighs drawn at a
 # seated default pull the root towards where they fit, not where the waist is.)
-SEATED_HIERARCHICAL = (TABLE_II_STAGES[:5] + LEG_STAGES[:2] + TABLE_II_STAGES[5:]
-                       + LEG_STAGES[2:])
+SEATED_HIERARCHICAL = HIERARCHICAL[:5] + LEG_STAGES[:2] + HIERARCHICAL[5:] + LEG_STAGES[2:]
 
 
 def refinement(stages, n_changes=10, sigma=0.02, label="refine"):

@@ -93,13 +93,10 @@ def test_the_seated_schedules_add_the_legs_to_every_step():
     the arms, every leg DOF exactly once in the hierarchy, and the whole-body steps (the
     refinement, the 28-D step, the compass) over every part and DOF; no paper-* form."""
     from glpose.body import ALL_PARTS
-    from glpose.fitting import LEG_STAGES, SEATED_COMPASS, SEATED_HIERARCHICAL, TABLE_II_STAGES
+    from glpose.fitting import LEG_STAGES, SEATED_COMPASS, SEATED_HIERARCHICAL
     from glpose.skeleton import SEATED
 
-    # the seated body keeps Table II's N (the upper body's stages end sooner)
-    assert [s for s in SEATED_HIERARCHICAL if s not in LEG_STAGES] == list(TABLE_II_STAGES)
-    assert [dataclasses.replace(s, n_changes=0) for s in TABLE_II_STAGES] == [
-        dataclasses.replace(s, n_changes=0) for s in HIERARCHICAL]
+    assert [s for s in SEATED_HIERARCHICAL if s not in LEG_STAGES] == list(HIERARCHICAL)
     assert sorted(d for s in SEATED_HIERARCHICAL for d in s.dofs) == sorted(SEATED.dof_names)
     groups = [s.group for s in SEATED_HIERARCHICAL]
     assert groups == sorted(groups, key=groups.index)  # a group's stages are contiguous
