@@ -132,6 +132,7 @@ def test_info_command(gl_ctx, capsys):
     assert main(["info"]) == 0
     out = capsys.readouterr().out
     assert "GL renderer:" in out and "max texture size:" in out and "device 0" in out
+    assert "rasteriser:        compute (auto)" in out or "rasteriser:        draw (auto)" in out
 
 
 @pytest.mark.slow

@@ -4,6 +4,7 @@ import os
 import platform
 
 from .. import __version__
+from ..evaluator import RASTER_ENV, RASTERS, choose_raster
 from ..glcontext import ENV_BACKEND, ENV_DEVICE, context_info, create_context
 
 
@@ -13,7 +14,8 @@ def add_parser(sub):
         description="Create glpose's headless OpenGL context (EGL, or OSMesa as a fallback) "
         "and print the renderer, version, vendor, limits and device. Fails with a message "
         f"naming what is missing when no OpenGL 4.3 context can be made. ${ENV_DEVICE} picks "
-        f"the EGL device, ${ENV_BACKEND} the backend.")
+        f"the EGL device, ${ENV_BACKEND} the backend; also the rasteriser the evaluator "
+        f"uses there (${RASTER_ENV} chooses it).")
     p.add_argument("--device", type=int, metavar="N",
                    help=f"EGL device index (default ${ENV_DEVICE} or the first device)")
     p.set_defaults(func=run)
@@ -34,11 +36,22 @@ def describe(info):
     ]
 
 
+def raster_line(ctx):
+    """Which rasteriser the evaluator picks on ``ctx`` (``$GLPOSE_RASTER``, else auto)."""
+    asked = os.environ.get(RASTER_ENV, "auto")
+    source = f"${RASTER_ENV}={asked}" if RASTER_ENV in os.environ else "auto"
+    if asked not in RASTERS:
+        return (f"rasteriser:        none ({source} is not one of {', '.join(RASTERS)}: "
+                "every command will refuse it)")
+    return f"rasteriser:        {choose_raster(asked, ctx.info)} ({source})"
+
+
 def run(args):
     ctx = create_context(device=args.device)
     try:
         for line in describe(context_info(ctx)):
             print(line)
+        print(raster_line(ctx))
     finally:
         ctx.release()
     return 0
