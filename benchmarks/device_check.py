@@ -28,9 +28,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from glpose.evaluator import RASTERS as CHOICES  # noqa: E402
 from glpose.glcontext import context_info, create_context  # noqa: E402
 
-RASTERS = ("draw", "compute")
+RASTERS = tuple(r for r in CHOICES if r != "auto")  # each rasteriser by name
 
 
 def parse_args():

@@ -320,11 +320,7 @@ class Evaluator:
                  memory_limit=ATLAS_MEMORY_LIMIT, cull=True, draw_fixed_once=True,
                  cage_share=0.0, raster=None):
         self.model, self.level, self.scale, self.cull = model, int(level), float(scale), cull
-        source = f" (from ${RASTER_ENV})" if raster is None else ""
-        raster = os.environ.get(RASTER_ENV, "auto") if raster is None else raster
-        if raster not in RASTERS:
-            raise ValueError(f"raster must be one of {', '.join(RASTERS)}, found {raster!r}"
-                             + source)
+        raster = requested_raster(raster)
         if raster == "compute" and not cull:
             raise ValueError("the compute rasteriser always culls back faces: use raster='draw'")
         self.draw_fixed_once = bool(draw_fixed_once)
@@ -1081,6 +1077,17 @@ class Evaluator:
             x0, y0, cam = (i % per_row) * tw, (i // per_row) * th, self.cameras[i % C]
             tile = image[y0 : y0 + cam.height, x0 : x0 + cam.width][::-1]
             out[i // C, i % C, : cam.height, : cam.width] = tile > 0
+
+
+def requested_raster(raster=None):
+    """The rasteriser asked for (:data:`RASTERS`): ``raster``, else ``$GLPOSE_RASTER``, else
+    ``"auto"``; a ValueError names a bad one and where it came from."""
+    source = f" (from ${RASTER_ENV})" if raster is None else ""
+    raster = os.environ.get(RASTER_ENV, "auto") if raster is None else raster
+    if raster not in RASTERS:
+        raise ValueError(f"raster must be one of {', '.join(RASTERS)}, found {raster!r}"
+                         + source)
+    return raster
 
 
 def choose_raster(raster, info):

@@ -4,7 +4,7 @@ import os
 import platform
 
 from .. import __version__
-from ..evaluator import RASTER_ENV, RASTERS, choose_raster
+from ..evaluator import RASTER_ENV, choose_raster, requested_raster
 from ..glcontext import ENV_BACKEND, ENV_DEVICE, context_info, create_context
 
 
@@ -38,11 +38,11 @@ def describe(info):
 
 def raster_line(ctx):
     """Which rasteriser the evaluator picks on ``ctx`` (``$GLPOSE_RASTER``, else auto)."""
-    asked = os.environ.get(RASTER_ENV, "auto")
+    try:
+        asked = requested_raster()
+    except ValueError as error:
+        return f"rasteriser:        none ({error}: every command will refuse it)"
     source = f"${RASTER_ENV}={asked}" if RASTER_ENV in os.environ else "auto"
-    if asked not in RASTERS:
-        return (f"rasteriser:        none ({source} is not one of {', '.join(RASTERS)}: "
-                "every command will refuse it)")
     return f"rasteriser:        {choose_raster(asked, ctx.info)} ({source})"
 
 
