@@ -228,8 +228,9 @@ class BodyModel:
         (:func:`glpose.subdivision.limit_operator`): a level is then a polygon inscribed in
         the one smooth skin, not a control polygon that shrinks towards it level by level.
     body : {"upper", "seated"}
-        The paper's upper body (12 joints, 20 DOF; default) or the seated body with legs
-        and feet (18 joints, 28 DOF; :data:`glpose.skeleton.SEATED`). Poses must have the
+        The paper's upper body (12 joints, 20 DOF; default) or the seated body with legs,
+        feet and hands (18 joints, 28 DOF; :data:`glpose.skeleton.SEATED`; a hand follows its
+        wrist, which has no DOF). Poses must have the
         body's number of DOF.
 
     Attributes

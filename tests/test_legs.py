@@ -129,21 +129,54 @@ def test_seated_mesh_is_closed_all_quad_and_keeps_the_upper_body(seated):
     for level in range(3):
         report = seated.topology(level)
         assert report["closed"] and report["oriented"] and report["manifold_vertices"]
-        assert report["euler"] == 2 * 5  # the body, two legs and two feet: five spheres
+        assert report["euler"] == 2 * 7  # the body, two legs, two feet, two hands: 7 spheres
     n = upper.n_base_vertices
     np.testing.assert_array_equal(seated.local_vertices[:n], upper.local_vertices)
     np.testing.assert_array_equal(seated.faces[: len(upper.faces)], upper.faces)
     leg_joints = {J[j] for p in LEG_PARTS.values() for j in p[0]}
-    assert set(seated.vertex_joint[n:]) == leg_joints  # every leg vertex follows a leg joint
+    wrists = {J["l_wrist"], J["r_wrist"]}  # the hands follow the wrists, the rest the legs
+    assert set(seated.vertex_joint[n:]) == leg_joints | wrists
     # outward faces, and each closed piece has a plausible volume (m^3)
     pose = neutral_seated_pose().with_legs().vector
     mesh = trimesh.Trimesh(seated.vertices(pose, level=2)[0], seated.triangles_at(2),
                            process=False)
     volumes = sorted(p.volume for p in mesh.split(only_watertight=True))
-    assert len(volumes) == 5 and all(v > 0 for v in volumes)
-    assert 0.0004 < volumes[0] and volumes[1] < 0.002  # feet
-    assert 0.006 < volumes[2] and volumes[3] < 0.013  # legs
-    assert 0.03 < volumes[4] < 0.08  # the upper body
+    assert len(volumes) == 7 and all(v > 0 for v in volumes)
+    assert 0.0002 < volumes[0] and volumes[1] < 0.0004  # hands (mittens)
+    assert 0.0004 < volumes[2] and volumes[3] < 0.002  # feet
+    assert 0.006 < volumes[4] and volumes[5] < 0.013  # legs
+    assert 0.03 < volumes[6] < 0.08  # the upper body
+
+
+def test_hands_lie_flat_across_the_elbows_hinge(seated):
+    """Each hand is a mitten on from its wrist, about 0.19 m long for the average adult, wide
+    along the elbow's hinge axis and thin across it, so a forearm bent forward onto a thigh
+    lays its hand flat on the knee. Checked on the posed cage against the hinge axis found
+    from two elbow flexions (the axis the wrist turns about), not from the mesh's frames."""
+    n = BodyModel().n_base_vertices
+    for side, flexion in (("l", "alpha4"), ("r", "alpha7")):
+        hand = np.flatnonzero(seated.vertex_joint == J[f"{side}_wrist"])
+        hand = hand[hand >= n]  # the forearm's own end cap is bound to the wrist too
+        assert len(hand) == 3 * 8 + 2  # three rings and two cap centres
+        poses = []
+        for angle in (30.0, 90.0):
+            pose = neutral_seated_pose().with_legs()
+            pose[flexion] = angle
+            poses.append(pose.vector)
+        poses = np.array(poses)
+        P = seated.joint_positions(poses)
+        elbow, wrist = P[:, J[f"{side}_elbow"]], P[:, J[f"{side}_wrist"]]
+        np.testing.assert_allclose(elbow[0], elbow[1], atol=1e-12)
+        hinge = np.cross(wrist[0] - elbow[0], wrist[1] - elbow[1])
+        hinge /= np.linalg.norm(hinge)
+        for k, cage in enumerate(seated.cage(poses)):
+            H = cage[hand]
+            forearm = (wrist[k] - elbow[k]) / np.linalg.norm(wrist[k] - elbow[k])
+            across = np.cross(forearm, hinge)
+            along = (H - wrist[k]) @ forearm
+            assert -0.03 < along.min() < 0.0 and 0.17 < along.max() < 0.21
+            width, thickness = np.ptp(H @ hinge), np.ptp(H @ across)
+            assert 0.07 < width < 0.12 and width > 2.0 * thickness
 
 
 def test_hidden_legs_leave_the_papers_body(seated):
@@ -156,7 +189,8 @@ def test_hidden_legs_leave_the_papers_body(seated):
     n = upper.n_base_vertices
     np.testing.assert_allclose(cage[:, :n], upper.cage(poses[:, :20]), atol=1e-12)
     hips = seated.joint_positions(poses)[:, [J["l_hip"], J["r_hip"]]]
-    legs = cage[:, n:]
+    legs = cage[:, n:][:, np.isin(seated.vertex_joint[n:], [J["l_wrist"], J["r_wrist"]],
+                                   invert=True)]
     assert np.linalg.norm(legs - hips.mean(axis=1, keepdims=True), axis=2).max() < 0.1
     T = apply_visibility(forward_kinematics(poses, SHAPE)[0], set(ALL_PARTS) - {"left_shank"})
     knee = forward_kinematics(poses, SHAPE)[1][:, J["l_knee"]]
@@ -327,7 +361,7 @@ def test_model_command_poses_the_seated_body(tmp_path):
     knee, hip = np.array(data["joints"]["l_knee"]), np.array(data["joints"]["l_hip"])
     assert np.linalg.norm(knee - hip) == pytest.approx(SHAPE.thigh_length)
     written = trimesh.load(mesh, process=False)
-    assert written.is_watertight and len(written.split(only_watertight=True)) == 5
+    assert written.is_watertight and len(written.split(only_watertight=True)) == 7
     pose = tmp_path / "seated.json"
     Pose.load(joints).save(pose)  # the joints file carries the pose
     assert main(["model", "--pose", str(pose), "--export", str(tmp_path / "b.obj")]) == 0

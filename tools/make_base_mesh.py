@@ -12,8 +12,9 @@ all-quad, closed and manifold. Limb rings are placed in their joint's local fram
 bind pose (arms abducted 60 deg, elbows straight), so each ring follows the bone; every
 vertex is bound to exactly one joint (eq. 4). The seated body adds each leg as its own closed
 tube (thigh and shank, rings bound to the hip, knee and ankle, capped at both ends; its top
-inside the pelvis) and each foot as a closed tube forward from the ankle, so the upper body's
-mesh is unchanged and every component stays all-quad, closed and manifold. Writes
+inside the pelvis), each foot as a closed tube forward from the ankle and each hand as a flat
+closed tube on from the wrist (wide along the elbow's hinge axis), so the upper body's mesh is
+unchanged and every component stays all-quad, closed and manifold. Writes
 ``base_mesh.obj`` (model frame, metres, bind pose) and ``binding.json`` (joint per vertex,
 bind pose, reference shape).
 """
@@ -87,6 +88,15 @@ FOOT = [
     (0.150, 0.046, 0.024, 0.010, 0.068),
 ]
 FOOT_CAPS = (-0.075, 0.190)
+# left hand rings along the wrist frame's y (down the forearm and on): (y, half width x along
+# the elbow's hinge axis, half thickness z, centre x, centre z); capped behind the wrist and
+# beyond the fingertips. A flat mitten: the fingers are not modelled.
+HAND = [
+    (0.000, 0.034, 0.020, 0.0, 0.0),
+    (0.075, 0.045, 0.016, 0.0, 0.0),
+    (0.145, 0.040, 0.011, 0.0, 0.0),
+]
+HAND_CAPS = (-0.020, 0.190)
 
 
 class QuadBuilder:
@@ -261,6 +271,19 @@ def _legs(builder, bind_T):
         _tube(builder, [ankle] * len(FOOT), points, caps, bind_T)
 
 
+def _hands(builder, bind_T):
+    """Both hands as separate closed tubes bound to the wrists (module docstring)."""
+    phi = 2 * np.pi * np.arange(8) / 8
+    for side, sx in (("l", 1.0), ("r", -1.0)):
+        wrist = f"{side}_wrist"
+        points = [np.stack([sx * (cx + rx / RING_SHRINK * np.cos(phi)), np.full(8, y),
+                            cz + rz / RING_SHRINK * np.sin(phi)], axis=1)
+                  for y, rx, rz, cx, cz in HAND]
+        caps = [(sx * HAND[0][3], HAND_CAPS[0], HAND[0][4]),
+                (sx * HAND[-1][3], HAND_CAPS[1], HAND[-1][4])]
+        _tube(builder, [wrist] * len(HAND), points, caps, bind_T)
+
+
 def build(shape=None, body="upper"):
     shape = shape or SubjectShape()
     skeleton = SKELETONS[body]
@@ -288,6 +311,7 @@ def build(shape=None, body="upper"):
     b.compact()
     if skeleton.has_legs:
         _legs(b, bind_T)
+        _hands(b, bind_T)
     return np.array(b.v), np.array(b.faces), np.array(b.joint), pose, shape
 
 
