@@ -107,6 +107,7 @@ DEFAULT_FPS = 25.0  # frames per second assumed for image folders and masks with
 SHAPE_FILE = "shape.json"  # the shape track --fit-shape estimated (and a resumed run reuses)
 MAX_SHAPE_FRAMES = 12  # frames a shape estimate may use: each keeps an evaluator and its fits
 CHECK_FRAMES = 5  # frames the calibration check carves by default
+WARNED_FRAMES = 3  # frames whose quality warning track prints; the rest are counted at the end
 MOTION_FILES = ("motion.bvh", "motion.trc", "motion.c3d", "joints.csv", "motion.glb",
                 "viewer.html", "quality.png")  # _write_outputs
 
@@ -519,6 +520,13 @@ def _overlay(camera, image, mask, joints):
     return out
 
 
+def _frame_list(frames, shown=6):
+    """``frames`` (ints) as a short text: all of them, or the first few and the last."""
+    if len(frames) <= shown:
+        return ", ".join(map(str, frames))
+    return ", ".join(map(str, frames[: shown - 1])) + f", ..., {frames[-1]}"
+
+
 def _on_sheet(k, n):
     return k == 0 or k == n - 1 or k % max(1, n // SHEET_ROWS) == 0
 
@@ -654,7 +662,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
             part.close()
         raise
     videos = OverlayVideos(out, pinhole, fps / frame_step(source.indices))
-    sheets, written = [], []
+    sheets, written, warned = [], [], []  # warned: the frames whose quality was warned about
     try:
         with Evaluator(model, pinhole, level=settings.level, scale=settings.scale) as ev, \
                 Evaluator(model, pinhole, level=DEFAULT_LEVEL, scale=1.0, ctx=ev.ctx) as full, \
@@ -688,7 +696,9 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                     part.append(row)
                     line = quality_warning(fit.quality)
                     if line:
-                        log.warning("frame %d: %s", index, line)
+                        warned.append(int(index))
+                        if len(warned) <= WARNED_FRAMES:
+                            log.warning("frame %d: %s", index, line)
                     pose = fit.pose
                     frames_bar.update()
                 if overlays:
@@ -704,6 +714,10 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                         sheets.append(pics)
         if progress is not None:
             progress.close()
+        if len(warned) > WARNED_FRAMES:
+            log.warning("%d of the %d frames tracked in this run look poor or doubtful "
+                        "(frames %s): their quality is in %s and %s", len(warned),
+                        n - resumed, _frame_list(warned), RESULTS, "quality.png")
         rows = part.rows
         with _staged(out, overwrite) as stage:  # nothing under a final name until all are made
             text = "".join(json_text(r, out / RESULTS) + "\n" for r in rows)

@@ -138,3 +138,31 @@ def test_prefetched_keeps_order_raises_in_place_and_closes_its_source():
     assert len(produced) <= 3  # it ran at most a queue slot and an item ahead, then stopped
     assert closed_on[-1] == "glpose-prefetch" and len(closed_on) == 3
     assert all(t.name != "glpose-prefetch" for t in threading.enumerate())
+
+
+def test_track_warns_about_a_few_poor_frames_then_counts_them(gl_session, tmp_path, caplog,
+                                                              monkeypatch):
+    """A long run of poor frames prints the first WARNED_FRAMES warnings and one count at the
+    end, not a line per frame."""
+    import glpose.sequence as sequence
+
+    rig = load_rig(asset_path("rigs", "studio.toml"))
+    model = BodyModel(up=rig.up, max_level=2)
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    with Evaluator(model, rig, ctx=gl_session) as ev:
+        masks = ev.render_masks(truth[None])[0]
+    for k in range(3):
+        save_masks(tmp_path / "masks", k, {c.name: masks[i, : c.height, : c.width]
+                                           for i, c in enumerate(rig)})
+    monkeypatch.setattr(sequence, "WARNED_FRAMES", 1)
+    monkeypatch.setattr(sequence, "quality_warning", lambda quality: "the fit looks poor")
+    argv = ["track", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
+            str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--no-overlay",
+            "--out", str(tmp_path / "out")]
+    with caplog.at_level("WARNING", logger="glpose"):
+        assert main(argv) == 0
+    lines = [r.getMessage() for r in caplog.records if r.name == "glpose"]
+    assert [line for line in lines if line.startswith("frame")] == [
+        "frame 0: the fit looks poor"]
+    assert ("3 of the 3 frames tracked in this run look poor or doubtful (frames 0, 1, 2): "
+            "their quality is in results.jsonl and quality.png") in lines
