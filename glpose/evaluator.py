@@ -1043,7 +1043,7 @@ class Evaluator:
         has_fixed = bool((slots >= 0).any())
         if has_fixed:
             self._slots.write(np.ascontiguousarray(slots, dtype=np.int32).tobytes())
-        uniforms = {"has_observed": self._has_observed, "clear_after": True,
+        uniforms = {"has_observed": self._has_observed,
                     "has_ignored": self._has_observed and self.ignore_masks is not None,
                     "has_fixed": has_fixed, "n_cameras": C, "count_offset": count_offset,
                     "words_per_row": self._words_per_row, "rows": self.tile_size[1]}

@@ -5,8 +5,8 @@
 // which holds every pixel the raster can set): the model pixels, and those of them inside the
 // observed silhouette, are the set bits of its row's words, OR-ed with the fixed parts' tile
 // of the particle's slot when it has one. An ignored pixel (evaluator.set_ignored) counts in
-// neither. With `clear_after` the words are zeroed once counted, so the next chunk starts from an
-// empty bitmask without clearing the whole buffer.
+// neither. The words are zeroed once counted, so the next chunk starts from an empty bitmask
+// without clearing the whole buffer.
 #include "glpose_common.glsl"
 
 layout(local_size_x = 64) in;
@@ -26,7 +26,6 @@ layout(std430, binding = BINDING_OBSERVED_BITS) readonly buffer ObservedBits { u
 uniform bool has_observed;
 uniform bool has_ignored;
 uniform bool has_fixed;  // some particle of the chunk has a slot (else fixed_slot is unset)
-uniform bool clear_after;
 uniform int n_cameras;
 uniform int count_offset;  // global instance number of the chunk's first instance
 uniform int words_per_row;
@@ -52,9 +51,7 @@ void main() {
     uint overlap = 0u;
     for (int w = box.x >> 5; w <= (box.z >> 5); ++w) {
         uint bits = coverage[row + uint(w)];
-        if (clear_after) {
-            coverage[row + uint(w)] = 0u;
-        }
+        coverage[row + uint(w)] = 0u;
         if (slot >= 0) {
             bits |= fixed_coverage[fixed_row + uint(w)];
         }
