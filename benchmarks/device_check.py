@@ -79,11 +79,9 @@ def main():
     ctx.release()
     (args.out / "gl.json").write_text(json.dumps(gl, indent=1))
     print(f"GL: {gl['renderer']} ({gl['version']}, {gl['backend']})")
-    bench = subprocess.run([sys.executable, "-m", "glpose", "bench", "--no-pyrender", "--quiet",
-                            "--seconds", str(args.seconds), "--json", str(args.out / "bench.json")],
-                           check=True, capture_output=True, text=True).stdout
-    (args.out / "bench.txt").write_text(bench)
-    print(bench)
+    glpose(["bench", "--no-pyrender", "--quiet", "--seconds", str(args.seconds), "--json",
+            str(args.out / "bench.json")], args.out / "bench.txt")
+    print((args.out / "bench.txt").read_text())
     rows = json.loads((args.out / "bench.json").read_text())["results"]
     summary = {"gl": gl, "evals_per_s": {
         f"scale {r['scale']:g} P={r['particles']}": {r["raster"]: r["glpose_evals_per_s"],
