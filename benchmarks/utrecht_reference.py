@@ -25,7 +25,8 @@ present in the run, each joint's distance to the reference, the mean over the el
 wrists, and the worst of them. The person keeps the same pose from the first frame to the last
 (the three triangulations agree within a few mm), so it also scores every tracked frame against
 the mean of the three references: the issue's targets are a mean within 60 mm and every
-tracked frame within 120 mm.
+tracked frame within 120 mm. Each joint's mean offset along the subject's left, forward and up
+(:func:`subject_offsets`) tells an error that points the same way in every frame from scatter.
 
 ``held-out`` leaves each camera out in turn: it tracks ``--frames`` from the saved masks of the
 three other cameras (``glpose track --save-masks`` wrote them; the rig is the recording's with
@@ -73,6 +74,9 @@ DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "utrecht"
 CAMERAS = ("cam1", "cam2", "cam3", "cam4")
 ARM_JOINTS = ("l_elbow", "l_wrist", "r_elbow", "r_wrist")
 UP = (0.0, 0.0, -1.0)
+# The subject's own axes in the calibration's world, rows: left (+x, towards cam1), forward
+# (+y, towards cam2), up (-z); see utrecht_reference/README.md
+SUBJECT_AXES = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]])
 
 
 def opencv_camera(folder):
@@ -160,6 +164,15 @@ def joint_errors(row, points):
             for j, p in points.items()}
 
 
+def subject_offsets(rows, points):
+    """``{joint: (3,) mm}``: the mean over result ``rows`` (metres) of each joint's offset from
+    the reference ``points`` (mm), along the subject's left, forward and up
+    (:data:`SUBJECT_AXES`). An error that points the same way in every frame is a bias of the
+    fit (or of the reference), not noise."""
+    return {j: SUBJECT_AXES @ np.mean([np.asarray(r["joints"][j]) * 1000.0 - p for r in rows],
+                                      axis=0) for j, p in points.items()}
+
+
 def cmd_compare(args):
     ref = reference()
     mean_ref = {j: np.mean([ref[f][j]["point"] for f in ref], axis=0) for j in ref[200]}
@@ -184,6 +197,10 @@ def cmd_compare(args):
               f"{np.mean([e['head_base'] for e in every]):.0f} mm")
         per_joint = dict(zip(ARM_JOINTS, arms.mean(0)))
         print("  per joint mean: " + ", ".join(f"{j} {v:.0f}" for j, v in per_joint.items()))
+        offsets = subject_offsets(list(rows.values()), mean_ref)
+        print("  mean offset from the reference (mm, along the subject's left, forward, up): "
+              + ", ".join(f"{j} ({', '.join(f'{v:+.0f}' for v in o)})"
+                          for j, o in offsets.items()))
 
 
 def scores(model_mask, observed):

@@ -57,6 +57,18 @@ def test_annotations_name_known_joints_and_cameras():
                 assert 0 <= x < 644 and 0 <= y < 486
 
 
+def test_subject_offsets_are_the_mean_error_along_the_subjects_axes():
+    """A fit 50 mm behind and 20 mm above the reference in every frame (the subject faces +y,
+    up is -z), with frame-to-frame noise that averages out, reads (0, -50, +20)."""
+    ref = _reference_module()
+    points = {"l_elbow": np.array([600.0, -10.0, -900.0])}
+    shift = np.array([0.0, -50.0, -20.0])  # world mm: backwards, and up (-z)
+    rows = [{"joints": {"l_elbow": list((points["l_elbow"] + shift + noise) / 1000.0)}}
+            for noise in ([4.0, -3.0, 2.0], [-4.0, 3.0, -2.0])]
+    offsets = ref.subject_offsets(rows, points)
+    assert np.allclose(offsets["l_elbow"], [0.0, -50.0, 20.0])
+
+
 @pytest.mark.skipif(not UTRECHT.is_dir(), reason=f"the Utrecht recording is not at {UTRECHT}")
 def test_reference_marks_agree_between_cameras_and_sit_as_seen():
     ref = _reference_module().reference(UTRECHT)
