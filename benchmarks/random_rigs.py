@@ -31,7 +31,8 @@ pose, and every failure (worst joint > 50 mm) with its cause (:func:`failure_cau
 kind: ``search`` when the true pose costs less than the fit (the optimiser missed it), ``cost``
 when the fit costs less (the fitness itself prefers the wrong pose, and no search can fix it).
 Where the fit reports a quality figure (``FitResult.quality``), how well its ``poor`` flag,
-and the warning (``poor`` or ``doubtful``), separate the failures from the good fits.
+and the warning (``poor`` or ``doubtful``), separate the failures from the good fits; and how
+many failures and good fits end with a forearm at a bound (:func:`forearms_at_bounds`).
 
 The share within 50 mm comes with its 95 % (Wilson) interval: over 50 poses it is about
 +-11 points wide, so a change that moves a seed by two or three poses has not been shown to
@@ -357,6 +358,33 @@ def close_calls(rows, ratio=CLOSE_CALL, limit_mm=50.0):
     return tuple(out[True]), tuple(out[False])
 
 
+FOLDED_DEG = 5.0  # an elbow flexed within this of its upper bound is folded back ...
+TWISTED_DEG = 10.0  # ... and an upper arm twisted within this of either bound, at its end
+
+
+def forearms_at_bounds(rows, limit_mm=50.0):
+    """``(failures, of them with a forearm at a bound), (good fits, of them)``: a fit's
+    forearm is at a bound where an elbow's flexion (``alpha4``/``alpha7``) lies within
+    :data:`FOLDED_DEG` of its upper bound (folded back onto the upper arm) or an upper arm's
+    twist (``beta3``/``beta6``) within :data:`TWISTED_DEG` of either bound (``fit_dof``,
+    degrees). The upper arm is fitted with its forearm hidden and may sit in the Euler
+    solution whose twist range cannot turn the forearm where it is (ARCHITECTURE, "Forearms
+    from the other Euler solution"). Seeds 12-19 (the fits of 2026-12-24): 52 of the 88
+    failures and 18 of the 312 good fits."""
+    def at_bound(dof):
+        return (any(DOF_BOUNDS_DEG[d][1] - dof[d] < FOLDED_DEG for d in ("alpha4", "alpha7"))
+                or any(min(dof[d] - DOF_BOUNDS_DEG[d][0], DOF_BOUNDS_DEG[d][1] - dof[d])
+                       < TWISTED_DEG for d in ("beta3", "beta6")))
+
+    out = {True: [0, 0], False: [0, 0]}
+    for r in rows:
+        at = at_bound(r["fit_dof"])
+        tally = out[bool(r["worst_joint_mm"] > limit_mm)]
+        tally[0] += 1
+        tally[1] += at
+    return tuple(out[True]), tuple(out[False])
+
+
 def report(rows):
     err = np.array([r["mpjpe_mm"] for r in rows])
     good = np.array([r["worst_joint_mm"] <= 50 for r in rows])
@@ -392,6 +420,9 @@ def report(rows):
         print(f"close calls at the beam (the other facing within {CLOSE_CALL:g} times the kept "
               f"one's cost): {close} fits, {close_failed} of them failed; the other {clear} "
               f"fits: {clear_failed} failed")
+    (failures, failures_at), (fine, fine_at) = forearms_at_bounds(rows)
+    print(f"a forearm at a bound (elbow flexion or upper-arm twist): {failures_at}/{failures} "
+          f"failures, {fine_at}/{fine} good fits")
     if rows and rows[0]["quality"] is not None:
         poor = np.array([r["quality"]["poor"] for r in rows])
         warned = poor | np.array([bool(r["quality"].get("doubtful")) for r in rows])

@@ -6,7 +6,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
-from random_rigs import close_calls, repeat_agreement, within_share  # noqa: E402
+from random_rigs import (  # noqa: E402
+    close_calls,
+    forearms_at_bounds,
+    repeat_agreement,
+    within_share,
+)
 
 
 def rows(*worst, poses=None):
@@ -42,3 +47,15 @@ def test_close_calls_split_the_fits_by_the_beams_margin():
             {"worst_joint_mm": 200, "hypotheses": []}]  # no beam: left out
     assert close_calls(fits) == ((2, 1), (2, 1))  # 1.2 times is not a close call
     assert close_calls(fits, ratio=1.25) == ((3, 2), (1, 0))
+
+
+def test_forearms_at_bounds_count_folded_and_overtwisted_forearms():
+    def fit(worst, **dof):
+        return {"worst_joint_mm": worst,
+                "fit_dof": {"alpha4": 70.0, "alpha7": 70.0, "beta3": 0.0, "beta6": 0.0, **dof}}
+
+    fits = [fit(200, alpha4=148.0), fit(90, beta6=-85.0), fit(120), fit(10, beta3=79.0),
+            fit(20, alpha7=2.0), fit(30, beta3=88.0)]
+    # failures: flexion 148 of 150, twist -85 of -90; good: twist 88 of 90 (a straight elbow,
+    # flexion 2 of its lower bound 0, is not folded, and a twist of 79 is 11 from its bound)
+    assert forearms_at_bounds(fits) == ((3, 2), (3, 1))
