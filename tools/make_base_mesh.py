@@ -262,26 +262,33 @@ def _legs(builder, bind_T):
         caps = [(sx * LEG[0][4], LEG_CAPS[0][1], LEG[0][5]),
                 (sx * LEG[-1][4], LEG_CAPS[1][1], LEG[-1][5])]
         _tube(builder, joints, points, caps, bind_T)
-        ankle = name("l_ankle")
-        points = [np.stack([sx * (cx + rx / RING_SHRINK * np.cos(phi)),
-                            cy + ry / RING_SHRINK * np.sin(phi), np.full(8, z)], axis=1)
-                  for z, rx, ry, cx, cy in FOOT]
-        caps = [(sx * FOOT[0][3], FOOT[0][4], FOOT_CAPS[0]),
-                (sx * FOOT[-1][3], FOOT[-1][4], FOOT_CAPS[1])]
-        _tube(builder, [ankle] * len(FOOT), points, caps, bind_T)
+        _tube(builder, [name("l_ankle")] * len(FOOT),
+              *_mirrored_rings(FOOT, FOOT_CAPS, sx, along=2), bind_T)
 
 
 def _hands(builder, bind_T):
     """Both hands as separate closed tubes bound to the wrists (module docstring)."""
-    phi = 2 * np.pi * np.arange(8) / 8
     for side, sx in (("l", 1.0), ("r", -1.0)):
-        wrist = f"{side}_wrist"
-        points = [np.stack([sx * (cx + rx / RING_SHRINK * np.cos(phi)), np.full(8, y),
-                            cz + rz / RING_SHRINK * np.sin(phi)], axis=1)
-                  for y, rx, rz, cx, cz in HAND]
-        caps = [(sx * HAND[0][3], HAND_CAPS[0], HAND[0][4]),
-                (sx * HAND[-1][3], HAND_CAPS[1], HAND[-1][4])]
-        _tube(builder, [wrist] * len(HAND), points, caps, bind_T)
+        _tube(builder, [f"{side}_wrist"] * len(HAND),
+              *_mirrored_rings(HAND, HAND_CAPS, sx, along=1), bind_T)
+
+
+def _mirrored_rings(rows, caps, sx, along):
+    """The rings (R, 8, 3) and the two cap centres of a tube of one joint's frame for the side
+    ``sx`` (+1 left, -1 right; the whole ring mirrored in x): ``rows`` are ``(t, half width
+    x, half size across, centre x, centre across)`` with ``t`` along the frame's axis
+    ``along`` (1: y, 2: z) and "across" the remaining axis; ``caps`` the caps' ``t``."""
+    phi = 2 * np.pi * np.arange(8) / 8
+    across = 3 - along
+    points = np.zeros((len(rows), 8, 3))
+    for ring, (t, rx, ra, cx, ca) in zip(points, rows):
+        ring[:, 0] = sx * (cx + rx / RING_SHRINK * np.cos(phi))
+        ring[:, along] = t
+        ring[:, across] = ca + ra / RING_SHRINK * np.sin(phi)
+    centres = np.zeros((2, 3))
+    for centre, (_, _, _, cx, ca), t in zip(centres, (rows[0], rows[-1]), caps):
+        centre[[0, along, across]] = sx * cx, t, ca
+    return list(points), [tuple(c) for c in centres]
 
 
 def build(shape=None, body="upper"):
