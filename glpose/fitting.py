@@ -311,18 +311,21 @@ class ArmHypotheses(_NoSwarm):
     at its bound) or swung round the upper arm's axis (11 of 22 such failures over two seeds
     had the upper arm within ~25 degrees). From the fitted pose every arm tries the forearms of a
     grid over its upper-arm twist (``beta3``/``beta6``) and elbow flexion
-    (``alpha4``/``alpha7``), which keeps the elbow where it is and moves the wrist round it:
-    the grid is scored in one batch with the whole body visible, the best grid point of each
-    arm that puts the wrist more than ``min_move`` metres from where it was is polished by
-    a compass of that arm's moves (``budget`` evaluations), and it is kept if the whole body
-    then costs less; the last compass then polishes the whole body around it. Duck-types as
-    a stage for the schedule loop."""
+    (``alpha4``/``alpha7``), which keeps the elbow where it is and moves the wrist round it,
+    from the upper arm's angles as they are and from their other Euler solution where that
+    lies within the bounds (:func:`euler_twin`: the twist's bounds reach only half the
+    circle in either). The grid is scored in one batch with the whole body visible; the best
+    grid point of each arm that puts the wrist more than ``min_move`` metres from where it
+    was is polished by a compass of that arm's moves (``budget`` evaluations), and it is
+    kept if the whole body then costs less; the last compass then polishes the whole body
+    around it. Duck-types as a stage for the schedule loop."""
 
     name: str = "arm hypotheses"
     twists_deg: tuple = (-60.0, -20.0, 20.0, 60.0)
     flexions_deg: tuple = (10.0, 45.0, 80.0, 115.0, 145.0)
     min_move: float = 0.1
     budget: int = 100
+    twin: bool = True  # the grid from the upper arm's other Euler solution too
     group: str = "arm hypotheses"
     parts: tuple = PART_NAMES
     coarse: bool = False
@@ -1151,11 +1154,14 @@ class Fitter:
         candidates, owner = [], []
         for a, (_, chain, (_, wrist)) in enumerate(_ARM_CHAINS):
             twist, flexion = DOF_INDEX[chain[2]], DOF_INDEX[chain[3]]
-            c = np.repeat(pose[None], len(grid), axis=0)
-            c[:, twist] = np.clip(grid[:, 0], *self.bounds[:, twist])
-            c[:, flexion] = np.clip(grid[:, 1], *self.bounds[:, flexion])
-            candidates.append(c)
-            owner += [a] * len(grid)
+            twin = (euler_twin(pose, [DOF_INDEX[chain[n]] for n in (0, 1, 2)], self.bounds)
+                    if stage.twin else None)
+            for base in [pose] + ([twin] if twin is not None else []):  # both solutions
+                c = np.repeat(base[None], len(grid), axis=0)
+                c[:, twist] = np.clip(grid[:, 0], *self.bounds[:, twist])
+                c[:, flexion] = np.clip(grid[:, 1], *self.bounds[:, flexion])
+                candidates.append(c)
+                owner += [a] * len(grid)
         candidates, owner = np.concatenate(candidates), np.array(owner)
         costs = self.costs(candidates, self.whole)
         joints = self.model.joint_positions(np.concatenate([pose[None], candidates]))
@@ -1309,6 +1315,27 @@ def turned_round(model, pose, bounds):
     out = hold_joints(model, out[None], [top], joints[top][None],
                       [skeleton.dof_index[d] for d in ("alpha1", "gamma1")], bounds,
                       iterations=5)[0]
+    return out
+
+
+def euler_twin(pose, joint, bounds):
+    """``pose`` with one joint's angles in their other Euler solution, or None where that
+    lies outside ``bounds`` (2, D). ``joint`` gives the indices of its ``(alpha, gamma,
+    beta)``. In eq. 3's order ``Rx(a) Rz(g) Ry(b)`` equals ``Rx(a + 180) Rz(180 - g)
+    Ry(b + 180)`` (degrees, modulo 360; also with the right side's signs), so both turn the
+    bone the same way and differ only in what the twist ``b`` reaches within its bounds.
+    The twist is turned half round too (and may then lie outside its bounds: a stage that
+    fits it sets it)."""
+    ia, ig, ib = joint
+    out = np.array(pose, dtype=np.float64).copy()
+    lo, hi = bounds
+    for i, value in ((ia, pose[ia] + np.pi), (ig, np.pi - pose[ig])):
+        choices = [v for v in (wrap_angle(value), wrap_angle(value) + 2 * np.pi,
+                               wrap_angle(value) - 2 * np.pi) if lo[i] <= v <= hi[i]]
+        if not choices:
+            return None
+        out[i] = choices[0]
+    out[ib] = wrap_angle(pose[ib] + np.pi)
     return out
 
 

@@ -20,6 +20,7 @@ from glpose.fitting import (
     SCHEDULES,
     Fitter,
     coarse_stages,
+    euler_twin,
     get_schedule,
     hold_joints,
 )
@@ -541,6 +542,29 @@ def test_preselect_starts_the_forearm_swarm_from_the_fittest_screened_candidates
     assert costs[best].mean() < costs[:10].mean()  # here it swaps some of them out
 
 
+def test_euler_twin_turns_the_bone_the_same_way_within_the_bounds(model):
+    bounds = dof_bounds([-1, -1, -1], [1, 1, 1])
+    rng = np.random.default_rng(0)
+    found = 0
+    for pose in rng.uniform(*bounds, (300, len(DOF_NAMES))):
+        for names in (("alpha3", "gamma3", "beta3"), ("alpha6", "gamma6", "beta6")):
+            idx = [DOF_INDEX[n] for n in names]
+            twin = euler_twin(pose, idx, bounds)
+            a, g = np.degrees(pose[idx[:2]])
+            # the other solution is (a +- 180, 180 - g): within the bounds only for an arm
+            # flexed beyond 120 or extended beyond -20 degrees, abducted at least 30
+            assert (twin is None) == (not ((a >= 120 or a <= -20) and g >= 30))
+            if twin is None:
+                continue
+            found += 1
+            assert (bounds[0][idx[:2]] <= twin[idx[:2]]).all()
+            assert (twin[idx[:2]] <= bounds[1][idx[:2]]).all()
+            np.testing.assert_allclose(np.cos(twin[idx[2]] - pose[idx[2]]), -1)
+            np.testing.assert_allclose(model.joint_positions(twin), model.joint_positions(pose),
+                                       atol=1e-12)
+    assert found > 50
+
+
 def test_orientation_stage_turns_the_torso_about_its_centre(model, truth):
     stage = next(s for s in HIERARCHICAL if s.name == "root orientation")
     assert stage.pivot
@@ -787,6 +811,33 @@ def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, m
         assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
     left = [DOF_INDEX[n] for n in ("alpha2", "gamma2", "alpha3", "gamma3", "beta3", "alpha4")]
     assert np.allclose(pose[left], wrong[left])  # the left arm's grid found nothing better
+
+
+def test_arm_hypotheses_reach_the_forearm_of_the_other_euler_solution(gl_session, model, rig,
+                                                                      truth):
+    """An upper arm in the Euler solution whose bounded twist cannot turn the forearm where
+    it is: the grid from the other solution (euler_twin) puts the wrist back; the grid of
+    the fitted solution alone cannot."""
+    d = [DOF_INDEX[n] for n in ("alpha6", "gamma6", "beta6", "alpha7")]
+    true = truth.vector.copy()
+    true[d] = np.radians([140, 60, -50, 90])  # the right arm raised forward, elbow bent
+    wrong = true.copy()
+    wrong[d] = np.radians([-40, 120, 90, 20])  # the same upper arm, the twist at its bound
+    wrist = JOINT_INDEX["r_wrist"]
+    masks = render(gl_session, model, rig, true, noise=1.0)[0]
+    errors = {}
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        for twin in (True, False):
+            fitter = Fitter(ev, model, search_bounds(rig, masks, model))
+            stage = dataclasses.replace(ARM_HYPOTHESES, twin=twin)
+            pose, out = fitter._arm_hypotheses(stage, wrong)
+            errors[twin] = np.linalg.norm(model.joint_positions(pose)[wrist]
+                                          - model.joint_positions(true)[wrist])
+            grid = len(stage.twists_deg) * len(stage.flexions_deg)
+            assert out.evaluations >= 1 + grid * (3 if twin else 2)  # the twin's grid too
+    assert errors[True] < 0.03
+    assert errors[False] > 0.1
 
 
 def test_outline_distance_is_the_mean_gap_between_outlines_in_camera_pixels(gl_session):
