@@ -1290,8 +1290,10 @@ def turned_round(model, pose, bounds):
     torso by 180 degrees (``beta0``, the innermost rotation of eq. 3: lean and tilt stay in
     the world), gives each limb the other side's DOF values (the same meaning on both sides),
     then re-solves each arm's shoulder and elbow (each leg's hip and knee) so that its elbow
-    and wrist (knee and ankle) come to where the other side's were, and the neck so that the
-    head top stays (:func:`hold_joints`). Returns the new pose (D,), within ``bounds``."""
+    and wrist (knee and ankle) come to where the other side's were, from its angles and from
+    their other Euler solution (:func:`euler_twin`) where that lies within the bounds, and
+    the neck so that the head top stays (:func:`hold_joints`). Returns the new pose (D,),
+    within ``bounds``."""
     pose = np.asarray(pose, dtype=np.float64)
     skeleton = model.skeleton
     joints = model.joint_positions(pose[None])[0]
@@ -1309,8 +1311,16 @@ def turned_round(model, pose, bounds):
     index = skeleton.joint_index
     for (chain, held), (_, there) in pairs:
         target = joints[[index[j] for j in there]]
-        out = hold_joints(model, out[None], [index[j] for j in held], target,
-                          [skeleton.dof_index[d] for d in chain], bounds, iterations=10)[0]
+        held = [index[j] for j in held]
+        dofs = [skeleton.dof_index[d] for d in chain]
+        # from the limb's angles and from their other Euler solution where that lies within
+        # the bounds (an arm's twist reaches only half the forearms round the elbow in
+        # either): the one that brings the held joints closer is kept
+        twin = euler_twin(out, dofs[:3], bounds)
+        starts = np.stack([out] + ([np.clip(twin, *bounds)] if twin is not None else []))
+        solved = hold_joints(model, starts, held, target, dofs, bounds, iterations=10)
+        miss = np.linalg.norm(model.joint_positions(solved)[:, held] - target, axis=2).sum(1)
+        out = solved[int(np.argmin(miss))]
     top = index["head_top"]
     out = hold_joints(model, out[None], [top], joints[top][None],
                       [skeleton.dof_index[d] for d in ("alpha1", "gamma1")], bounds,

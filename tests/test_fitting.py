@@ -1080,6 +1080,25 @@ def test_a_fit_facing_backwards_is_turned_round(gl_session, model, rig, truth):
     assert mpjpe(model.joint_positions(fit.pose), J)[0] < 40.0  # mm
 
 
+def test_the_turned_fit_reaches_a_raised_arm_through_the_other_euler_solution(model, truth):
+    """Turned round, the left arm takes the right arm's angles and is re-solved to put its
+    elbow and wrist where the right's were; for an arm raised forward that needs the other
+    Euler solution (euler_twin), which the angles as they are cannot reach within the twist's
+    bounds (from them alone the elbow and wrist ended 123 and 163 mm off)."""
+    from glpose.fitting import turned_round
+
+    pose = truth.vector.copy()
+    d = [DOF_INDEX[n] for n in ("alpha6", "gamma6", "beta6", "alpha7")]
+    pose[d] = np.radians([151, 41, 37, 54])
+    bounds = dof_bounds(pose[:3] - 1, pose[:3] + 1)
+    turned = turned_round(model, pose, bounds)
+    J, Jt = model.joint_positions(pose), model.joint_positions(turned)
+    for a, b in (("l_elbow", "r_elbow"), ("l_wrist", "r_wrist")):
+        assert np.linalg.norm(Jt[JOINT_INDEX[a]] - J[JOINT_INDEX[b]]) < 0.015
+    # the left shoulder is in the other solution of the right one's angles it started from
+    assert abs(np.degrees(turned[DOF_INDEX["alpha3"]]) - 151) > 90
+
+
 def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     """A fit whose left arm points away from the silhouettes is poor by its own quality
     figure; recover() fits that arm again (and only that arm) and puts it back."""
