@@ -1311,15 +1311,15 @@ def turned_round(model, pose, bounds):
     index = skeleton.joint_index
     for (chain, held), (_, there) in pairs:
         target = joints[[index[j] for j in there]]
-        held = [index[j] for j in held]
+        kept = [index[j] for j in held]
         dofs = [skeleton.dof_index[d] for d in chain]
         # from the limb's angles and from their other Euler solution where that lies within
         # the bounds (an arm's twist reaches only half the forearms round the elbow in
         # either): the one that brings the held joints closer is kept
         twin = euler_twin(out, dofs[:3], bounds)
         starts = np.stack([out] + ([np.clip(twin, *bounds)] if twin is not None else []))
-        solved = hold_joints(model, starts, held, target, dofs, bounds, iterations=10)
-        miss = np.linalg.norm(model.joint_positions(solved)[:, held] - target, axis=2).sum(1)
+        solved = hold_joints(model, starts, kept, target, dofs, bounds, iterations=10)
+        miss = np.linalg.norm(model.joint_positions(solved)[:, kept] - target, axis=2).sum(1)
         out = solved[int(np.argmin(miss))]
     top = index["head_top"]
     out = hold_joints(model, out[None], [top], joints[top][None],

@@ -1084,7 +1084,7 @@ def test_the_turned_fit_reaches_a_raised_arm_through_the_other_euler_solution(mo
     """Turned round, the left arm takes the right arm's angles and is re-solved to put its
     elbow and wrist where the right's were; for an arm raised forward that needs the other
     Euler solution (euler_twin), which the angles as they are cannot reach within the twist's
-    bounds (from them alone the elbow and wrist ended 123 and 163 mm off)."""
+    bounds (from them alone the elbow and wrist ended 124 and 163 mm off)."""
     from glpose.fitting import turned_round
 
     pose = truth.vector.copy()
