@@ -347,14 +347,21 @@ def close_calls(rows, ratio=CLOSE_CALL, limit_mm=50.0):
     hypothesis's cost under ``ratio`` times the kept one's, or not): ``((close fits, of them
     failed), (other fits, of them failed))``, failed = a joint more than ``limit_mm`` off.
     Fits without two hypotheses are left out."""
-    out = {True: [0, 0], False: [0, 0]}
+    split = []
     for r in rows:
         costs = sorted(h["cost"] for h in r.get("hypotheses") or ())
-        if len(costs) < 2:
-            continue
-        tally = out[bool(costs[1] < ratio * costs[0])]
-        tally[0] += 1
-        tally[1] += r["worst_joint_mm"] > limit_mm
+        if len(costs) >= 2:
+            split.append((costs[1] < ratio * costs[0], r["worst_joint_mm"] > limit_mm))
+    return _tally(split)
+
+
+def _tally(split):
+    """``((members, of them marked), (others, of them marked))`` of ``(member, marked)``
+    pairs: the counts :func:`close_calls` and :func:`forearms_at_bounds` report."""
+    out = {True: [0, 0], False: [0, 0]}
+    for member, marked in split:
+        out[bool(member)][0] += 1
+        out[bool(member)][1] += bool(marked)
     return tuple(out[True]), tuple(out[False])
 
 
@@ -376,13 +383,7 @@ def forearms_at_bounds(rows, limit_mm=50.0):
                 or any(min(dof[d] - DOF_BOUNDS_DEG[d][0], DOF_BOUNDS_DEG[d][1] - dof[d])
                        < TWISTED_DEG for d in ("beta3", "beta6")))
 
-    out = {True: [0, 0], False: [0, 0]}
-    for r in rows:
-        at = at_bound(r["fit_dof"])
-        tally = out[bool(r["worst_joint_mm"] > limit_mm)]
-        tally[0] += 1
-        tally[1] += at
-    return tuple(out[True]), tuple(out[False])
+    return _tally((r["worst_joint_mm"] > limit_mm, at_bound(r["fit_dof"])) for r in rows)
 
 
 def report(rows):

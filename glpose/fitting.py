@@ -1154,12 +1154,13 @@ class Fitter:
         candidates, owner = [], []
         for a, (_, chain, (_, wrist)) in enumerate(_ARM_CHAINS):
             twist, flexion = DOF_INDEX[chain[2]], DOF_INDEX[chain[3]]
-            twin = (euler_twin(pose, [DOF_INDEX[chain[n]] for n in (0, 1, 2)], self.bounds)
+            twists = np.clip(grid[:, 0], *self.bounds[:, twist])
+            flexions = np.clip(grid[:, 1], *self.bounds[:, flexion])
+            twin = (euler_twin(pose, [DOF_INDEX[d] for d in chain[:3]], self.bounds)
                     if stage.twin else None)
             for base in [pose] + ([twin] if twin is not None else []):  # both solutions
                 c = np.repeat(base[None], len(grid), axis=0)
-                c[:, twist] = np.clip(grid[:, 0], *self.bounds[:, twist])
-                c[:, flexion] = np.clip(grid[:, 1], *self.bounds[:, flexion])
+                c[:, twist], c[:, flexion] = twists, flexions
                 candidates.append(c)
                 owner += [a] * len(grid)
         candidates, owner = np.concatenate(candidates), np.array(owner)
@@ -1337,11 +1338,12 @@ def euler_twin(pose, joint, bounds):
     The twist is turned half round too (and may then lie outside its bounds: a stage that
     fits it sets it)."""
     ia, ig, ib = joint
-    out = np.array(pose, dtype=np.float64).copy()
+    out = np.array(pose, dtype=np.float64)
     lo, hi = bounds
     for i, value in ((ia, pose[ia] + np.pi), (ig, np.pi - pose[ig])):
-        choices = [v for v in (wrap_angle(value), wrap_angle(value) + 2 * np.pi,
-                               wrap_angle(value) - 2 * np.pi) if lo[i] <= v <= hi[i]]
+        wrapped = wrap_angle(value)
+        choices = [v for v in (wrapped, wrapped + 2 * np.pi, wrapped - 2 * np.pi)
+                   if lo[i] <= v <= hi[i]]
         if not choices:
             return None
         out[i] = choices[0]
