@@ -350,7 +350,7 @@ LIMB_CHAINS = {ARMS[0]: (_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1], "l_wrist"),
                ARMS[1]: (_ARM_CHAINS[1][0] + _ARM_CHAINS[1][1], "r_wrist"),
                LEGS[0]: (_LEG_CHAINS[0][0], "l_ankle"),
                LEGS[1]: (_LEG_CHAINS[1][0], "r_ankle")}
-LIMB_SCREEN = 4000  # a failing limb's restart: this many random limbs screened by the hull, ...
+LIMB_SCREEN = 20000  # a failing limb's restart: this many random limbs screened by the hull, ...
 LIMB_PRESELECT = 150  # ... the best of them scored by the fitness (the whole body, one batch), ...
 LIMB_STARTS = 3  # ... compasses of the limb's moves from this many of the fittest ...
 LIMB_APART = 0.1  # ... whose end joints lie this far apart (metres), ...
@@ -383,8 +383,9 @@ def compass_overrun(moves):
 
 def limb_restart_estimate(n_limbs):
     """Evaluations a restart of one of ``n_limbs`` limbs may spend (:meth:`Fitter._limb_screen`):
-    each limb's residual render and preselection, and the compasses from its starts."""
-    return n_limbs * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS
+    each limb's residual render and preselection, the compasses from its starts, and the
+    limbs' best scored together."""
+    return n_limbs * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS + (n_limbs > 1)
 
 
 def limb_preselect(left, n_limbs):
@@ -992,11 +993,12 @@ class Fitter:
             if not preselect:
                 break
             evals1 = self.evaluations
-            pose, cost, stages, limb = self._limb_screen(fit.pose, some, left, preselect)
+            pose, cost, stages, limb = self._limb_screen(fit.pose, fit.cost, some, left,
+                                                         preselect)
             if not self._keep_if_better(fit, pose, cost, stages, {
                     "parts": sorted(limb), "evaluations": self.evaluations - evals1}):
                 break
-            moved.append(limb)
+            moved += [x for x in limbs if set(x) <= set(limb)]  # one limb, or several
         if both:
             turned()
         for alternative in fit.alternatives:  # the facing the beam did not keep, polished
@@ -1082,18 +1084,22 @@ class Fitter:
         body, the torso alone and the body without each other part)."""
         return len(self.whole) + 2
 
-    def _limb_screen(self, pose, limbs, left, preselect=LIMB_PRESELECT):
-        """Fit one of the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of
-        ``pose`` again (beyond the paper; :meth:`recover`), the rest of the body in place and
-        visible. For each limb, :data:`LIMB_SCREEN` uniform random values of every DOF that
-        places it are screened by the visual hull, ties broken by the pixels the rest of the
-        body leaves unexplained (:meth:`_hull_screen`), and the ``preselect`` best
+    def _limb_screen(self, pose, cost, limbs, left, preselect=LIMB_PRESELECT):
+        """Fit the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of ``pose``
+        (whole-body cost ``cost``) again (beyond the paper; :meth:`recover`), the rest of the
+        body in place and visible. For each limb, :data:`LIMB_SCREEN` uniform random values of
+        every DOF that places it are screened by the visual hull, ties broken by the pixels the
+        rest of the body leaves unexplained (:meth:`_hull_screen`), and the ``preselect`` best
         (:data:`LIMB_PRESELECT`, fewer where the budget is short) are scored by the whole-body
         fitness (every limb's in one batch). The limbs' compass
         moves then polish the fittest :data:`LIMB_STARTS` of all of them, a limb's starts
         with end joints (wrist, ankle) at least :data:`LIMB_APART` apart, each within
         :data:`LIMB_COMPASS` evaluations and what ``left()`` says the budget still holds.
-        Returns the best pose, its cost, the run records and the parts of the limb it moved.
+        Where more than one limb found a pose cheaper than ``pose``, each limb's best is also
+        scored together (one evaluation; the limbs' DOF are disjoint), so that the gain of the
+        limb that was wrong is not lost to a polish of one that was nearly right.
+        Returns the best pose, its cost, the run records and the parts it moved (one limb's,
+        or the limbs' together).
 
         The hierarchy fits an upper arm with its forearm hidden and then the forearm from
         there; when that went wrong on random rigs, fitting the same stages again from fresh
@@ -1131,6 +1137,9 @@ class Fitter:
         records = [PSOResult(best[[DOF_INDEX[d] for d in LIMB_CHAINS[moved][0]]], best_cost, 1,
                              self.evaluations - evals0, np.array([best_cost]),
                              np.array([np.nan]), stage="restart screen")]
+        own = {}  # each limb's best pose and cost so far
+        for k in order:
+            own.setdefault(owner[k], (candidates[k], float(costs[k])))
         for k in starts:
             if left() < RESTART_COMPASS_MIN:
                 break
@@ -1140,8 +1149,23 @@ class Fitter:
                                               moves=_arm_moves(LIMB_CHAINS[limb][0],
                                                                self.compass))
             records.append(out)
+            if out.best_cost < own[owner[k]][1]:
+                own[owner[k]] = (trial, float(out.best_cost))
             if out.best_cost < best_cost:
                 best, best_cost, moved = trial, float(out.best_cost), limb
+        better = sorted(n for n in own if own[n][1] < cost)
+        if len(better) > 1 and left() >= 1:  # the limbs' gains together
+            together = pose.copy()
+            for n in better:
+                index = [DOF_INDEX[d] for d in LIMB_CHAINS[limbs[n]][0]]
+                together[index] = own[n][0][index]
+            c = float(self.costs(together[None], self.whole)[0])
+            dofs = [DOF_INDEX[d] for n in better for d in LIMB_CHAINS[limbs[n]][0]]
+            records.append(PSOResult(together[dofs], c, 1, 1, np.array([c]),
+                                     np.array([np.nan]), stage="restart limbs together"))
+            if c < best_cost:
+                best, best_cost = together, c
+                moved = tuple(p for n in better for p in limbs[n])
         return best, best_cost, records, moved
 
     def _arm_hypotheses(self, stage, pose):

@@ -1162,7 +1162,8 @@ def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, trut
                         hull=SilhouetteTest(rig, masks))
         before = float(fitter.costs(wrong[None], PART_NAMES)[0])
         evals0 = fitter.evaluations
-        pose, cost, records, moved = fitter._limb_screen(wrong, ARMS, lambda: 1500, preselect)
+        pose, cost, records, moved = fitter._limb_screen(wrong, before, ARMS, lambda: 1500,
+                                                         preselect)
     assert moved == ARMS[1] and cost < before
     # each compass may pass its cap by one batch of its arm's 8 moves (2 * 8 + 1)
     assert fitter.evaluations - evals0 <= limb_restart_estimate(2) + LIMB_STARTS * 17
@@ -1172,6 +1173,35 @@ def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, trut
         assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
     left = [DOF_INDEX[n] for n in LIMB_CHAINS[ARMS[0]][0]]
     assert np.array_equal(pose[left], wrong[left])
+
+
+def test_the_limb_screen_puts_back_both_arms_that_are_wrong(gl_session, model, rig, truth):
+    """With both arms swung away, each arm's compass finds its own arm again, and the two
+    gains are kept together (one evaluation more), not only the larger: _limb_screen moves
+    both elbows and wrists back to within 5 cm in one call. With only the best limb kept (as
+    before), the other arm stays where it was swung."""
+    from glpose.fitting import ARMS, LIMB_STARTS, limb_restart_estimate
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    wrong = truth.vector.copy()
+    wrong[DOF_INDEX["alpha3"]] += np.radians(100)
+    wrong[DOF_INDEX["gamma3"]] += np.radians(40)
+    wrong[DOF_INDEX["alpha6"]] -= np.radians(80)
+    wrong[DOF_INDEX["alpha7"]] += np.radians(60)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=4,
+                        hull=SilhouetteTest(rig, masks))
+        before = float(fitter.costs(wrong[None], PART_NAMES)[0])
+        evals0 = fitter.evaluations
+        pose, cost, records, moved = fitter._limb_screen(wrong, before, ARMS, lambda: 1500)
+    assert sorted(moved) == sorted(ARMS[0] + ARMS[1]) and cost < before
+    assert records[-1].stage == "restart limbs together" and cost == records[-1].best_cost
+    assert cost < min(r.best_cost for r in records[:-1])  # better than either arm alone
+    assert fitter.evaluations - evals0 <= limb_restart_estimate(2) + LIMB_STARTS * 17
+    joints, want = model.joint_positions(pose), model.joint_positions(truth.vector)
+    for name in ("l_elbow", "l_wrist", "r_elbow", "r_wrist"):
+        assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
 
 
 def test_a_short_budget_screens_fewer_limb_candidates():
@@ -1294,7 +1324,7 @@ def test_a_limb_restart_fits_its_own_budget():
     )
 
     arms, limbs = limb_restart_estimate(2), limb_restart_estimate(4)
-    assert arms == 2 * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS
+    assert arms == 2 * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS + 1  # + together
     assert limbs - arms == 2 * (1 + LIMB_PRESELECT)
     assert arms + TURNED_BUDGET + FACING_COMPASS_MIN <= RESTART_BUDGET
     assert limbs + TURNED_BUDGET <= RESTART_BUDGET
