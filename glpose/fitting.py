@@ -356,6 +356,12 @@ LIMB_STARTS = 3  # ... compasses of the limb's moves from this many of the fitte
 LIMB_APART = 0.1  # ... whose end joints lie this far apart (metres), ...
 LIMB_COMPASS = 250  # ... each of at most this many evaluations
 LIMB_PRESELECT_MIN = 50  # where the budget is short, fewer scored per limb, but no fewer than this
+# The seated body keeps the restart it had before the larger screen and the limbs' gains
+# scored together (Fitter._limb_screen): on its random rigs they moved nothing (8 of 16
+# within 50 mm either way) at 27 % more time, and on the Utrecht recording, where every
+# frame is poor and the cost prefers arms off the person's, they made 3 of 4 seeds' tracks
+# worse (ARCHITECTURE.md, "The search on any rig").
+SEATED_LIMB_SCREEN = 4000
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
 # The seated body's fit costs about 10,000 before any recovery (its four leg stages, the
@@ -381,11 +387,12 @@ def compass_overrun(moves):
     return 2 * len(moves) + 1
 
 
-def limb_restart_estimate(n_limbs):
+def limb_restart_estimate(n_limbs, together=True):
     """Evaluations a restart of one of ``n_limbs`` limbs may spend (:meth:`Fitter._limb_screen`):
-    each limb's residual render and preselection, the compasses from its starts, and the
-    limbs' best scored together."""
-    return n_limbs * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS + (n_limbs > 1)
+    each limb's residual render and preselection, the compasses from its starts, and, with
+    ``together`` (the upper body), the limbs' best scored together."""
+    together = together and n_limbs > 1
+    return n_limbs * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS + int(together)
 
 
 def limb_preselect(left, n_limbs):
@@ -978,7 +985,8 @@ class Fitter:
         # With the budget for a limb and the turned fit, the limbs are fitted again first and
         # the turned fit tried after; without it (the usual case within FIT_BUDGET), the
         # turned fit first: a limb fitted again on a torso facing backwards cannot fix it.
-        both = limb_restart_estimate(len(limbs)) + TURNED_BUDGET <= left()
+        both = (limb_restart_estimate(len(limbs), together=not self.model.skeleton.has_legs)
+                + TURNED_BUDGET <= left())
         if not both:
             turned()
         moved = []
@@ -1087,17 +1095,19 @@ class Fitter:
     def _limb_screen(self, pose, cost, limbs, left, preselect=LIMB_PRESELECT):
         """Fit the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of ``pose``
         (whole-body cost ``cost``) again (beyond the paper; :meth:`recover`), the rest of the
-        body in place and visible. For each limb, :data:`LIMB_SCREEN` uniform random values of
-        every DOF that places it are screened by the visual hull, ties broken by the pixels the
+        body in place and visible. For each limb, :data:`LIMB_SCREEN` (the seated body:
+        :data:`SEATED_LIMB_SCREEN`) uniform random values of every DOF that places it are
+        screened by the visual hull, ties broken by the pixels the
         rest of the body leaves unexplained (:meth:`_hull_screen`), and the ``preselect`` best
         (:data:`LIMB_PRESELECT`, fewer where the budget is short) are scored by the whole-body
         fitness (every limb's in one batch). The limbs' compass
         moves then polish the fittest :data:`LIMB_STARTS` of all of them, a limb's starts
         with end joints (wrist, ankle) at least :data:`LIMB_APART` apart, each within
         :data:`LIMB_COMPASS` evaluations and what ``left()`` says the budget still holds.
-        Where more than one limb found a pose cheaper than ``pose``, each limb's best is also
-        scored together (one evaluation; the limbs' DOF are disjoint), so that the gain of the
-        limb that was wrong is not lost to a polish of one that was nearly right.
+        Where more than one arm found a pose cheaper than ``pose``, each arm's best is also
+        scored together (one evaluation; the arms' DOF are disjoint), so that the gain of the
+        arm that was wrong is not lost to a polish of one that was nearly right (not for the
+        seated body: :data:`SEATED_LIMB_SCREEN`).
         Returns the best pose, its cost, the run records and the parts it moved (one limb's,
         or the limbs' together).
 
@@ -1110,10 +1120,12 @@ class Fitter:
         are screened together because the quality figure often singles out the wrong arm: a
         wrong arm hidden in front of the torso is all inside the silhouettes."""
         evals0 = self.evaluations
+        seated = self.model.skeleton.has_legs
+        screen = SEATED_LIMB_SCREEN if seated else LIMB_SCREEN
         placed, owner = [], []
         for n, limb in enumerate(limbs):
             dofs = LIMB_CHAINS[limb][0]
-            stage = Stage("restart screen", dofs, limb, 0, "restart screen", screen=LIMB_SCREEN)
+            stage = Stage("restart screen", dofs, limb, 0, "restart screen", screen=screen)
             residual = self._residual(pose, set(self.whole) - set(limb))
             placed.append(self._place(stage, pose,
                                       self._hull_screen(stage, pose, residual, preselect)))
@@ -1154,7 +1166,7 @@ class Fitter:
             if out.best_cost < best_cost:
                 best, best_cost, moved = trial, float(out.best_cost), limb
         better = sorted(n for n in own if own[n][1] < cost)
-        if len(better) > 1 and left() >= 1:  # the limbs' gains together
+        if len(better) > 1 and not seated and left() >= 1:  # the limbs' gains together
             together = pose.copy()
             for n in better:
                 index = [DOF_INDEX[d] for d in LIMB_CHAINS[limbs[n]][0]]
