@@ -1326,6 +1326,7 @@ def test_a_limb_restart_fits_its_own_budget():
     arms, limbs = limb_restart_estimate(2), limb_restart_estimate(4)
     assert arms == 2 * (1 + LIMB_PRESELECT) + LIMB_STARTS * LIMB_COMPASS + 1  # + together
     assert limbs - arms == 2 * (1 + LIMB_PRESELECT)
+    assert limb_restart_estimate(4, together=False) == limbs - 1  # the seated body's
     assert arms + TURNED_BUDGET + FACING_COMPASS_MIN <= RESTART_BUDGET
     assert limbs + TURNED_BUDGET <= RESTART_BUDGET
     assert 6900 + arms <= FIT_BUDGET
