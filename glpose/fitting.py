@@ -985,7 +985,7 @@ class Fitter:
         # With the budget for a limb and the turned fit, the limbs are fitted again first and
         # the turned fit tried after; without it (the usual case within FIT_BUDGET), the
         # turned fit first: a limb fitted again on a torso facing backwards cannot fix it.
-        both = (limb_restart_estimate(len(limbs), together=not self.model.skeleton.has_legs)
+        both = (limb_restart_estimate(len(limbs), together=self._limbs_together)
                 + TURNED_BUDGET <= left())
         if not both:
             turned()
@@ -1087,6 +1087,13 @@ class Fitter:
         :data:`SEATED_FIT_BUDGET` for a body with legs."""
         return SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
 
+    @property
+    def _limbs_together(self):
+        """Whether a limb restart (:meth:`_limb_screen`) screens :data:`LIMB_SCREEN` limbs and
+        scores the limbs' gains together: the upper body's; the seated body keeps one limb per
+        try from :data:`SEATED_LIMB_SCREEN`."""
+        return not self.model.skeleton.has_legs
+
     def _closing_evaluations(self):
         """Evaluations kept back for a pose's final counts and its :meth:`assess` (the whole
         body, the torso alone and the body without each other part)."""
@@ -1120,8 +1127,7 @@ class Fitter:
         are screened together because the quality figure often singles out the wrong arm: a
         wrong arm hidden in front of the torso is all inside the silhouettes."""
         evals0 = self.evaluations
-        seated = self.model.skeleton.has_legs
-        screen = SEATED_LIMB_SCREEN if seated else LIMB_SCREEN
+        screen = LIMB_SCREEN if self._limbs_together else SEATED_LIMB_SCREEN
         placed, owner = [], []
         for n, limb in enumerate(limbs):
             dofs = LIMB_CHAINS[limb][0]
@@ -1166,13 +1172,13 @@ class Fitter:
             if out.best_cost < best_cost:
                 best, best_cost, moved = trial, float(out.best_cost), limb
         better = sorted(n for n in own if own[n][1] < cost)
-        if len(better) > 1 and not seated and left() >= 1:  # the limbs' gains together
+        if len(better) > 1 and self._limbs_together and left() >= 1:  # the gains together
+            index = {n: [DOF_INDEX[d] for d in LIMB_CHAINS[limbs[n]][0]] for n in better}
             together = pose.copy()
-            for n in better:
-                index = [DOF_INDEX[d] for d in LIMB_CHAINS[limbs[n]][0]]
-                together[index] = own[n][0][index]
+            for n, i in index.items():
+                together[i] = own[n][0][i]
+            dofs = [i for n in better for i in index[n]]
             c = float(self.costs(together[None], self.whole)[0])
-            dofs = [DOF_INDEX[d] for n in better for d in LIMB_CHAINS[limbs[n]][0]]
             records.append(PSOResult(together[dofs], c, 1, 1, np.array([c]),
                                      np.array([np.nan]), stage="restart limbs together"))
             if c < best_cost:

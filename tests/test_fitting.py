@@ -1134,6 +1134,26 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone
 
 
+def _screen_swung_arms(gl_session, model, rig, truth, swings_deg, *preselect):
+    """Both arms screened again (Fitter._limb_screen, a budget of 1,500) from the true pose
+    with the DOF in ``swings_deg`` moved by so many degrees, against the true pose's masks:
+    the swung pose, its cost, the evaluations spent and what _limb_screen returned."""
+    from glpose.fitting import ARMS
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    wrong = truth.vector.copy()
+    for name, degrees in swings_deg.items():
+        wrong[DOF_INDEX[name]] += np.radians(degrees)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=4,
+                        hull=SilhouetteTest(rig, masks))
+        before = float(fitter.costs(wrong[None], PART_NAMES)[0])
+        evals0 = fitter.evaluations
+        out = fitter._limb_screen(wrong, before, ARMS, lambda: 1500, *preselect)
+    return wrong, before, fitter.evaluations - evals0, out
+
+
 @pytest.mark.parametrize("preselect", ["usual", "least"])
 def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, truth, preselect):
     """Screened together, the arms' candidates pick the arm that is wrong by what the
@@ -1152,21 +1172,11 @@ def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, trut
 
     preselect = {"usual": LIMB_PRESELECT, "least": LIMB_PRESELECT_MIN}[preselect]
 
-    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
-    wrong = truth.vector.copy()
-    wrong[DOF_INDEX["alpha6"]] -= np.radians(80)
-    wrong[DOF_INDEX["alpha7"]] += np.radians(60)
-    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
-        ev.set_observed(masks)
-        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=4,
-                        hull=SilhouetteTest(rig, masks))
-        before = float(fitter.costs(wrong[None], PART_NAMES)[0])
-        evals0 = fitter.evaluations
-        pose, cost, records, moved = fitter._limb_screen(wrong, before, ARMS, lambda: 1500,
-                                                         preselect)
+    wrong, before, spent, (pose, cost, records, moved) = _screen_swung_arms(
+        gl_session, model, rig, truth, {"alpha6": -80, "alpha7": 60}, preselect)
     assert moved == ARMS[1] and cost < before
     # each compass may pass its cap by one batch of its arm's 8 moves (2 * 8 + 1)
-    assert fitter.evaluations - evals0 <= limb_restart_estimate(2) + LIMB_STARTS * 17
+    assert spent <= limb_restart_estimate(2) + LIMB_STARTS * 17
     assert cost == pytest.approx(min(r.best_cost for r in records))
     joints, want = model.joint_positions(pose), model.joint_positions(truth.vector)
     for name in ("r_elbow", "r_wrist"):
@@ -1182,23 +1192,13 @@ def test_the_limb_screen_puts_back_both_arms_that_are_wrong(gl_session, model, r
     before), the other arm stays where it was swung."""
     from glpose.fitting import ARMS, LIMB_STARTS, limb_restart_estimate
 
-    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
-    wrong = truth.vector.copy()
-    wrong[DOF_INDEX["alpha3"]] += np.radians(100)
-    wrong[DOF_INDEX["gamma3"]] += np.radians(40)
-    wrong[DOF_INDEX["alpha6"]] -= np.radians(80)
-    wrong[DOF_INDEX["alpha7"]] += np.radians(60)
-    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
-        ev.set_observed(masks)
-        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=4,
-                        hull=SilhouetteTest(rig, masks))
-        before = float(fitter.costs(wrong[None], PART_NAMES)[0])
-        evals0 = fitter.evaluations
-        pose, cost, records, moved = fitter._limb_screen(wrong, before, ARMS, lambda: 1500)
+    _, before, spent, (pose, cost, records, moved) = _screen_swung_arms(
+        gl_session, model, rig, truth, {"alpha3": 100, "gamma3": 40, "alpha6": -80,
+                                        "alpha7": 60})
     assert sorted(moved) == sorted(ARMS[0] + ARMS[1]) and cost < before
     assert records[-1].stage == "restart limbs together" and cost == records[-1].best_cost
     assert cost < min(r.best_cost for r in records[:-1])  # better than either arm alone
-    assert fitter.evaluations - evals0 <= limb_restart_estimate(2) + LIMB_STARTS * 17
+    assert spent <= limb_restart_estimate(2) + LIMB_STARTS * 17
     joints, want = model.joint_positions(pose), model.joint_positions(truth.vector)
     for name in ("l_elbow", "l_wrist", "r_elbow", "r_wrist"):
         assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
