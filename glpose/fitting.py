@@ -362,6 +362,11 @@ LIMB_PRESELECT_MIN = 50  # where the budget is short, fewer scored per limb, but
 # frame is poor and the cost prefers arms off the person's, they made 3 of 4 seeds' tracks
 # worse (ARCHITECTURE.md, "The search on any rig").
 SEATED_LIMB_SCREEN = 4000
+FACING_TURNS = (np.pi, np.pi / 2, -np.pi / 2)  # the beam's facing scan (Fitter._facing_scan):
+# the first hypothesis turned by these (turned_round), ...
+FACING_TORSO_COMPASS = 100  # ... each turned torso polished by a compass of the torso moves
+# (hands held) of at most this many evaluations, ...
+FACING_PRESELECT = 50  # ... then each one's arms screened and this many per arm scored
 RESTART_BUDGET = 2500  # evaluations Fitter.recover may spend on a poor fit ...
 FIT_BUDGET = 8000  # ... as long as the whole fit stays within this many evaluations
 # The seated body's fit costs about 10,000 before any recovery (its four leg stages, the
@@ -737,18 +742,24 @@ class Fitter:
 
     def run_beam(self, stages, k, start_pose, batched=True, fitted=()):
         """Stages up to the ``mirror`` stage ``k``, then the stages up to the next ``decide``
-        stage once from its result and once from the mirrored torso (``beta0`` + 180
-        degrees), then the rest from the hypothesis with the lower whole-body cost.
+        stage once from its result, and a second hypothesis: where a ``decide`` stage follows,
+        the Fitter has a hull and the body no legs, the facing scan of that result
+        (:meth:`_facing_scan`: turned half and a quarter round, the hypothesis compass of
+        the ``decide`` stage's predecessor on the fittest); else the same stages once more
+        from the mirrored torso (``beta0`` + 180 degrees). Then the rest from the hypothesis
+        with the lower whole-body cost.
 
         The result's ``hypotheses`` lists each one's facing (``beta0``, degrees) and cost."""
         t0, evals0 = time.perf_counter(), self.evaluations
         decide = next((j for j in range(k + 1, len(stages)) if stages[j].decide), len(stages))
         head = self._run_stages(stages[: k + 1], start_pose, batched, fitted)
         seen = set(fitted) | {p for st in stages[: k + 1] for p in st.parts}
-        branches = []
-        for turn in (0.0, np.pi):
+        branches = [self._run_stages(stages[k + 1 : decide], head.pose, batched, seen)]
+        if self.hull is not None and decide < len(stages) and not self.model.skeleton.has_legs:
+            branches.append(self._facing_scan(branches[0], stages[decide - 1]))
+        else:
             start = head.pose.copy()
-            start[BETA0] = wrap_angle(start[BETA0] + turn)
+            start[BETA0] = wrap_angle(start[BETA0] + np.pi)
             branches.append(self._run_stages(stages[k + 1 : decide], start, batched, seen))
         best = min(range(len(branches)), key=lambda b: branches[b].cost)
         fit = branches[best]
@@ -760,6 +771,40 @@ class Fitter:
         fit.hypotheses = [{"beta0_deg": float(np.degrees(b.pose[BETA0])), "cost": b.cost,
                            "kept": j == best} for j, b in enumerate(branches)]
         fit.alternatives = [b.pose for j, b in enumerate(branches) if j != best]
+        fit.evaluations = self.evaluations - evals0
+        fit.seconds = time.perf_counter() - t0
+        return fit
+
+    def _facing_scan(self, branch, polish):
+        """The beam's other facing hypothesis for the upper body (beyond the paper): the
+        pose of ``branch`` (the hypothesis fitted from the torso stages' facing) turned by
+        each of :data:`FACING_TURNS` (:func:`turned_round`: half round, its limbs taking the
+        other side's, and a quarter either way, each limb kept where it was), each turned
+        torso polished by a compass of the torso moves with the head top, elbows and wrists
+        held (:attr:`torso_moves`, at most :data:`FACING_TORSO_COMPASS` evaluations); then
+        both arms of each screened again by the visual hull, :data:`FACING_PRESELECT` per arm
+        and torso scored by the whole body (:meth:`_limb_screen`, its compasses skipped); the
+        fittest pose of the fittest torso, or the turned torso itself where it costs less, is
+        polished by ``polish`` (the hypothesis compass) and returned as a
+        :class:`FitResult`.
+
+        On random rigs the torso stages end a quarter round off as often as half round: arms
+        held forward or across fill a silhouette that a torso turned a quarter covers as
+        well, and the mirrored branch cannot reach it. This costs about 1,000 evaluations
+        against the mirrored branch's 2,200 (ARCHITECTURE.md, "The facing scan")."""
+        t0, evals0 = time.perf_counter(), self.evaluations
+        with self._fidelity(polish.coarse):
+            torsos = []
+            for turn in FACING_TURNS:
+                start = turned_round(self.model, branch.pose, self.bounds, turn)
+                stage = replace(self.compass, name="facing torso compass",
+                                group="facing torso compass", moves=self.torso_moves,
+                                budget=FACING_TORSO_COMPASS)
+                torsos.append(self._compass(stage, start)[0])
+            pose, _, records, _, _ = self._limb_screen(torsos[0], np.inf, ARMS, lambda: 0,
+                                                       FACING_PRESELECT, torsos[1:])
+        fit = self._run_stages((polish,), pose, fitted=self.whole)
+        fit.stages = records[:1] + fit.stages
         fit.evaluations = self.evaluations - evals0
         fit.seconds = time.perf_counter() - t0
         return fit
@@ -1001,8 +1046,8 @@ class Fitter:
             if not preselect:
                 break
             evals1 = self.evaluations
-            pose, cost, stages, limb = self._limb_screen(fit.pose, fit.cost, some, left,
-                                                         preselect)
+            pose, cost, stages, limb, _ = self._limb_screen(fit.pose, fit.cost, some, left,
+                                                            preselect)
             if not self._keep_if_better(fit, pose, cost, stages, {
                     "parts": sorted(limb), "evaluations": self.evaluations - evals1}):
                 break
@@ -1088,6 +1133,14 @@ class Fitter:
         return SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
 
     @property
+    def torso_moves(self):
+        """The compass moves of the torso's DOF with the head top, elbows and wrists (and the
+        knees and ankles) held, the clavicles turning with the torso (:func:`compass_moves`)."""
+        clavicles = {d for clavicle, _, _ in _ARM_CHAINS for d in clavicle}
+        return tuple(m for m in self.compass.moves if m.dofs[0] in _TORSO_DOFS and m.hold
+                     and not clavicles & set(m.hold_by))
+
+    @property
     def _limbs_together(self):
         """Whether a limb restart (:meth:`_limb_screen`) screens :data:`LIMB_SCREEN` limbs and
         scores the limbs' gains together: the upper body's; the seated body keeps one limb per
@@ -1099,7 +1152,7 @@ class Fitter:
         body, the torso alone and the body without each other part)."""
         return len(self.whole) + 2
 
-    def _limb_screen(self, pose, cost, limbs, left, preselect=LIMB_PRESELECT):
+    def _limb_screen(self, pose, cost, limbs, left, preselect=LIMB_PRESELECT, torsos=()):
         """Fit the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of ``pose``
         (whole-body cost ``cost``) again (beyond the paper; :meth:`recover`), the rest of the
         body in place and visible. For each limb, :data:`LIMB_SCREEN` (the seated body:
@@ -1128,16 +1181,31 @@ class Fitter:
         wrong arm hidden in front of the torso is all inside the silhouettes."""
         evals0 = self.evaluations
         screen = LIMB_SCREEN if self._limbs_together else SEATED_LIMB_SCREEN
-        placed, owner = [], []
-        for n, limb in enumerate(limbs):
-            dofs = LIMB_CHAINS[limb][0]
-            stage = Stage("restart screen", dofs, limb, 0, "restart screen", screen=screen)
-            residual = self._residual(pose, set(self.whole) - set(limb))
-            placed.append(self._place(stage, pose,
-                                      self._hull_screen(stage, pose, residual, preselect)))
-            owner += [n] * len(placed[-1])
-        candidates, owner = np.concatenate(placed), np.array(owner)
+        hypotheses = [pose] + list(torsos)
+        placed, owner, torso = [], [], []
+        for h, start in enumerate(hypotheses):
+            for n, limb in enumerate(limbs):
+                dofs = LIMB_CHAINS[limb][0]
+                stage = Stage("restart screen", dofs, limb, 0, "restart screen", screen=screen)
+                residual = self._residual(start, set(self.whole) - set(limb))
+                keep = FACING_PRESELECT if h else preselect
+                placed.append(self._place(stage, start,
+                                          self._hull_screen(stage, start, residual, keep)))
+                owner += [n] * len(placed[-1])
+                torso += [h] * len(placed[-1])
+            if h:  # another torso: itself, its limbs as they are, is a candidate too
+                placed.append(start[None])
+                owner.append(-1)
+                torso.append(h)
+        candidates, owner, torso = np.concatenate(placed), np.array(owner), np.array(torso)
         costs = self.costs(candidates, self.whole)
+        h = int(torso[np.argmin(costs)]) if torsos else 0  # the torso whose limbs fit best
+        picked = torso == h
+        if h:
+            itself = np.flatnonzero(picked & (owner == -1))[0]
+            pose, cost = hypotheses[h], float(costs[itself])
+            picked &= owner != -1
+        candidates, owner, costs = candidates[picked], owner[picked], costs[picked]
         joints = self.model.joint_positions(candidates)
         ends = joints[np.arange(len(owner)), [JOINT_INDEX[LIMB_CHAINS[limbs[n]][1]]
                                               for n in owner]]
@@ -1152,6 +1220,8 @@ class Fitter:
                 starts.append(k)
         k = starts[0]
         best, best_cost, moved = candidates[k], float(costs[k]), limbs[owner[k]]
+        if h and cost <= best_cost:  # the other torso as it is fits better than its limbs
+            best, best_cost = pose, cost
         records = [PSOResult(best[[DOF_INDEX[d] for d in LIMB_CHAINS[moved][0]]], best_cost, 1,
                              self.evaluations - evals0, np.array([best_cost]),
                              np.array([np.nan]), stage="restart screen")]
@@ -1184,7 +1254,9 @@ class Fitter:
             if c < best_cost:
                 best, best_cost = together, c
                 moved = tuple(p for n in better for p in limbs[n])
-        return best, best_cost, records, moved
+        if h:  # the torso turned: the whole body has moved
+            moved = tuple(self.whole)
+        return best, best_cost, records, moved, h
 
     def _arm_hypotheses(self, stage, pose):
         """Run an :class:`ArmHypotheses` stage from ``pose`` (D,): returns the pose and a
@@ -1324,33 +1396,37 @@ _MIRRORED_DOFS = tuple(zip(_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1],
     zip(_LEG_CHAINS[0][0], _LEG_CHAINS[1][0]))
 
 
-def turned_round(model, pose, bounds):
-    """The pose turned half round about the torso's spine, its limbs where they were.
+def turned_round(model, pose, bounds, turn=np.pi):
+    """The pose turned by ``turn`` (radians; default half round) about the torso's spine, its
+    limbs where they were.
 
     Silhouettes barely tell a torso's front from its back, and a fit that settles facing
     backwards still has its elbows, wrists (knees, ankles) and head top about where the
     silhouettes put them, on the wrong side's limbs with impossible bends. This turns the
-    torso by 180 degrees (``beta0``, the innermost rotation of eq. 3: lean and tilt stay in
-    the world), gives each limb the other side's DOF values (the same meaning on both sides),
-    then re-solves each arm's shoulder and elbow (each leg's hip and knee) so that its elbow
-    and wrist (knee and ankle) come to where the other side's were, from its angles and from
-    their other Euler solution (:func:`euler_twin`) where that lies within the bounds, and
-    the neck so that the head top stays (:func:`hold_joints`). Returns the new pose (D,),
-    within ``bounds``."""
+    torso by ``turn`` (``beta0``, the innermost rotation of eq. 3: lean and tilt stay in
+    the world); for a half turn each limb gives the other side its DOF values (the same
+    meaning on both sides). It then re-solves each arm's shoulder and elbow (each leg's hip
+    and knee) so that its elbow and wrist (knee and ankle) come to where the other side's
+    were (a half turn) or where its own were (any other turn: a torso that settled a quarter
+    round, its arms where the silhouettes put them), from its angles and from their other
+    Euler solution (:func:`euler_twin`) where that lies within the bounds, and the neck so
+    that the head top stays (:func:`hold_joints`). Returns the new pose (D,), within
+    ``bounds``."""
     pose = np.asarray(pose, dtype=np.float64)
     skeleton = model.skeleton
     joints = model.joint_positions(pose[None])[0]
     out = pose.copy()
-    out[BETA0] = wrap_angle(pose[BETA0] + np.pi)
-    for a, b in _MIRRORED_DOFS:
-        if a in skeleton.dof_index:
-            ia, ib = skeleton.dof_index[a], skeleton.dof_index[b]
-            out[ia], out[ib] = pose[ib], pose[ia]
+    out[BETA0] = wrap_angle(pose[BETA0] + turn)
+    half = bool(np.isclose(abs(wrap_angle(turn)), np.pi))
+    if half:
+        for a, b in _MIRRORED_DOFS:
+            if a in skeleton.dof_index:
+                ia, ib = skeleton.dof_index[a], skeleton.dof_index[b]
+                out[ia], out[ib] = pose[ib], pose[ia]
     out = np.clip(out, bounds[0], bounds[1])
     chains = [(chain, held) for _, chain, held in _ARM_CHAINS] + list(_LEG_CHAINS)
-    pairs = [(chains[0], chains[1]), (chains[1], chains[0])]
-    if skeleton.has_legs:
-        pairs += [(chains[2], chains[3]), (chains[3], chains[2])]
+    sides = [(0, 1), (1, 0)] + ([(2, 3), (3, 2)] if skeleton.has_legs else [])
+    pairs = [(chains[i], chains[j if half else i]) for i, j in sides]
     index = skeleton.joint_index
     for (chain, held), (_, there) in pairs:
         target = joints[[index[j] for j in there]]

@@ -28,7 +28,10 @@ def stage_runs(stages):
     """How many stage runs :meth:`glpose.fitting.Fitter.run_stages` makes for ``stages``.
 
     A ``mirror`` stage starts a beam of two facing hypotheses: the stages after it, up to the
-    next ``decide`` stage (or the end), run once per hypothesis; the rest once. The restarts
+    next ``decide`` stage (or the end), run once per hypothesis; the rest once. Where a
+    ``decide`` stage follows and the body has no legs, the second hypothesis is the facing
+    scan (:meth:`~glpose.fitting.Fitter._facing_scan`: a torso compass per turn, then the
+    hypothesis compass) instead, as a Fitter with a hull (every command's) runs it. The restarts
     :meth:`~glpose.fitting.Fitter.recover` may add to a poor fit, and the runs of
     :meth:`~glpose.fitting.Fitter.polish`, are not known in advance.
 
@@ -50,7 +53,13 @@ def stage_runs(stages):
         if stage.mirror and k + 1 < len(stages):
             decide = next((j for j in range(k + 1, len(stages)) if stages[j].decide),
                           len(stages))
-            return k + 1 + 2 * (decide - k - 1) + stage_runs(stages[decide:])
+            from .fitting import FACING_TURNS
+            from .skeleton import LEG_DOF_NAMES
+
+            legs = any(d in LEG_DOF_NAMES for st in stages for d in st.dofs)
+            other = (len(FACING_TURNS) + 1 if decide < len(stages) and not legs
+                     else decide - k - 1)
+            return k + 1 + (decide - k - 1) + other + stage_runs(stages[decide:])
     return len(stages)
 
 

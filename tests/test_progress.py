@@ -98,12 +98,13 @@ def test_open_task_of_a_plain_callback_does_nothing():
 
 
 def test_stage_runs_of_the_schedules():
-    from glpose.fitting import HIERARCHICAL, SCHEDULES
+    from glpose.fitting import FACING_TURNS, HIERARCHICAL, SCHEDULES
 
     # a mirror stage makes the stages up to the next decide stage run once per facing
     assert stage_runs("hierarchical") == 2 + 2 * (len(HIERARCHICAL) - 2)
-    # combined: the head and arm stages and the hypothesis compass run once per facing
-    assert stage_runs("combined") == len(SCHEDULES["combined"]) + len(HIERARCHICAL) - 2 + 1
+    # combined: the second hypothesis is the facing scan, a torso compass per turn and the
+    # hypothesis compass
+    assert stage_runs("combined") == len(SCHEDULES["combined"]) + len(FACING_TURNS) + 1
     assert stage_runs("full") == 1
     assert stage_runs("paper-combined") == len(SCHEDULES["paper-combined"])  # no mirror
 
