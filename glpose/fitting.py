@@ -1168,8 +1168,14 @@ class Fitter:
         scored together (one evaluation; the arms' DOF are disjoint), so that the gain of the
         arm that was wrong is not lost to a polish of one that was nearly right (not for the
         seated body: :data:`SEATED_LIMB_SCREEN`).
-        Returns the best pose, its cost, the run records and the parts it moved (one limb's,
-        or the limbs' together).
+        With ``torsos`` (other poses (D,), the facing scan's turned torsos:
+        :meth:`_facing_scan`), every torso's limbs are screened the same way
+        (:data:`FACING_PRESELECT` each) and scored in the same batch with each torso itself,
+        and the torso holding the fittest candidate is the one whose limbs go on (its own cost
+        in place of ``cost``).
+        Returns the best pose, its cost, the run records, the parts it moved (one limb's, the
+        limbs' together, or the whole body where another torso was chosen) and the index of
+        the torso chosen (0: ``pose``'s; k: ``torsos[k - 1]``).
 
         The hierarchy fits an upper arm with its forearm hidden and then the forearm from
         there; when that went wrong on random rigs, fitting the same stages again from fresh

@@ -1099,6 +1099,49 @@ def test_the_turned_fit_reaches_a_raised_arm_through_the_other_euler_solution(mo
     assert abs(np.degrees(turned[DOF_INDEX["alpha3"]]) - 151) > 90
 
 
+def test_a_quarter_turn_keeps_each_limb_where_it_was(model, truth):
+    """turned_round by a quarter turn turns the torso by 90 degrees and re-solves each arm to
+    bring its own elbow and wrist back towards where they were (no side swap: that is the half
+    turn's), as near as the turned shoulder lets them: much nearer than the torso turned with
+    the arms' angles as they were; the head top kept."""
+    from glpose.fitting import BETA0, turned_round, wrap_angle
+
+    bounds = dof_bounds(truth.vector[:3] - 1, truth.vector[:3] + 1)
+    J = model.joint_positions(truth.vector)
+    for turn in (np.pi / 2, -np.pi / 2):
+        turned = turned_round(model, truth.vector, bounds, turn)
+        assert wrap_angle(turned[BETA0] - truth.vector[BETA0]) == pytest.approx(turn)
+        rigid = truth.vector.copy()
+        rigid[BETA0] = turned[BETA0]
+        moved = np.linalg.norm(model.joint_positions(turned) - J, axis=1)
+        swung = np.linalg.norm(model.joint_positions(rigid) - J, axis=1)
+        assert moved[JOINT_INDEX["head_top"]] < 0.02
+        hands = [JOINT_INDEX[j] for j in ("l_elbow", "l_wrist", "r_elbow", "r_wrist")]
+        assert moved[hands].sum() < 0.5 * swung[hands].sum()
+
+
+def test_the_facing_scan_turns_a_torso_a_quarter_off_back(gl_session, model, rig, truth):
+    """A first hypothesis facing a quarter round off (the truth turned by 90 degrees, its
+    limbs re-solved where they were): the mirrored hypothesis would face a quarter off the
+    other way, the facing scan's (Fitter._facing_scan) faces the truth, costs less, and the
+    beam keeps it over the first."""
+    from glpose.fitting import BETA0, HYPOTHESIS_COMPASS, FitResult, turned_round, wrap_angle
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        off = turned_round(model, truth.vector, bounds, np.pi / 2)
+        fitter = Fitter(ev, model, bounds, seed=2, hull=SilhouetteTest(rig, masks))
+        cost = float(fitter.costs(off[None], PART_NAMES)[0])
+        evals0 = fitter.evaluations
+        other = fitter._facing_scan(FitResult(off, cost), HYPOTHESIS_COMPASS)
+    assert other.cost < cost
+    assert other.evaluations == fitter.evaluations - evals0 < 1500
+    assert abs(np.degrees(wrap_angle(other.pose[BETA0] - truth.vector[BETA0]))) < 20.0
+    assert mpjpe(model.joint_positions(other.pose), model.joint_positions(truth.vector))[0] < 60
+
+
 def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     """A fit whose left arm points away from the silhouettes is poor by its own quality
     figure; recover() fits that arm again (and only that arm) and puts it back."""
@@ -1172,7 +1215,7 @@ def test_the_limb_screen_fits_the_arm_that_is_wrong(gl_session, model, rig, trut
 
     preselect = {"usual": LIMB_PRESELECT, "least": LIMB_PRESELECT_MIN}[preselect]
 
-    wrong, before, spent, (pose, cost, records, moved) = _screen_swung_arms(
+    wrong, before, spent, (pose, cost, records, moved, _) = _screen_swung_arms(
         gl_session, model, rig, truth, {"alpha6": -80, "alpha7": 60}, preselect)
     assert moved == ARMS[1] and cost < before
     # each compass may pass its cap by one batch of its arm's 8 moves (2 * 8 + 1)
@@ -1192,7 +1235,7 @@ def test_the_limb_screen_puts_back_both_arms_that_are_wrong(gl_session, model, r
     before), the other arm stays where it was swung."""
     from glpose.fitting import ARMS, LIMB_STARTS, limb_restart_estimate
 
-    _, before, spent, (pose, cost, records, moved) = _screen_swung_arms(
+    _, before, spent, (pose, cost, records, moved, _) = _screen_swung_arms(
         gl_session, model, rig, truth, {"alpha3": 100, "gamma3": 40, "alpha6": -80,
                                         "alpha7": 60})
     assert sorted(moved) == sorted(ARMS[0] + ARMS[1]) and cost < before
