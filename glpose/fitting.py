@@ -784,14 +784,15 @@ class Fitter:
         held (:attr:`torso_moves`, at most :data:`FACING_TORSO_COMPASS` evaluations); then
         both arms of each screened again by the visual hull, :data:`FACING_PRESELECT` per arm
         and torso scored by the whole body (:meth:`_limb_screen`, its compasses skipped); the
-        fittest pose of the fittest torso, or the turned torso itself where it costs less, is
-        polished by ``polish`` (the hypothesis compass) and returned as a
+        fittest pose of the fittest torso (for a quarter turn, the turned torso itself where
+        that costs less) is polished by ``polish`` (the hypothesis compass) and returned as a
         :class:`FitResult`.
 
-        On random rigs the torso stages end a quarter round off as often as half round: arms
-        held forward or across fill a silhouette that a torso turned a quarter covers as
-        well, and the mirrored branch cannot reach it. This costs about 1,000 evaluations
-        against the mirrored branch's 2,200 (ARCHITECTURE.md, "The facing scan")."""
+        On random rigs the torso stages end a quarter round off about as often as the beam
+        keeps the wrong one of a mirrored pair: arms held forward or across fill a silhouette
+        that a torso turned a quarter covers as well, and the mirrored branch cannot reach
+        it. This costs about 1,000 evaluations against the mirrored branch's 2,200
+        (ARCHITECTURE.md, "The search on any rig")."""
         t0, evals0 = time.perf_counter(), self.evaluations
         with self._fidelity(polish.coarse):
             torsos = []
