@@ -392,6 +392,14 @@ def compass_overrun(moves):
     return 2 * len(moves) + 1
 
 
+def scans_facing(stages, decide, legs):
+    """Whether the beam's second hypothesis over ``stages`` (:meth:`Fitter.run_beam`, its
+    ``decide`` stage at index ``decide``, ``len(stages)`` for none) is the facing scan
+    (:meth:`Fitter._facing_scan`, for a Fitter with a hull): a ``decide`` stage follows and
+    the body has no ``legs``; else it is the mirrored branch."""
+    return decide < len(stages) and not legs
+
+
 def limb_restart_estimate(n_limbs, together=True):
     """Evaluations a restart of one of ``n_limbs`` limbs may spend (:meth:`Fitter._limb_screen`):
     each limb's residual render and preselection, the compasses from its starts, and, with
@@ -755,7 +763,7 @@ class Fitter:
         head = self._run_stages(stages[: k + 1], start_pose, batched, fitted)
         seen = set(fitted) | {p for st in stages[: k + 1] for p in st.parts}
         branches = [self._run_stages(stages[k + 1 : decide], head.pose, batched, seen)]
-        if self.hull is not None and decide < len(stages) and not self.model.skeleton.has_legs:
+        if self.hull is not None and scans_facing(stages, decide, self.model.skeleton.has_legs):
             branches.append(self._facing_scan(branches[0], stages[decide - 1]))
         else:
             start = head.pose.copy()
@@ -794,14 +802,11 @@ class Fitter:
         it. This costs about 1,000 evaluations against the mirrored branch's 2,200
         (ARCHITECTURE.md, "The search on any rig")."""
         t0, evals0 = time.perf_counter(), self.evaluations
+        stage = replace(self.compass, name="facing torso compass", group="facing torso compass",
+                        moves=self.torso_moves, budget=FACING_TORSO_COMPASS)
         with self._fidelity(polish.coarse):
-            torsos = []
-            for turn in FACING_TURNS:
-                start = turned_round(self.model, branch.pose, self.bounds, turn)
-                stage = replace(self.compass, name="facing torso compass",
-                                group="facing torso compass", moves=self.torso_moves,
-                                budget=FACING_TORSO_COMPASS)
-                torsos.append(self._compass(stage, start)[0])
+            torsos = [self._compass(stage, turned_round(self.model, branch.pose, self.bounds,
+                                                        turn))[0] for turn in FACING_TURNS]
             pose, _, records, _, _ = self._limb_screen(torsos[0], np.inf, ARMS, lambda: 0,
                                                        FACING_PRESELECT, torsos[1:])
         fit = self._run_stages((polish,), pose, fitted=self.whole)
@@ -1170,8 +1175,8 @@ class Fitter:
         arm that was wrong is not lost to a polish of one that was nearly right (not for the
         seated body: :data:`SEATED_LIMB_SCREEN`).
         With ``torsos`` (other poses (D,), the facing scan's turned torsos:
-        :meth:`_facing_scan`), every torso's limbs are screened the same way
-        (:data:`FACING_PRESELECT` each) and scored in the same batch with each torso itself,
+        :meth:`_facing_scan`), every torso's limbs are screened the same way (``preselect``
+        each) and scored in the same batch with each torso itself,
         and the torso holding the fittest candidate is the one whose limbs go on (its own cost
         in place of ``cost``).
         Returns the best pose, its cost, the run records, the parts it moved (one limb's, the
@@ -1195,9 +1200,8 @@ class Fitter:
                 dofs = LIMB_CHAINS[limb][0]
                 stage = Stage("restart screen", dofs, limb, 0, "restart screen", screen=screen)
                 residual = self._residual(start, set(self.whole) - set(limb))
-                keep = FACING_PRESELECT if h else preselect
                 placed.append(self._place(stage, start,
-                                          self._hull_screen(stage, start, residual, keep)))
+                                          self._hull_screen(stage, start, residual, preselect)))
                 owner += [n] * len(placed[-1])
                 torso += [h] * len(placed[-1])
             if h:  # another torso: itself, its limbs as they are, is a candidate too

@@ -53,11 +53,11 @@ def stage_runs(stages):
         if stage.mirror and k + 1 < len(stages):
             decide = next((j for j in range(k + 1, len(stages)) if stages[j].decide),
                           len(stages))
-            from .fitting import FACING_TURNS
+            from .fitting import FACING_TURNS, scans_facing
             from .skeleton import LEG_DOF_NAMES
 
             legs = any(d in LEG_DOF_NAMES for st in stages for d in st.dofs)
-            other = (len(FACING_TURNS) + 1 if decide < len(stages) and not legs
+            other = (len(FACING_TURNS) + 1 if scans_facing(stages, decide, legs)
                      else decide - k - 1)
             return k + 1 + (decide - k - 1) + other + stage_runs(stages[decide:])
     return len(stages)
