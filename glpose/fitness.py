@@ -87,10 +87,10 @@ MIN_PART_SHARE = 0.01  # parts adding less than this share of the body's pixels 
 # failures (a facing half round on 4) and 1 of the 97 good fits. Chosen on all three seeds.
 POOR_OUTLINE_PX = 2.0
 # A fit the rules above pass is *doubtful* where its outlines lie more than DOUBTFUL_OUTLINE_PX
-# apart on average (outline_distances): reported and warned about, but not acted on
-# (Fitter.recover runs on poor fits only, and Fitter.polish on the others, doubtful ones
-# included). The failures no poor rule sees are mostly near misses (the worst joint 52-140 mm
-# off, a shoulder or a wrist) whose silhouettes are explained almost as well as a good fit's.
+# apart on average (outline_distances): reported and warned about, and acted on after the
+# fit's polish (Fitter.recover(doubtful=True), with what the budget left). The failures no
+# poor rule sees are mostly near misses (the worst joint 52-140 mm off, a shoulder or a
+# wrist) whose silhouettes are explained almost as well as a good fit's.
 # The outline distance is the IoU's shortfall set against the silhouette's outline, so a small
 # or slender silhouette, which boundary damage alone keeps far from IoU 1, is not held to a
 # large one's figure: on benchmarks/random_rigs.py seeds 0-5 (2026-12-23, 300 fits, 248 not

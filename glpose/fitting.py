@@ -948,7 +948,8 @@ class Fitter:
         of DOF not yet optimised (default: the centre of the bounds for the root, zero angles
         clipped to the bounds). The result carries its :meth:`assess` ``quality``; a poor fit
         is recovered (:meth:`recover`), and one that is not poor, then or after its recovery,
-        polished (:meth:`polish`), both within :data:`FIT_BUDGET`; the schedule's compasses
+        polished (:meth:`polish`) and, if still doubtful, recovered as a poor one would be
+        (``recover(doubtful=True)``), all within :data:`FIT_BUDGET`; the schedule's compasses
         too stop short of it (:attr:`compass_limit`).
 
         A fit still poor after all that is fitted again from scratch, the schedule, recovery
@@ -975,7 +976,8 @@ class Fitter:
 
     def _attempt(self, stages, start_pose, batched):
         """One attempt of :meth:`fit`: the schedule, its assessment, then the recovery of a
-        poor fit or the polish of one that is not, within :meth:`_fit_budget`."""
+        poor fit or the polish of one that is not, and the recovery of one still doubtful
+        after that, within :meth:`_fit_budget`."""
         # The schedule's compasses stop where the rest of the fit (the final counts and the
         # assessment) would pass the budget: a schedule's swarms run as long as eq. 10 says,
         # and on random rigs one fit in a hundred ended 40-60 evaluations past it.
@@ -992,9 +994,11 @@ class Fitter:
                 fit = self.recover(fit)
             if not fit.quality["poor"]:
                 fit = self.polish(fit)
+            if fit.quality["doubtful"] and not fit.quality["poor"]:
+                fit = self.recover(fit, doubtful=True)
         return fit
 
-    def recover(self, fit):
+    def recover(self, fit, doubtful=False):
         """Act on a poor fit (:func:`glpose.fitness.quality_report`): the limb (an arm, or
         one of the seated body's legs too) whose fresh screen pays most is fitted again whole
         with the rest of the body in place and visible (:meth:`_limb_screen`, every limb
@@ -1015,15 +1019,24 @@ class Fitter:
         restarts it used to go before were starved of budget. Each new pose is kept if its
         whole-body cost is lower.
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
+
+        With ``doubtful`` (:meth:`_attempt`: a fit that is doubtful after its polish, the
+        budget it left unspent), the same while the fit is poor or doubtful, and a pose is
+        kept only if it is not poor. On random rigs 10 of the 33 failures of five seeds
+        were doubtful and not poor with 1,000-1,800 evaluations left (ARCHITECTURE.md,
+        "The search on any rig").
         """
         t0, evals0 = time.perf_counter(), self.evaluations
         limbs = ARMS + (LEGS if self.model.skeleton.has_legs else ())
+
+        def wanting():  # the fit still to be mended
+            return fit.quality["poor"] or (doubtful and fit.quality["doubtful"])
 
         def left():  # evaluations this recovery may still spend
             return self._budget_left(fit, evals0, self.restart_budget)
 
         def turned():  # the fit turned round, its limbs held (turned_round), polished
-            if not fit.quality["poor"] or left() < TURNED_MIN:
+            if not wanting() or left() < TURNED_MIN:
                 return
             start = turned_round(self.model, fit.pose, self.bounds)
             pose, out = self._compass_within(  # given up early unless near the fit's cost
@@ -1031,7 +1044,8 @@ class Fitter:
                 give_up=(TURNED_PROBE, TURNED_PROMISING * fit.cost))
             self._keep_if_better(fit, pose, out.best_cost, [out], {
                 "parts": sorted(self.whole), "turned": True,
-                "facing_deg": float(np.degrees(pose[BETA0])), "evaluations": out.evaluations})
+                "facing_deg": float(np.degrees(pose[BETA0])), "evaluations": out.evaluations},
+                keep_poor=not doubtful)
 
         # With the budget for a limb and the turned fit, the limbs are fitted again first and
         # the turned fit tried after; without it (the usual case within FIT_BUDGET), the
@@ -1042,7 +1056,7 @@ class Fitter:
             turned()
         moved = []
         for _ in limbs:  # one limb at a time, the one whose screen pays most; as many tries
-            if not fit.quality["poor"]:
+            if not wanting():
                 break
             # every limb again (a limb just moved may move further from its new pose), or
             # where the budget holds fewer, those not moved yet
@@ -1055,19 +1069,20 @@ class Fitter:
             pose, cost, stages, limb, _ = self._limb_screen(fit.pose, fit.cost, some, left,
                                                             preselect)
             if not self._keep_if_better(fit, pose, cost, stages, {
-                    "parts": sorted(limb), "evaluations": self.evaluations - evals1}):
+                    "parts": sorted(limb), "evaluations": self.evaluations - evals1},
+                    keep_poor=not doubtful):
                 break
             moved += [x for x in limbs if set(x) <= set(limb)]  # one limb, or several
         if both:
             turned()
         for alternative in fit.alternatives:  # the facing the beam did not keep, polished
-            if not fit.quality["poor"] or left() < FACING_COMPASS_MIN:
+            if not wanting() or left() < FACING_COMPASS_MIN:
                 break
             pose, out = self._compass_within("facing compass", alternative, left(),
                                              cap=FACING_COMPASS_BUDGET)
             self._keep_if_better(fit, pose, out.best_cost, [out], {
                 "parts": sorted(self.whole), "facing_deg": float(np.degrees(pose[BETA0])),
-                "evaluations": out.evaluations})
+                "evaluations": out.evaluations}, keep_poor=not doubtful)
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit

@@ -1177,6 +1177,40 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     assert np.allclose(fit.pose[right], wrong[right])  # the good arm was left alone
 
 
+def test_a_doubtful_fit_is_recovered_too_and_keeps_no_poor_pose(gl_session, model, rig, truth):
+    """recover(doubtful=True), which a fit doubtful after its polish gets (Fitter._attempt):
+    the same restarts as for a poor fit, while the fit is poor or doubtful, and a pose kept
+    only if it is not poor. Here the left arm swung out of the silhouettes with its quality
+    report marked doubtful rather than poor (the near misses random rigs leave are doubtful
+    and not poor): recover() alone does nothing with it, recover(doubtful=True) puts the arm
+    back within 5 cm and leaves a fit that is neither."""
+    from glpose.fitting import FitResult
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    wrong = truth.vector.copy()
+    wrong[DOF_INDEX["alpha3"]] += np.radians(100)
+    wrong[DOF_INDEX["gamma3"]] += np.radians(40)
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=5,
+                        hull=SilhouetteTest(rig, masks))
+        doubtful = dict(fitter.assess(wrong), poor=False, doubtful=True)
+        cost = float(fitter.costs(wrong[None], PART_NAMES)[0])
+        evals0 = fitter.evaluations
+        fit = fitter.recover(FitResult(wrong.copy(), cost, quality=dict(doubtful)))
+        assert fit.restarts == [] and fitter.evaluations == evals0  # poor fits only
+        fit = fitter.recover(FitResult(wrong.copy(), cost, quality=dict(doubtful)),
+                             doubtful=True)
+    kept = [r for r in fit.restarts if r["kept"]]
+    assert kept and kept[0]["parts"] == ["left_lower_arm", "left_upper_arm"]
+    assert fit.cost < cost and not fit.quality["poor"] and not fit.quality["doubtful"]
+    assert all(not r.get("poor") for r in kept)
+    joints = model.joint_positions(fit.pose)
+    want = model.joint_positions(truth.vector)
+    for name in ("l_elbow", "l_wrist"):
+        assert np.linalg.norm(joints[JOINT_INDEX[name]] - want[JOINT_INDEX[name]]) < 0.05
+
+
 def _screen_swung_arms(gl_session, model, rig, truth, swings_deg, *preselect):
     """Both arms screened again (Fitter._limb_screen, a budget of 1,500) from the true pose
     with the DOF in ``swings_deg`` moved by so many degrees, against the true pose's masks:
