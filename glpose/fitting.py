@@ -378,7 +378,10 @@ FACING_COMPASS_MIN = 300  # ... runs if at least this much of the budget is left
 TURNED_BUDGET = 600  # a poor fit turned round (turned_round), polished by a compass of this ...
 TURNED_PROBE = 1  # ... given up after this many iterations (about 60 evaluations) ...
 TURNED_PROMISING = 1.4  # ... unless it costs less than this times the fit by then ...
-TURNED_MIN = 200  # ... tried if at least this much of the budget is left
+TURNED_MIN = 200  # ... tried if at least this much of the budget is left; where it is not
+# kept, the turned torso polished by its torso moves and its arms screened, if the budget left
+# holds this much:
+TURNED_SCREEN_MIN = 700
 CLAVICLE_GRID = 6  # a fit that is not poor (Fitter.polish): each clavicle over a grid of this
 # many values of each DOF, the arm below it held, ...
 POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from its best
@@ -1042,10 +1045,29 @@ class Fitter:
             pose, out = self._compass_within(  # given up early unless near the fit's cost
                 "turned compass", start, left(), cap=TURNED_BUDGET,
                 give_up=(TURNED_PROBE, TURNED_PROMISING * fit.cost))
-            self._keep_if_better(fit, pose, out.best_cost, [out], {
-                "parts": sorted(self.whole), "turned": True,
-                "facing_deg": float(np.degrees(pose[BETA0])), "evaluations": out.evaluations},
-                keep_poor=not doubtful)
+            if self._keep_if_better(fit, pose, out.best_cost, [out], {
+                    "parts": sorted(self.whole), "turned": True,
+                    "facing_deg": float(np.degrees(pose[BETA0])),
+                    "evaluations": out.evaluations}, keep_poor=not doubtful):
+                return
+            if left() < TURNED_SCREEN_MIN or self.model.skeleton.has_legs:
+                return
+            # not kept: the turned torso polished with the hands held, its arms screened
+            # (the upper body's; the seated body's were not measured so)
+            evals1 = self.evaluations
+            torso, out = self._compass_within("turned torso compass", start, left(),
+                                              moves=self.torso_moves, cap=FACING_TORSO_COMPASS)
+            preselect = limb_preselect(left(), len(ARMS))
+            if not preselect:
+                return
+            pose, cost, stages, _, _ = self._limb_screen(torso, out.best_cost, ARMS, left,
+                                                         preselect)
+            if out.best_cost < cost:
+                pose, cost = torso, out.best_cost
+            self._keep_if_better(fit, pose, cost, [out] + stages, {
+                "parts": sorted(self.whole), "turned": True, "screened": True,
+                "facing_deg": float(np.degrees(pose[BETA0])),
+                "evaluations": self.evaluations - evals1}, keep_poor=not doubtful)
 
         # With the budget for a limb and the turned fit, the limbs are fitted again first and
         # the turned fit tried after; without it (the usual case within FIT_BUDGET), the

@@ -1080,6 +1080,38 @@ def test_a_fit_facing_backwards_is_turned_round(gl_session, model, rig, truth):
     assert mpjpe(model.joint_positions(fit.pose), J)[0] < 40.0  # mm
 
 
+def test_a_turned_fit_given_up_has_its_arms_screened_on_the_turned_torso(
+        gl_session, model, rig, truth, monkeypatch):
+    """Where the turned fit's probe is not kept (its arms, moved to where the wrong torso's
+    were, cost more than the fit), recover() screens both arms again on the turned torso
+    (its torso moves polished with the hands held first), and that faces the right way. The
+    fit here faces backwards with its arms fitted to that torso; the probe is made to give up
+    (TURNED_PROMISING 1.0 and the fit's cost given as twice the truth's)."""
+    from glpose import fitting
+    from glpose.fitting import ARMS, BETA0, FIT_BUDGET, FitResult, turned_round, wrap_angle
+
+    monkeypatch.setattr(fitting, "TURNED_PROMISING", 1.0)
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        fitter = Fitter(ev, model, bounds, seed=5, hull=SilhouetteTest(rig, masks))
+        back = turned_round(model, truth.vector, bounds)
+        back, _, _, _, _ = fitter._limb_screen(back, np.inf, ARMS, lambda: 1500)
+        quality = fitter.assess(back)
+        assert quality["poor"]
+        cost = 2 * float(fitter.costs(truth.vector[None], PART_NAMES)[0])
+        evals0 = fitter.evaluations
+        fit = fitter.recover(FitResult(back.copy(), cost, quality=quality,
+                                       evaluations=FIT_BUDGET - 1500))
+    probe, screen = fit.restarts[:2]
+    assert probe["turned"] and not probe["kept"] and not probe.get("screened")
+    assert screen["turned"] and screen["screened"] and screen["kept"]
+    assert fit.cost < cost and fitter.evaluations - evals0 <= 1500
+    assert abs(np.degrees(wrap_angle(fit.pose[BETA0] - truth.vector[BETA0]))) < 15.0
+    assert mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))[0] < 30
+
+
 def test_the_turned_fit_reaches_a_raised_arm_through_the_other_euler_solution(model, truth):
     """Turned round, the left arm takes the right arm's angles and is re-solved to put its
     elbow and wrist where the right's were; for an arm raised forward that needs the other
