@@ -1015,7 +1015,12 @@ class Fitter:
         a compass of at most :data:`TURNED_BUDGET`, given up after :data:`TURNED_PROBE`
         iterations unless it then costs less than :data:`TURNED_PROMISING` times the fit) is
         tried before the limbs when the budget left cannot hold both it and a limb's restart
-        (:func:`limb_restart_estimate`), else after them, if the fit is still poor. Then, if
+        (:func:`limb_restart_estimate`), else after them, if the fit is still poor; where it
+        is not kept and the budget left holds :data:`TURNED_SCREEN_MIN`, the turned torso is
+        polished by its torso moves with the hands held (:attr:`torso_moves`, at most
+        :data:`FACING_TORSO_COMPASS`) and both arms are screened again on it
+        (:meth:`_limb_screen`; the upper body only): its arms, moved to where the wrong
+        torso's were, are what made the probe give up. Then, if
         the fit is still poor, the facing hypothesis the beam did not keep
         (``fit.alternatives``) is polished by the compass with what is left (at most
         :data:`FACING_COMPASS_BUDGET`): on random rigs it was rarely kept, where the limb
