@@ -805,11 +805,9 @@ class Fitter:
         it. This costs about 1,000 evaluations against the mirrored branch's 2,200
         (ARCHITECTURE.md, "The search on any rig")."""
         t0, evals0 = time.perf_counter(), self.evaluations
-        stage = replace(self.compass, name="facing torso compass", group="facing torso compass",
-                        moves=self.torso_moves, budget=FACING_TORSO_COMPASS)
         with self._fidelity(polish.coarse):
-            torsos = [self._compass(stage, turned_round(self.model, branch.pose, self.bounds,
-                                                        turn))[0] for turn in FACING_TURNS]
+            torsos = [self._torso_compass("facing torso compass", turned_round(
+                self.model, branch.pose, self.bounds, turn))[0] for turn in FACING_TURNS]
             pose, _, records, _, _ = self._limb_screen(torsos[0], np.inf, ARMS, lambda: 0,
                                                        FACING_PRESELECT, torsos[1:])
         fit = self._run_stages((polish,), pose, fitted=self.whole)
@@ -1060,8 +1058,7 @@ class Fitter:
             # not kept: the turned torso polished with the hands held, its arms screened
             # (the upper body's; the seated body's were not measured so)
             evals1 = self.evaluations
-            torso, out = self._compass_within("turned torso compass", start, left(),
-                                              moves=self.torso_moves, cap=FACING_TORSO_COMPASS)
+            torso, out = self._torso_compass("turned torso compass", start, left())
             preselect = limb_preselect(left(), len(ARMS))
             if not preselect:
                 return
@@ -1179,6 +1176,14 @@ class Fitter:
         """The evaluations a whole fit may spend: :data:`FIT_BUDGET`, or
         :data:`SEATED_FIT_BUDGET` for a body with legs."""
         return SEATED_FIT_BUDGET if self.model.skeleton.has_legs else FIT_BUDGET
+
+    def _torso_compass(self, name, pose, left=np.inf):
+        """A torso turned (:func:`turned_round`) and polished: a compass of
+        :attr:`torso_moves` (the hands held) from ``pose``, at most
+        :data:`FACING_TORSO_COMPASS` evaluations and within ``left``
+        (:meth:`_compass_within`); the facing scan's and the turned fit's screen."""
+        return self._compass_within(name, pose, left, moves=self.torso_moves,
+                                    cap=FACING_TORSO_COMPASS)
 
     @property
     def torso_moves(self):

@@ -1174,13 +1174,20 @@ def test_the_facing_scan_turns_a_torso_a_quarter_off_back(gl_session, model, rig
     assert mpjpe(model.joint_positions(other.pose), model.joint_positions(truth.vector))[0] < 60
 
 
+def left_arm_swung_out(truth):
+    """``truth`` (D,) with the left upper arm swung 100 degrees forward and 40 out: an arm
+    outside the silhouettes, the rest of the body right."""
+    wrong = truth.copy()
+    wrong[DOF_INDEX["alpha3"]] += np.radians(100)
+    wrong[DOF_INDEX["gamma3"]] += np.radians(40)
+    return wrong
+
+
 def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     """A fit whose left arm points away from the silhouettes is poor by its own quality
     figure; recover() fits that arm again (and only that arm) and puts it back."""
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
-    wrong = truth.vector.copy()
-    wrong[DOF_INDEX["alpha3"]] += np.radians(100)
-    wrong[DOF_INDEX["gamma3"]] += np.radians(40)
+    wrong = left_arm_swung_out(truth.vector)
     with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
         ev.set_observed(masks)
         fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=5,
@@ -1219,9 +1226,7 @@ def test_a_doubtful_fit_is_recovered_too_and_keeps_no_poor_pose(gl_session, mode
     from glpose.fitting import FitResult
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
-    wrong = truth.vector.copy()
-    wrong[DOF_INDEX["alpha3"]] += np.radians(100)
-    wrong[DOF_INDEX["gamma3"]] += np.radians(40)
+    wrong = left_arm_swung_out(truth.vector)
     with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
         ev.set_observed(masks)
         fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=5,
