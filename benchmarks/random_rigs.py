@@ -284,12 +284,13 @@ def main():
                "mpjpe_mm": error, "worst_joint_mm": worst, "joint_errors_mm": per,
                "fit_dof": Pose(fit.pose).to_dict(), "truth_dof": Pose(truth).to_dict(),
                "hypotheses": fit.hypotheses, "restarts": fit.restarts,
-               "polish": fit.polish,
+               "polish": fit.polish, "fine": fit.fine,
                "attempts": [dict(a, worst_joint_mm=max(
                    mpjpe(model.joint_positions(q), true_joints)[1].values()))
                             for a, q in zip(fit.attempts, fit.attempt_poses)],
                "evaluations": int(fit.evaluations),
-               "coarse_evaluations": int(fit.coarse_evaluations), "seconds": seconds,
+               "coarse_evaluations": int(fit.coarse_evaluations),
+               "fine_evaluations": int(fit.fine_evaluations), "seconds": seconds,
                "cost": fit.cost,
                "quality": quality,
                "truth_cost": truth_cost,

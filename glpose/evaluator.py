@@ -542,10 +542,25 @@ class Evaluator:
             return None
         level, scale = fidelity
         share = COARSE_CAGE_SHARE if level == 0 and self.model.limit else 0.0
+        return self._sibling(level, scale, masks, share)
+
+    def finer(self, masks):
+        """An evaluator of the same rig, level and options at the cameras' own resolution
+        (scale 1), on the same context, with ``masks`` observed (as :meth:`coarser`); None
+        where this one is at scale 1 already. The fit's fine compass runs on it
+        (``Fitter(fine=...)``). The caller releases it."""
+        self._check_open()
+        if self.scale >= 1.0:
+            return None
+        return self._sibling(self.level, 1.0, masks, self.cage_share)
+
+    def _sibling(self, level, scale, masks, cage_share):
+        """An evaluator of the same rig and options at ``level`` and ``scale``, on the same
+        context, with this one's ignored pixels and ``masks`` observed."""
         out = Evaluator(self.model, self._rig, level=level, scale=scale, ctx=self.ctx,
                         max_tiles=self.max_tiles, memory_limit=self.memory_limit,
                         cull=self.cull, draw_fixed_once=self.draw_fixed_once,
-                        cage_share=share, raster=self.raster)
+                        cage_share=cage_share, raster=self.raster)
         try:
             out.set_ignored(self._ignore_source)
             out.set_observed(masks)

@@ -386,6 +386,9 @@ CLAVICLE_GRID = 6  # a fit that is not poor (Fitter.polish): each clavicle over 
 # many values of each DOF, the arm below it held, ...
 POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from its best
 POLISH_MIN = 100  # the least budget worth a polish's compass
+FINE_COMPASS = 600  # the fine compass (Fitter.fine_compass): at most this many evaluations ...
+FINE_STEP = 0.04  # ... its steps starting at this share of each range ...
+FINE_MIN = 100  # ... run where the budget left holds this many
 
 
 def compass_overrun(moves):
@@ -503,6 +506,8 @@ class FitResult:
     attempts: list = field(default_factory=list)  # Fitter.fit's attempts (Fitter.attempts)
     attempt_poses: list = field(default_factory=list)  # their poses (D,), not in result JSON
     coarse_evaluations: int = 0  # of ``evaluations``, those at the coarse fidelity (fit)
+    fine: dict = None  # what Fitter.fine_compass did (None: it did not run)
+    fine_evaluations: int = 0  # of ``evaluations``, those at the cameras' resolution (fit)
 
 
 class Fitter:
@@ -541,6 +546,10 @@ class Fitter:
         without it they run on ``evaluator`` like any other. Whatever the stages ran on,
         the costs a fit compares across stages and reports (:attr:`FitResult.cost`, the
         beam's decision, a recovery kept or not, :meth:`assess`) are taken on ``evaluator``.
+    fine : glpose.evaluator.Evaluator, optional
+        The same silhouettes at the cameras' own resolution
+        (:meth:`glpose.evaluator.Evaluator.finer`): the last step of a fit that recovers and
+        polishes (:meth:`fine_compass`) runs on it; without it there is no such step.
 
     Attributes
     ----------
@@ -548,13 +557,15 @@ class Fitter:
         Fitness evaluations so far, at either fidelity.
     coarse_evaluations : int
         Those of them on the ``coarse`` evaluator.
+    fine_evaluations : int
+        Those of them on the ``fine`` evaluator.
     """
 
     def __init__(self, evaluator, model, bounds, fitness="xor", n_particles=10, seed=0,
                  progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET,
-                 coarse=None, attempts=1):
+                 coarse=None, attempts=1, fine=None):
         self.evaluator, self.model = evaluator, model
-        self.coarse = coarse
+        self.coarse, self.fine = coarse, fine
         self._active = evaluator  # the evaluator of the stage group running now
         self.bounds = np.asarray(bounds, dtype=np.float64)
         if self.bounds.shape != (2, model.n_dof):
@@ -578,6 +589,7 @@ class Fitter:
         # limit); fit() sets it so that the whole fit keeps to FIT_BUDGET.
         self.compass_limit = None
         self.coarse_evaluations = 0
+        self.fine_evaluations = 0
 
     # --- objective -------------------------------------------------------------------
     def costs(self, poses, visible):
@@ -593,8 +605,10 @@ class Fitter:
         model_px, overlap_px = ev.evaluate_transforms(T, groups=[len(p) for p, _ in items])
         cost = self.fitness(model_px, overlap_px, ev.observed_pixels)
         self.evaluations += len(cost)
-        if ev is not self.evaluator:
+        if ev is not self.evaluator and ev is self.coarse:
             self.coarse_evaluations += len(cost)
+        elif ev is not self.evaluator:
+            self.fine_evaluations += len(cost)
         if counts:
             return cost, (model_px, overlap_px)
         out, start = [], 0
@@ -603,12 +617,16 @@ class Fitter:
             start += len(poses)
         return out
 
-    @contextmanager
     def _fidelity(self, coarse):
         """Within it, :meth:`costs_batch` evaluates on the :attr:`coarse` evaluator if
         ``coarse`` (and there is one), else on :attr:`evaluator`."""
+        return self._on(self.coarse if coarse and self.coarse is not None else self.evaluator)
+
+    @contextmanager
+    def _on(self, evaluator):
+        """Within it, :meth:`costs_batch` evaluates on ``evaluator``."""
         before = self._active
-        self._active = self.coarse if coarse and self.coarse is not None else self.evaluator
+        self._active = evaluator
         try:
             yield
         finally:
@@ -950,8 +968,9 @@ class Fitter:
         clipped to the bounds). The result carries its :meth:`assess` ``quality``; a poor fit
         is recovered (:meth:`recover`), and one that is not poor, then or after its recovery,
         polished (:meth:`polish`) and, if still doubtful, recovered as a poor one would be
-        (``recover(doubtful=True)``), all within :data:`FIT_BUDGET`; the schedule's compasses
-        too stop short of it (:attr:`compass_limit`).
+        (``recover(doubtful=True)``); last, where the Fitter has a :attr:`fine` evaluator,
+        the fine compass (:meth:`fine_compass`); all within :data:`FIT_BUDGET`; the
+        schedule's compasses too stop short of it (:attr:`compass_limit`).
 
         A fit still poor after all that is fitted again from scratch, the schedule, recovery
         and polish again within a budget of their own (its screens and swarms drawn afresh
@@ -963,6 +982,7 @@ class Fitter:
         if start_pose is None:
             start_pose = default_start(self.bounds)
         coarse0, evals0, t0 = self.coarse_evaluations, self.evaluations, time.perf_counter()
+        fine0 = self.fine_evaluations
         tried = []
         while len(tried) < self.attempts and (not tried or tried[-1].quality["poor"]):
             tried.append(self._attempt(stages, start_pose, batched))
@@ -972,13 +992,14 @@ class Fitter:
         fit.attempt_poses = [f.pose for f in tried]
         fit.evaluations = self.evaluations - evals0
         fit.coarse_evaluations = self.coarse_evaluations - coarse0
+        fit.fine_evaluations = self.fine_evaluations - fine0
         fit.seconds = time.perf_counter() - t0
         return fit
 
     def _attempt(self, stages, start_pose, batched):
         """One attempt of :meth:`fit`: the schedule, its assessment, then the recovery of a
-        poor fit or the polish of one that is not, and the recovery of one still doubtful
-        after that, within :meth:`_fit_budget`."""
+        poor fit or the polish of one that is not, the recovery of one still doubtful
+        after that, and the fine compass, within :meth:`_fit_budget`."""
         # The schedule's compasses stop where the rest of the fit (the final counts and the
         # assessment) would pass the budget: a schedule's swarms run as long as eq. 10 says,
         # and on random rigs one fit in a hundred ended 40-60 evaluations past it.
@@ -997,6 +1018,7 @@ class Fitter:
                 fit = self.polish(fit)
             if fit.quality["doubtful"] and not fit.quality["poor"]:
                 fit = self.recover(fit, doubtful=True)
+            fit = self.fine_compass(fit)
         return fit
 
     def recover(self, fit, doubtful=False):
@@ -1159,6 +1181,48 @@ class Fitter:
             self._keep_if_better(fit, pose, out.best_cost, records, {
                 "parts": sorted(arm), "clavicle_deg": [float(v) for v in np.degrees(grid[k])],
                 "evaluations": self.evaluations - evals1}, log=fit.polish, keep_poor=False)
+        fit.evaluations += self.evaluations - evals0
+        fit.seconds += time.perf_counter() - t0
+        return fit
+
+    def fine_compass(self, fit):
+        """The last step of a fit (beyond the paper): a compass of every move from the fit's
+        pose on the :attr:`fine` evaluator (the cameras' own resolution), its steps
+        starting at :data:`FINE_STEP` of each range, at most :data:`FINE_COMPASS`
+        evaluations within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`), skipped where
+        the budget left cannot hold :data:`FINE_MIN` of them. The pose it ends at is kept
+        unless it makes a fit that was not poor poor; its ``cost``, ``counts`` and
+        ``quality`` are then taken on :attr:`evaluator` again, where the new pose may cost a
+        little more: a fit at a fraction of the resolution settles where the coarser
+        pixels, and their share of the silhouettes' damage, put it. Measured on random
+        rigs, the true pose costs 5-10 % less than a good fit at the cameras' resolution,
+        and about the same at half of it (ARCHITECTURE.md, "The fine compass").
+        ``fit.fine`` records the step (None where it did not run)."""
+        if self.fine is None:
+            return fit
+        t0, evals0 = time.perf_counter(), self.evaluations
+        overrun = compass_overrun(self.compass.moves)
+        left = self._budget_left(fit, evals0) - overrun
+        if left < FINE_MIN:
+            return fit
+        stage = replace(self.compass, name="fine compass", group="fine compass",
+                        step=FINE_STEP, budget=min(FINE_COMPASS, left))
+        with self._on(self.fine):
+            pose, out = self._compass(stage, fit.pose)
+        fine_before = float(out.gbest_trace[0])  # the fit's pose at the fine fidelity
+        record = {"evaluations": out.evaluations, "fine_cost_before": fine_before,
+                  "fine_cost_after": float(out.best_cost), "cost_before": fit.cost,
+                  "kept": False}
+        if out.best_cost < fine_before:
+            cost, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
+            quality = self.assess(pose)
+            if fit.quality["poor"] or not quality["poor"]:
+                fit.pose, fit.cost, fit.counts = pose, float(cost[0]), (m[0], o[0])
+                fit.quality = quality
+                fit.stages = fit.stages + [out]
+                record["kept"] = True
+            record["cost_after"] = float(cost[0])
+        fit.fine = record
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
         return fit

@@ -144,7 +144,9 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     """Fit the model to observed masks already set on ``evaluator``. With ``coarse``, a
     schedule's coarse stages (:func:`glpose.fitting.coarse_stages`: ``combined`` up to its
     last compass) run on :func:`coarse_evaluator`, one subdivision level down at half the
-    scale; by default every stage runs at the evaluator's own fidelity. ``attempts``: how
+    scale; by default every stage runs at the evaluator's own fidelity. A ``combined`` fit
+    ends with a compass at the cameras' own resolution (:func:`fine_evaluator`) where the
+    evaluator's scale is below 1. ``attempts``: how
     many times a fit that stays poor is fitted from scratch in all
     (:class:`glpose.fitting.Fitter`).
 
@@ -157,14 +159,17 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     bounds = search_bounds(rig, masks, model) if bounds is None else bounds
     t0 = time.perf_counter()
     second = coarse_evaluator(evaluator, masks, method, model.body) if coarse else None
+    fine = None
     try:
+        fine = fine_evaluator(evaluator, masks, method, model.body)
         fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles,
                         seed=seed, progress=progress, hull=SilhouetteTest(rig, masks),
-                        coarse=second, attempts=attempts)
+                        coarse=second, attempts=attempts, fine=fine)
         fit = fitter.fit(method, start_pose=start_pose, batched=batched)
     finally:
-        if second is not None:
-            second.release()
+        for other in (second, fine):
+            if other is not None:
+                other.release()
     fit.seconds = time.perf_counter() - t0
     return fit, fit.counts, bounds
 
@@ -176,6 +181,16 @@ def coarse_evaluator(evaluator, masks, method, body="upper"):
     if not any(s.coarse for s in get_schedule(method, body)):
         return None
     return evaluator.coarser(masks)
+
+
+def fine_evaluator(evaluator, masks, method, body="upper"):
+    """The evaluator of a fit's fine compass (``Fitter(fine=...)``,
+    :meth:`glpose.fitting.Fitter.fine_compass`): ``evaluator.finer(masks)`` when the schedule
+    ``method`` of the ``body`` screens its starts (``combined``: the schedules that recover
+    and polish), else None (the paper's schedules). The caller releases it."""
+    if not any(s.screen for s in get_schedule(method, body)):
+        return None
+    return evaluator.finer(masks)
 
 
 def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale, **extra):
@@ -197,6 +212,7 @@ def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale,
         "cameras": per_camera_report(rig.names, m, o, observed),
         "evaluations": int(fit.evaluations),
         "coarse_evaluations": int(fit.coarse_evaluations),
+        "fine_evaluations": int(fit.fine_evaluations),
         "seconds": float(fit.seconds),
         "seed": seed,
         "scale": scale,
@@ -204,6 +220,7 @@ def result_dict(fit, model, rig, counts, observed, method, fitness, seed, scale,
         "facing_hypotheses": list(fit.hypotheses),
         "restarts": list(fit.restarts),
         "polish": list(fit.polish),
+        "fine": fit.fine,
         "attempts": list(fit.attempts),
         "stages": [{"name": r.stage, "iterations": int(r.iterations),
                     "evaluations": int(r.evaluations), "best_cost": float(r.best_cost),

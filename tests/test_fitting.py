@@ -783,6 +783,85 @@ def test_polish_within_a_spent_budget_does_nothing_and_never_keeps_a_poor_pose(
             assert fit.quality["poor"] == keep_poor and (fit.cost == 0.1) == keep_poor
 
 
+def test_the_finer_evaluator_counts_as_one_made_at_the_cameras_resolution(gl_session, model,
+                                                                          rig, truth):
+    """Evaluator.finer: the same rig and level at scale 1, whose counts are those of an
+    evaluator made at scale 1 with the same masks; none for one at scale 1 already; and
+    fit_silhouettes' fine evaluator only for the schedules that recover and polish."""
+    from glpose.pipeline import fine_evaluator
+
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    bent = truth.vector.copy()
+    bent[DOF_INDEX["alpha4"]] += np.radians(20)
+    T = model.joint_transforms(np.stack([truth.vector, bent]), PART_NAMES)
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev, \
+            Evaluator(model, rig, scale=1.0, ctx=gl_session) as full:
+        ev.set_observed(masks)
+        full.set_observed(masks)
+        with ev.finer(masks) as fine:
+            assert (fine.level, fine.scale) == (ev.level, 1.0)
+            for a, b in zip(fine.evaluate_transforms(T), full.evaluate_transforms(T)):
+                np.testing.assert_array_equal(a, b)
+            np.testing.assert_array_equal(fine.observed_pixels, full.observed_pixels)
+            assert fine.finer(masks) is None
+        for method in ("full", "paper-combined", "paper-hierarchical"):
+            assert fine_evaluator(ev, masks, method) is None
+        for method in ("combined", "hierarchical"):
+            with fine_evaluator(ev, masks, method) as fine:
+                assert fine.scale == 1.0
+        assert fine_evaluator(full, masks, "combined") is None
+
+
+def test_the_fine_compass_runs_at_the_cameras_resolution_within_the_budget(gl_session, model,
+                                                                          rig, truth):
+    """Fitter.fine_compass: from a forearm bent 12 degrees off and twisted, a compass on the
+    fine evaluator (its costs those of an evaluator at scale 1, an oracle made apart) that
+    brings the wrist back, keeps to FIT_BUDGET, and leaves the fit's cost, counts and
+    quality on the Fitter's own evaluator; skipped where the budget is spent or there is no
+    fine evaluator."""
+    from glpose.fitting import FINE_COMPASS, FitResult
+
+    masks = render(gl_session, model, rig, truth.vector, seed=3)[0]
+    start = truth.vector.copy()
+    start[DOF_INDEX["alpha4"]] += np.radians(12)
+    start[DOF_INDEX["beta3"]] -= np.radians(10)
+    wrist = JOINT_INDEX["l_wrist"]
+    want = model.joint_positions(truth.vector)[wrist]
+    off = np.linalg.norm(model.joint_positions(start)[wrist] - want)
+    assert off > 0.03
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev, ev.finer(masks) as fine, \
+            Evaluator(model, rig, scale=1.0, ctx=gl_session) as full:
+        ev.set_observed(masks)
+        full.set_observed(masks)
+        bounds = search_bounds(rig, masks, model)
+        fitter = Fitter(ev, model, bounds, fine=fine)
+        quality = fitter.assess(start)
+        cost = float(fitter.costs(start[None], PART_NAMES)[0])
+        fitter.evaluations = 0
+        evaluations = FIT_BUDGET - 2000
+        fit = fitter.fine_compass(FitResult(start.copy(), cost, quality=quality,
+                                            evaluations=evaluations))
+        record = fit.fine
+        assert record["kept"] and record["cost_before"] == cost
+        assert 0 < record["evaluations"] == fitter.fine_evaluations <= FINE_COMPASS + 60
+        assert evaluations + record["evaluations"] < fit.evaluations <= FIT_BUDGET
+        oracle = Fitter(full, model, bounds)
+        before, after = oracle.costs(np.stack([start, fit.pose]), PART_NAMES)
+        assert (record["fine_cost_before"], record["fine_cost_after"]) == (before, after)
+        assert after < before
+        assert fit.cost == record["cost_after"] == float(
+            Fitter(ev, model, bounds).costs(fit.pose[None], PART_NAMES)[0])
+        assert fit.quality == fitter.assess(fit.pose) and not fit.quality["poor"]
+        assert np.linalg.norm(model.joint_positions(fit.pose)[wrist] - want) < 0.5 * off
+        spent = FitResult(start.copy(), cost, quality=quality, evaluations=FIT_BUDGET - 50)
+        fitter.evaluations = 0
+        assert fitter.fine_compass(spent).fine is None and fitter.evaluations == 0
+        assert np.array_equal(spent.pose, start) and spent.evaluations == FIT_BUDGET - 50
+        alone = Fitter(ev, model, bounds).fine_compass(
+            FitResult(start.copy(), cost, quality=quality))
+        assert alone.fine is None and np.array_equal(alone.pose, start)
+
+
 def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, model, rig,
                                                                    truth):
     """The arm failure random rigs leave: the elbow where it should be, the forearm folded
