@@ -388,7 +388,13 @@ POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from
 POLISH_MIN = 100  # the least budget worth a polish's compass
 FINE_COMPASS = 600  # the fine compass (Fitter.fine_compass): at most this many evaluations ...
 FINE_STEP = 0.04  # ... its steps starting at this share of each range ...
-FINE_MIN = 100  # ... run where the budget left holds this many
+FINE_MIN = 100  # ... run where the budget left holds this many; then ...
+FINE_ARM_HYPOTHESES = replace(ARM_HYPOTHESES, name="fine arm hypotheses",
+                              group="fine arm hypotheses", min_move=0.04)  # ... other
+# forearms at the cameras' resolution, a wrist 40 mm from where it was enough (the near misses
+# the fine compass leaves are wrists 50-120 mm off), where the budget holds them all ...
+FINE_LAST_COMPASS = 400  # ... and, where they moved an arm, a compass of at most this many ...
+FINE_LAST_STEP = 0.02  # ... from this share of each range
 
 
 def compass_overrun(moves):
@@ -396,6 +402,15 @@ def compass_overrun(moves):
     budget: its last iteration's batch, every move both ways, and the improving moves applied
     together."""
     return 2 * len(moves) + 1
+
+
+def arm_hypotheses_cost(stage, compass=COMPASS):
+    """The most evaluations :meth:`Fitter._arm_hypotheses` of the :class:`ArmHypotheses`
+    ``stage`` may spend: the pose's own cost, each arm's grid (twice with ``twin``) and its
+    compass (``stage.budget``, its start's cost and its overrun)."""
+    grid = len(stage.twists_deg) * len(stage.flexions_deg) * (2 if stage.twin else 1)
+    moves = _arm_moves(_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1], compass)
+    return 1 + len(_ARM_CHAINS) * (grid + stage.budget + 1 + compass_overrun(moves))
 
 
 def scans_facing(stages, decide, legs):
@@ -1186,40 +1201,60 @@ class Fitter:
         return fit
 
     def fine_compass(self, fit):
-        """The last step of a fit (beyond the paper): a compass of every move from the fit's
-        pose on the :attr:`fine` evaluator (the cameras' own resolution), its steps
+        """The last step of a fit (beyond the paper), on the :attr:`fine` evaluator (the
+        cameras' own resolution): a compass of every move from the fit's pose, its steps
         starting at :data:`FINE_STEP` of each range, at most :data:`FINE_COMPASS`
-        evaluations within :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`), skipped where
-        the budget left cannot hold :data:`FINE_MIN` of them. The pose it ends at is kept
-        unless it makes a fit that was not poor poor; its ``cost``, ``counts`` and
-        ``quality`` are then taken on :attr:`evaluator` again, where the new pose may cost a
-        little more: a fit at a fraction of the resolution settles where the coarser
-        pixels, and their share of the silhouettes' damage, put it. Measured on random
-        rigs, the true pose costs 5-10 % less than a good fit at the cameras' resolution,
-        and about the same at half of it (ARCHITECTURE.md, "The fine compass").
+        evaluations; then, where the budget holds them (:func:`arm_hypotheses_cost`), other
+        forearms for each arm (:data:`FINE_ARM_HYPOTHESES`) and, where they moved one, a
+        compass of at most :data:`FINE_LAST_COMPASS` from :data:`FINE_LAST_STEP`; all within
+        :data:`FIT_BUDGET` (:data:`SEATED_FIT_BUDGET`), skipped where the budget left cannot
+        hold :data:`FINE_MIN`. The pose it ends at is kept unless it makes a fit that was
+        not poor poor; its ``cost``, ``counts`` and ``quality`` are then taken on
+        :attr:`evaluator` again, where the new pose may cost a little more: a fit at a
+        fraction of the resolution settles where the coarser pixels, and their share of the
+        silhouettes' damage, put it. Measured on random rigs, the true pose costs 3-17 %
+        less than a good fit at the cameras' resolution (median 6 %), and about the same at
+        half of it; the near misses left after the fine compass cost 2-14 % more than the
+        truth there, a forearm in another basin (ARCHITECTURE.md, "The fine compass").
         ``fit.fine`` records the step (None where it did not run)."""
         if self.fine is None:
             return fit
         t0, evals0 = time.perf_counter(), self.evaluations
         overrun = compass_overrun(self.compass.moves)
-        left = self._budget_left(fit, evals0) - overrun
-        if left < FINE_MIN:
+
+        def left():  # evaluations a compass may budget for
+            return self._budget_left(fit, evals0) - overrun
+
+        if left() < FINE_MIN:
             return fit
         stage = replace(self.compass, name="fine compass", group="fine compass",
-                        step=FINE_STEP, budget=min(FINE_COMPASS, left))
+                        step=FINE_STEP, budget=min(FINE_COMPASS, left()))
         with self._on(self.fine):
             pose, out = self._compass(stage, fit.pose)
-        fine_before = float(out.gbest_trace[0])  # the fit's pose at the fine fidelity
-        record = {"evaluations": out.evaluations, "fine_cost_before": fine_before,
-                  "fine_cost_after": float(out.best_cost), "cost_before": fit.cost,
-                  "kept": False}
-        if out.best_cost < fine_before:
+            fine_before = float(out.gbest_trace[0])  # the fit's pose at the fine fidelity
+            stages, hypotheses = [out], False
+            if left() + overrun >= arm_hypotheses_cost(FINE_ARM_HYPOTHESES, self.compass):
+                trial, out = self._arm_hypotheses(FINE_ARM_HYPOTHESES, pose)
+                stages.append(out)
+                if out.best_cost < stages[0].best_cost:
+                    hypotheses = True
+                    if left() >= FINE_MIN:
+                        trial, out = self._compass(replace(
+                            stage, name="fine last compass", group="fine last compass",
+                            step=FINE_LAST_STEP, budget=min(FINE_LAST_COMPASS, left())), trial)
+                        stages.append(out)
+                    pose = trial
+        fine_after = float(stages[-1].best_cost if hypotheses else stages[0].best_cost)
+        record = {"evaluations": self.evaluations - evals0, "fine_cost_before": fine_before,
+                  "fine_cost_after": fine_after, "arm_hypotheses": hypotheses,
+                  "cost_before": fit.cost, "kept": False}
+        if fine_after < fine_before:
             cost, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
             quality = self.assess(pose)
             if fit.quality["poor"] or not quality["poor"]:
                 fit.pose, fit.cost, fit.counts = pose, float(cost[0]), (m[0], o[0])
                 fit.quality = quality
-                fit.stages = fit.stages + [out]
+                fit.stages = fit.stages + stages
                 record["kept"] = True
             record["cost_after"] = float(cost[0])
         fit.fine = record

@@ -33,7 +33,8 @@ def stage_runs(stages):
     scan (:meth:`~glpose.fitting.Fitter._facing_scan`: a torso compass per turn, then the
     hypothesis compass) instead, as a Fitter with a hull (every command's) runs it. The restarts
     :meth:`~glpose.fitting.Fitter.recover` may add to a poor fit, and the runs of
-    :meth:`~glpose.fitting.Fitter.polish`, are not known in advance.
+    :meth:`~glpose.fitting.Fitter.polish` and :meth:`~glpose.fitting.Fitter.fine_compass`,
+    are not known in advance.
 
     Parameters
     ----------

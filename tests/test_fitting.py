@@ -819,7 +819,14 @@ def test_the_fine_compass_runs_at_the_cameras_resolution_within_the_budget(gl_se
     brings the wrist back, keeps to FIT_BUDGET, and leaves the fit's cost, counts and
     quality on the Fitter's own evaluator; skipped where the budget is spent or there is no
     fine evaluator."""
-    from glpose.fitting import FINE_COMPASS, FitResult
+    from glpose.fitting import (
+        FINE_ARM_HYPOTHESES,
+        FINE_COMPASS,
+        FINE_LAST_COMPASS,
+        FitResult,
+        arm_hypotheses_cost,
+        compass_overrun,
+    )
 
     masks = render(gl_session, model, rig, truth.vector, seed=3)[0]
     start = truth.vector.copy()
@@ -843,7 +850,9 @@ def test_the_fine_compass_runs_at_the_cameras_resolution_within_the_budget(gl_se
                                             evaluations=evaluations))
         record = fit.fine
         assert record["kept"] and record["cost_before"] == cost
-        assert 0 < record["evaluations"] == fitter.fine_evaluations <= FINE_COMPASS + 60
+        most = (FINE_COMPASS + FINE_LAST_COMPASS + 2 * compass_overrun(COMPASS.moves)
+                + arm_hypotheses_cost(FINE_ARM_HYPOTHESES))
+        assert 0 < record["evaluations"] == fitter.fine_evaluations <= most
         assert evaluations + record["evaluations"] < fit.evaluations <= FIT_BUDGET
         oracle = Fitter(full, model, bounds)
         before, after = oracle.costs(np.stack([start, fit.pose]), PART_NAMES)
@@ -860,6 +869,38 @@ def test_the_fine_compass_runs_at_the_cameras_resolution_within_the_budget(gl_se
         alone = Fitter(ev, model, bounds).fine_compass(
             FitResult(start.copy(), cost, quality=quality))
         assert alone.fine is None and np.array_equal(alone.pose, start)
+
+
+def test_the_fine_step_tries_other_forearms_where_its_budget_holds_them(gl_session, model, rig,
+                                                                        truth, monkeypatch):
+    """After the fine compass (cut short here to 45 evaluations, so that it cannot bring back
+    an upper arm twisted 60 degrees on its own), the fine step tries other forearms at the
+    cameras' resolution (FINE_ARM_HYPOTHESES) and polishes the one that pays: the wrist
+    comes back. With 300 evaluations left, less than the hypotheses may cost, it stops after
+    the compass and the wrist stays off."""
+    import glpose.fitting as fitting
+    from glpose.fitting import FitResult
+
+    monkeypatch.setattr(fitting, "FINE_COMPASS", 45)
+    masks = render(gl_session, model, rig, truth.vector, seed=3)[0]
+    start = truth.vector.copy()
+    start[DOF_INDEX["beta3"]] += np.radians(60)
+    wrist = JOINT_INDEX["l_wrist"]
+    want = model.joint_positions(truth.vector)[wrist]
+    assert np.linalg.norm(model.joint_positions(start)[wrist] - want) > 0.2
+    with Evaluator(model, rig, scale=0.5, ctx=gl_session) as ev, ev.finer(masks) as fine:
+        ev.set_observed(masks)
+        fitter = Fitter(ev, model, search_bounds(rig, masks, model), fine=fine)
+        quality = fitter.assess(start)
+        cost = float(fitter.costs(start[None], PART_NAMES)[0])
+        errors = {}
+        for left in (2000, 300):
+            fit = fitter.fine_compass(FitResult(start.copy(), cost, quality=quality,
+                                                evaluations=FIT_BUDGET - left))
+            errors[left] = np.linalg.norm(model.joint_positions(fit.pose)[wrist] - want)
+            assert fit.evaluations <= FIT_BUDGET
+            assert fit.fine["arm_hypotheses"] == (left == 2000)
+    assert errors[2000] < 0.02 and errors[300] > 0.1
 
 
 def test_arm_hypotheses_unfold_a_forearm_folded_onto_the_upper_arm(gl_session, model, rig,
