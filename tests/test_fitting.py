@@ -175,9 +175,11 @@ def test_combined_fit_recovers_the_pose(gl_session, model, rig, truth, coarse):
     error, per_joint = mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))
     assert error < 45.0, per_joint  # mm, at a quarter of the resolution (160 x 120)
     assert fit.evaluations <= FIT_BUDGET, fit.evaluations  # the issue's 8,000 per pose
-    ran = [r for r in fit.stages if not r.stage.startswith("polish")]
+    ran = [r for r in fit.stages if not r.stage.startswith(("polish", "fine"))]
     assert [r.stage for r in ran][-3:] == ["combined", "arm hypotheses", "compass"]
-    assert all(r.stage.startswith("polish") for r in fit.stages[len(ran):])  # then the polish
+    after = [r.stage.split()[0] for r in fit.stages[len(ran):]]  # then the polish, then the
+    assert after == sorted(after, key=["polish", "fine"].index)  # step at the cameras' scale
+    assert after[-1] == "fine" and fit.fine["kept"] and fit.fine_evaluations > 0
     assert np.all((fit.pose >= bounds[0] - 1e-12) & (fit.pose <= bounds[1] + 1e-12))
     if not coarse:  # the default: every stage at the evaluator's fidelity
         assert not any(r.coarse for r in fit.stages) and fit.coarse_evaluations == 0
