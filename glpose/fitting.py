@@ -620,9 +620,9 @@ class Fitter:
         model_px, overlap_px = ev.evaluate_transforms(T, groups=[len(p) for p, _ in items])
         cost = self.fitness(model_px, overlap_px, ev.observed_pixels)
         self.evaluations += len(cost)
-        if ev is not self.evaluator and ev is self.coarse:
+        if ev is self.coarse:
             self.coarse_evaluations += len(cost)
-        elif ev is not self.evaluator:
+        elif ev is self.fine:
             self.fine_evaluations += len(cost)
         if counts:
             return cost, (model_px, overlap_px)
@@ -1232,31 +1232,28 @@ class Fitter:
         with self._on(self.fine):
             pose, out = self._compass(stage, fit.pose)
             fine_before = float(out.gbest_trace[0])  # the fit's pose at the fine fidelity
-            stages, hypotheses = [out], False
-            if left() + overrun >= arm_hypotheses_cost(FINE_ARM_HYPOTHESES, self.compass):
+            fine_after, stages, hypotheses = float(out.best_cost), [out], False
+            if (self._budget_left(fit, evals0)
+                    >= arm_hypotheses_cost(FINE_ARM_HYPOTHESES, self.compass)):
                 trial, out = self._arm_hypotheses(FINE_ARM_HYPOTHESES, pose)
                 stages.append(out)
-                if out.best_cost < stages[0].best_cost:
+                if out.best_cost < fine_after:
                     hypotheses = True
                     if left() >= FINE_MIN:
                         trial, out = self._compass(replace(
                             stage, name="fine last compass", group="fine last compass",
                             step=FINE_LAST_STEP, budget=min(FINE_LAST_COMPASS, left())), trial)
                         stages.append(out)
-                    pose = trial
-        fine_after = float(stages[-1].best_cost if hypotheses else stages[0].best_cost)
+                    pose, fine_after = trial, float(out.best_cost)
         record = {"evaluations": self.evaluations - evals0, "fine_cost_before": fine_before,
                   "fine_cost_after": fine_after, "arm_hypotheses": hypotheses,
                   "cost_before": fit.cost, "kept": False}
         if fine_after < fine_before:
-            cost, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
-            quality = self.assess(pose)
+            cost, counts, quality = self._assessed(pose)
             if fit.quality["poor"] or not quality["poor"]:
-                fit.pose, fit.cost, fit.counts = pose, float(cost[0]), (m[0], o[0])
-                fit.quality = quality
-                fit.stages = fit.stages + stages
+                self._adopt(fit, pose, cost, counts, quality, stages)
                 record["kept"] = True
-            record["cost_after"] = float(cost[0])
+            record["cost_after"] = cost
         fit.fine = record
         fit.evaluations += self.evaluations - evals0
         fit.seconds += time.perf_counter() - t0
@@ -1473,19 +1470,28 @@ class Fitter:
         poor is logged with ``"poor": true``). Returns whether it was kept."""
         better = kept = cost < fit.cost
         if better:  # an unchanged pose keeps its quality: no second assessment
-            with self._fidelity(False):
-                _, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
-            quality = self.assess(pose)
+            _, counts, quality = self._assessed(pose)
             kept = keep_poor or not quality["poor"]
         (fit.restarts if log is None else log).append(
             {**record, "cost_before": fit.cost, "cost_after": float(cost), "kept": bool(kept),
              **({"poor": True} if better and not kept else {})})
         if kept:
-            fit.pose, fit.cost = pose, float(cost)
-            fit.counts = (m[0], o[0])
-            fit.stages = fit.stages + list(stages)
-            fit.quality = quality
+            self._adopt(fit, pose, cost, counts, quality, stages)
         return kept
+
+    def _assessed(self, pose):
+        """A pose's whole-body cost, counts ``(model (C,), overlap (C,))`` and
+        :meth:`assess`, all on :attr:`evaluator`."""
+        with self._fidelity(False):
+            cost, (m, o) = self.costs_batch([(pose[None], self.whole)], counts=True)
+            return float(cost[0]), (m[0], o[0]), self.assess(pose)
+
+    @staticmethod
+    def _adopt(fit, pose, cost, counts, quality, stages):
+        """Make ``pose`` ``fit``'s, with its cost, counts and quality, the stage records
+        ``stages`` added to the fit's."""
+        fit.pose, fit.cost, fit.counts, fit.quality = pose, float(cost), counts, quality
+        fit.stages = fit.stages + list(stages)
 
     def assess(self, pose):
         """:func:`glpose.fitness.quality_report` of a pose (D,), in one batch of 1 + 6 (the

@@ -3,6 +3,7 @@
 import argparse
 import dataclasses
 import json
+from contextlib import contextmanager
 
 import cv2
 import numpy as np
@@ -1296,6 +1297,16 @@ def test_the_facing_scan_turns_a_torso_a_quarter_off_back(gl_session, model, rig
     assert mpjpe(model.joint_positions(other.pose), model.joint_positions(truth.vector))[0] < 60
 
 
+@contextmanager
+def hull_fitter(gl_session, model, rig, masks, seed):
+    """A Fitter with the visual hull of ``masks`` (``seed``), on an evaluator at a quarter
+    of the resolution that observes them."""
+    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
+        ev.set_observed(masks)
+        yield Fitter(ev, model, search_bounds(rig, masks, model), seed=seed,
+                     hull=SilhouetteTest(rig, masks))
+
+
 def left_arm_swung_out(truth):
     """``truth`` (D,) with the left upper arm swung 100 degrees forward and 40 out: an arm
     outside the silhouettes, the rest of the body right."""
@@ -1310,10 +1321,7 @@ def test_a_failing_arm_is_flagged_and_restarted(gl_session, model, rig, truth):
     figure; recover() fits that arm again (and only that arm) and puts it back."""
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
     wrong = left_arm_swung_out(truth.vector)
-    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
-        ev.set_observed(masks)
-        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=5,
-                        hull=SilhouetteTest(rig, masks))
+    with hull_fitter(gl_session, model, rig, masks, seed=5) as fitter:
         good = fitter.assess(truth.vector)
         assert not good["poor"] and good["score"] > 0.85
         bad = fitter.assess(wrong)
@@ -1349,10 +1357,7 @@ def test_a_doubtful_fit_is_recovered_too_and_keeps_no_poor_pose(gl_session, mode
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
     wrong = left_arm_swung_out(truth.vector)
-    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
-        ev.set_observed(masks)
-        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=5,
-                        hull=SilhouetteTest(rig, masks))
+    with hull_fitter(gl_session, model, rig, masks, seed=5) as fitter:
         doubtful = dict(fitter.assess(wrong), poor=False, doubtful=True)
         cost = float(fitter.costs(wrong[None], PART_NAMES)[0])
         evals0 = fitter.evaluations
@@ -1380,10 +1385,7 @@ def _screen_swung_arms(gl_session, model, rig, truth, swings_deg, *preselect):
     wrong = truth.vector.copy()
     for name, degrees in swings_deg.items():
         wrong[DOF_INDEX[name]] += np.radians(degrees)
-    with Evaluator(model, rig, scale=0.25, ctx=gl_session) as ev:
-        ev.set_observed(masks)
-        fitter = Fitter(ev, model, search_bounds(rig, masks, model), seed=4,
-                        hull=SilhouetteTest(rig, masks))
+    with hull_fitter(gl_session, model, rig, masks, seed=4) as fitter:
         before = float(fitter.costs(wrong[None], PART_NAMES)[0])
         evals0 = fitter.evaluations
         out = fitter._limb_screen(wrong, before, ARMS, lambda: 1500, *preselect)
