@@ -382,6 +382,13 @@ TURNED_MIN = 200  # ... tried if at least this much of the budget is left; where
 # kept, the turned torso polished by its torso moves and its arms screened, if the budget left
 # holds this much:
 TURNED_SCREEN_MIN = 700
+SWEEP_AFTER = 1  # a poor fit's torso sweep (Fitter.recover), after this many limb restarts:
+SWEEP_TURNS = tuple(2 * np.pi * k / 12 for k in range(1, 12))  # its torso turned by each of
+# these (turned_round; 30 degrees apart, the fit's own facing left out), ...
+SWEEP_PRESELECT = 10  # ... each torso's arms screened and this many per arm scored, ...
+SWEEP_COMPASS = 500  # ... the fittest polished by a compass of at most this many evaluations,
+SWEEP_MIN = len(SWEEP_TURNS) * (2 * SWEEP_PRESELECT + 1) + 100  # ... where the budget holds
+# its screens and 100 of compass
 CLAVICLE_GRID = 6  # a fit that is not poor (Fitter.polish): each clavicle over a grid of this
 # many values of each DOF, the arm below it held, ...
 POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from its best
@@ -1059,8 +1066,16 @@ class Fitter:
         the fit is still poor, the facing hypothesis the beam did not keep
         (``fit.alternatives``) is polished by the compass with what is left (at most
         :data:`FACING_COMPASS_BUDGET`): on random rigs it was rarely kept, where the limb
-        restarts it used to go before were starved of budget. Each new pose is kept if its
-        whole-body cost is lower.
+        restarts it used to go before were starved of budget.
+        After :data:`SWEEP_AFTER` limb restart, while the fit is still poor and the budget
+        left holds :data:`SWEEP_MIN`, the torso sweep (the upper body only): the fit's torso
+        turned by each of :data:`SWEEP_TURNS` (:func:`turned_round`, 30 degrees apart), both
+        arms of each screened (:meth:`_limb_screen`, :data:`SWEEP_PRESELECT` per arm and
+        torso scored by the whole body, its compasses skipped), the fittest polished by a
+        compass of every move (at most :data:`SWEEP_COMPASS`): on random rigs most failures
+        left had the torso off (facing 15-180 degrees) and arms fitted to it, where a limb
+        restart on the same torso cannot help (ARCHITECTURE.md, "The torso sweep"). Each new
+        pose is kept if its whole-body cost is lower.
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
 
         With ``doubtful`` (:meth:`_attempt`: a fit that is doubtful after its polish, the
@@ -1108,6 +1123,20 @@ class Fitter:
                 "facing_deg": float(np.degrees(pose[BETA0])),
                 "evaluations": self.evaluations - evals1}, keep_poor=not doubtful)
 
+        def sweep():  # the torso turned every 30 degrees, its arms screened, the best polished
+            if not wanting() or left() < SWEEP_MIN or self.model.skeleton.has_legs:
+                return
+            evals1 = self.evaluations
+            torsos = [turned_round(self.model, fit.pose, self.bounds, t) for t in SWEEP_TURNS]
+            pose, _, stages, _, h = self._limb_screen(torsos[0], np.inf, ARMS, lambda: 0,
+                                                      SWEEP_PRESELECT, torsos[1:])
+            pose, out = self._compass_within("sweep compass", pose, left(), cap=SWEEP_COMPASS)
+            self._keep_if_better(fit, pose, out.best_cost, stages + [out], {
+                "parts": sorted(self.whole), "sweep": True,
+                "turn_deg": float(np.degrees(SWEEP_TURNS[h])),
+                "facing_deg": float(np.degrees(pose[BETA0])),
+                "evaluations": self.evaluations - evals1}, keep_poor=not doubtful)
+
         # With the budget for a limb and the turned fit, the limbs are fitted again first and
         # the turned fit tried after; without it (the usual case within FIT_BUDGET), the
         # turned fit first: a limb fitted again on a torso facing backwards cannot fix it.
@@ -1115,8 +1144,11 @@ class Fitter:
                 + TURNED_BUDGET <= left())
         if not both:
             turned()
-        moved = []
+        moved, swept, tries = [], False, 0
         for _ in limbs:  # one limb at a time, the one whose screen pays most; as many tries
+            if tries == SWEEP_AFTER and not swept:
+                sweep()
+                swept = True
             if not wanting():
                 break
             # every limb again (a limb just moved may move further from its new pose), or
@@ -1129,11 +1161,14 @@ class Fitter:
             evals1 = self.evaluations
             pose, cost, stages, limb, _ = self._limb_screen(fit.pose, fit.cost, some, left,
                                                             preselect)
+            tries += 1
             if not self._keep_if_better(fit, pose, cost, stages, {
                     "parts": sorted(limb), "evaluations": self.evaluations - evals1},
                     keep_poor=not doubtful):
                 break
             moved += [x for x in limbs if set(x) <= set(limb)]  # one limb, or several
+        if not swept:
+            sweep()
         if both:
             turned()
         for alternative in fit.alternatives:  # the facing the beam did not keep, polished

@@ -1235,6 +1235,29 @@ def test_a_turned_fit_given_up_has_its_arms_screened_on_the_turned_torso(
     assert mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))[0] < 30
 
 
+def test_a_torso_a_quarter_off_is_swept_back(gl_session, model, rig, truth):
+    """A poor fit whose torso faces a quarter round from the truth, its arms fitted to that
+    torso, is brought back by recover()'s torso sweep: the torso turned by each of
+    SWEEP_TURNS, both arms screened on each, the fittest polished. The sweep is logged and
+    kept, the recovery stays within its budget, and the pose comes back to the truth."""
+    from glpose.fitting import ARMS, BETA0, FIT_BUDGET, FitResult, turned_round, wrap_angle
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    with hull_fitter(gl_session, model, rig, masks, seed=5) as fitter:
+        off = turned_round(model, truth.vector, fitter.bounds, np.pi / 2)
+        off, cost, _, _, _ = fitter._limb_screen(off, np.inf, ARMS, lambda: 1500)
+        quality = fitter.assess(off)
+        assert quality["poor"]
+        evals0 = fitter.evaluations
+        fit = fitter.recover(FitResult(off.copy(), cost, quality=quality,
+                                       evaluations=FIT_BUDGET - 2500))
+    swept = [r for r in fit.restarts if r.get("sweep")]
+    assert len(swept) == 1 and swept[0]["kept"]
+    assert fit.cost < cost and fitter.evaluations - evals0 <= 2500
+    assert abs(np.degrees(wrap_angle(fit.pose[BETA0] - truth.vector[BETA0]))) < 15.0
+    assert mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))[0] < 30
+
+
 def test_the_turned_fit_reaches_a_raised_arm_through_the_other_euler_solution(model, truth):
     """Turned round, the left arm takes the right arm's angles and is re-solved to put its
     elbow and wrist where the right's were; for an arm raised forward that needs the other
