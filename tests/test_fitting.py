@@ -1490,12 +1490,18 @@ def test_a_short_budget_screens_fewer_limb_candidates():
             assert p == 0 or n * (1 + p) + RESTART_COMPASS_MIN <= left
 
 
-def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, rig, truth):
+def test_a_poor_fit_tries_the_facing_the_beam_did_not_keep(gl_session, model, rig, truth,
+                                                           monkeypatch):
     """A poor fit whose torso faces backwards, with the budget for everything: after the arm
     restarts (which cannot turn the torso), recover() turns the fit round (kept: it faces
     the right way), then polishes the beam's other hypothesis (a rough pose facing the
-    right way) with the compass and keeps it, for its lower cost."""
+    right way) with the compass and keeps it, for its lower cost. The torso sweep, which
+    turns this fit round before the turned fit does (test_a_torso_a_quarter_off_is_swept_back),
+    is left out by a SWEEP_MIN no budget holds."""
+    from glpose import fitting
     from glpose.fitting import FitResult
+
+    monkeypatch.setattr(fitting, "SWEEP_MIN", 10 ** 9)
 
     masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
     beta0 = DOF_INDEX["beta0"]
