@@ -1073,7 +1073,7 @@ class Fitter:
         arms of each screened (:meth:`_limb_screen`, :data:`SWEEP_PRESELECT` per arm and
         torso scored by the whole body, its compasses skipped), the fittest polished by a
         compass of every move (at most :data:`SWEEP_COMPASS`): on random rigs most failures
-        left had the torso off (facing 15-180 degrees) and arms fitted to it, where a limb
+        left had the torso off (facing 16-180 degrees) and arms fitted to it, where a limb
         restart on the same torso cannot help (ARCHITECTURE.md, "The torso sweep"). Each new
         pose is kept if its whole-body cost is lower.
         ``fit.restarts`` records what was tried; ``fit.quality`` is updated.
@@ -1257,27 +1257,25 @@ class Fitter:
         t0, evals0 = time.perf_counter(), self.evaluations
         overrun = compass_overrun(self.compass.moves)
 
-        def left():  # evaluations a compass may budget for
-            return self._budget_left(fit, evals0) - overrun
+        def left():  # evaluations this step may still spend
+            return self._budget_left(fit, evals0)
 
-        if left() < FINE_MIN:
+        if left() - overrun < FINE_MIN:
             return fit
-        stage = replace(self.compass, name="fine compass", group="fine compass",
-                        step=FINE_STEP, budget=min(FINE_COMPASS, left()))
         with self._on(self.fine):
-            pose, out = self._compass(stage, fit.pose)
+            pose, out = self._compass_within("fine compass", fit.pose, left(),
+                                             cap=FINE_COMPASS, step=FINE_STEP)
             fine_before = float(out.gbest_trace[0])  # the fit's pose at the fine fidelity
             fine_after, stages, hypotheses = float(out.best_cost), [out], False
-            if (self._budget_left(fit, evals0)
-                    >= arm_hypotheses_cost(FINE_ARM_HYPOTHESES, self.compass)):
+            if left() >= arm_hypotheses_cost(FINE_ARM_HYPOTHESES, self.compass):
                 trial, out = self._arm_hypotheses(FINE_ARM_HYPOTHESES, pose)
                 stages.append(out)
                 if out.best_cost < fine_after:
                     hypotheses = True
-                    if left() >= FINE_MIN:
-                        trial, out = self._compass(replace(
-                            stage, name="fine last compass", group="fine last compass",
-                            step=FINE_LAST_STEP, budget=min(FINE_LAST_COMPASS, left())), trial)
+                    if left() - overrun >= FINE_MIN:
+                        trial, out = self._compass_within(
+                            "fine last compass", trial, left(), cap=FINE_LAST_COMPASS,
+                            step=FINE_LAST_STEP)
                         stages.append(out)
                     pose, fine_after = trial, float(out.best_cost)
         record = {"evaluations": self.evaluations - evals0, "fine_cost_before": fine_before,
@@ -1488,14 +1486,16 @@ class Fitter:
                         np.full(len(trace), np.nan), stage=stage.name)
         return pose.copy(), out
 
-    def _compass_within(self, name, pose, left, moves=None, cap=None, give_up=None):
+    def _compass_within(self, name, pose, left, moves=None, cap=None, give_up=None, step=None):
         """:meth:`_compass` of ``moves`` from ``pose`` that spends at most ``left``
         evaluations: its budget (at most ``cap``) leaves room for the one batch a compass
-        may run past its budget."""
+        may run past its budget; its steps start at ``step`` of each range (default: the
+        :attr:`compass`'s)."""
         moves = self.compass.moves if moves is None else moves
         budget = left - compass_overrun(moves)
         stage = replace(self.compass, name=name, group=name, moves=moves,
-                        budget=budget if cap is None else min(cap, budget))
+                        budget=budget if cap is None else min(cap, budget),
+                        step=self.compass.step if step is None else step)
         return self._compass(stage, pose, give_up)
 
     def _keep_if_better(self, fit, pose, cost, stages, record, log=None, keep_poor=True):
