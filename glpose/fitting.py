@@ -385,10 +385,12 @@ TURNED_SCREEN_MIN = 700
 SWEEP_AFTER = 1  # a poor fit's torso sweep (Fitter.recover), after this many limb restarts:
 SWEEP_TURNS = tuple(2 * np.pi * k / 12 for k in range(1, 12))  # its torso turned by each of
 # these (turned_round; 30 degrees apart, the fit's own facing left out), ...
-SWEEP_PRESELECT = 10  # ... each torso's arms screened and this many per arm scored, ...
+SWEEP_PRESELECT = 10  # ... each torso's arms screened and this many per arm scored, then
+# each torso with both arms at their best (Fitter._limbs_paired), ...
 SWEEP_COMPASS = 500  # ... the fittest polished by a compass of at most this many evaluations,
-SWEEP_MIN = len(SWEEP_TURNS) * (2 * SWEEP_PRESELECT + 1) + 100  # ... where the budget holds
-# its screens and 100 of compass
+SWEEP_MIN = (len(SWEEP_TURNS) + 1) * (2 * SWEEP_PRESELECT + 2) - 1 + 100  # ... where the
+# budget holds its screens (each torso's arms, each turned torso itself, each torso's pair)
+# and 100 of compass
 CLAVICLE_GRID = 6  # a fit that is not poor (Fitter.polish): each clavicle over a grid of this
 # many values of each DOF, the arm below it held, ...
 POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from its best
@@ -1071,7 +1073,8 @@ class Fitter:
         left holds :data:`SWEEP_MIN`, the torso sweep (the upper body only): the fit's torso
         turned by each of :data:`SWEEP_TURNS` (:func:`turned_round`, 30 degrees apart), both
         arms of each screened (:meth:`_limb_screen`, :data:`SWEEP_PRESELECT` per arm and
-        torso scored by the whole body, its compasses skipped), the fittest polished by a
+        torso scored by the whole body, then each torso with both arms at their best
+        together: :meth:`_limbs_paired`; its compasses skipped), the fittest polished by a
         compass of every move (at most :data:`SWEEP_COMPASS`): on random rigs most failures
         left had the torso off (facing 16-180 degrees) and arms fitted to it, where a limb
         restart on the same torso cannot help (ARCHITECTURE.md, "The torso sweep"). Each new
@@ -1129,7 +1132,7 @@ class Fitter:
             evals1 = self.evaluations
             torsos = [turned_round(self.model, fit.pose, self.bounds, t) for t in SWEEP_TURNS]
             pose, _, stages, _, h = self._limb_screen(torsos[0], np.inf, ARMS, lambda: 0,
-                                                      SWEEP_PRESELECT, torsos[1:])
+                                                      SWEEP_PRESELECT, torsos[1:], pairs=True)
             pose, out = self._compass_within("sweep compass", pose, left(), cap=SWEEP_COMPASS)
             self._keep_if_better(fit, pose, out.best_cost, stages + [out], {
                 "parts": sorted(self.whole), "sweep": True,
@@ -1334,7 +1337,8 @@ class Fitter:
         body, the torso alone and the body without each other part)."""
         return len(self.whole) + 2
 
-    def _limb_screen(self, pose, cost, limbs, left, preselect=LIMB_PRESELECT, torsos=()):
+    def _limb_screen(self, pose, cost, limbs, left, preselect=LIMB_PRESELECT, torsos=(),
+                     pairs=False):
         """Fit the limbs ``limbs`` (each its parts, a key of :data:`LIMB_CHAINS`) of ``pose``
         (whole-body cost ``cost``) again (beyond the paper; :meth:`recover`), the rest of the
         body in place and visible. For each limb, :data:`LIMB_SCREEN` (the seated body:
@@ -1354,7 +1358,9 @@ class Fitter:
         :meth:`_facing_scan`), every torso's limbs are screened the same way (``preselect``
         each) and scored in the same batch with each torso itself,
         and the torso holding the fittest candidate is the one whose limbs go on (its own cost
-        in place of ``cost``).
+        in place of ``cost``). With ``pairs`` too, every torso is also scored with all its
+        limbs at their best candidates at once (:meth:`_limbs_paired`), and a pair can be the
+        fittest candidate, and the pose returned.
         Returns the best pose, its cost, the run records, the parts it moved (one limb's, the
         limbs' together, or the whole body where another torso was chosen) and the index of
         the torso chosen (0: ``pose``'s; k: ``torsos[k - 1]``).
@@ -1386,7 +1392,12 @@ class Fitter:
                 torso.append(h)
         candidates, owner, torso = np.concatenate(placed), np.array(owner), np.array(torso)
         costs = self.costs(candidates, self.whole)
+        paired = None
+        if pairs and torsos and len(limbs) > 1:  # every torso with each limb's best at once
+            paired = self._limbs_paired(hypotheses, limbs, candidates, costs, owner, torso)
         h = int(torso[np.argmin(costs)]) if torsos else 0  # the torso whose limbs fit best
+        if paired is not None and paired[1].min() < costs.min():
+            h = int(np.argmin(paired[1]))
         picked = torso == h
         if h:
             itself = np.flatnonzero(picked & (owner == -1))[0]
@@ -1409,8 +1420,13 @@ class Fitter:
         best, best_cost, moved = candidates[k], float(costs[k]), limbs[owner[k]]
         if h and cost <= best_cost:  # the other torso as it is fits better than its limbs
             best, best_cost = pose, cost
-        records = [PSOResult(best[[DOF_INDEX[d] for d in LIMB_CHAINS[moved][0]]], best_cost, 1,
-                             self.evaluations - evals0, np.array([best_cost]),
+        shown = (moved,)  # the limbs whose DOF the screen's record shows
+        if paired is not None and paired[1][h] < best_cost:  # its limbs' bests together
+            best, best_cost = paired[0][h], float(paired[1][h])
+            shown = limbs
+            moved = tuple(p for limb in limbs for p in limb)
+        records = [PSOResult(best[[DOF_INDEX[d] for limb in shown for d in LIMB_CHAINS[limb][0]]],
+                             best_cost, 1, self.evaluations - evals0, np.array([best_cost]),
                              np.array([np.nan]), stage="restart screen")]
         own = {}  # each limb's best pose and cost so far
         for k in order:
@@ -1444,6 +1460,23 @@ class Fitter:
         if h:  # the torso turned: the whole body has moved
             moved = tuple(self.whole)
         return best, best_cost, records, moved, h
+
+    def _limbs_paired(self, hypotheses, limbs, candidates, costs, owner, torso):
+        """For :meth:`_limb_screen` with ``pairs``: each torso of ``hypotheses`` with every
+        limb at its best screened candidate on that torso (the limbs' DOF are disjoint), all
+        scored in one batch. Returns the poses (H, D) and their whole-body costs (H,).
+
+        A torso turned to the right facing still carries the limbs fitted to the wrong one:
+        each limb's candidates are scored with the others where they were, so the right torso
+        wins the screen only once its limbs are scored together."""
+        poses = np.array(hypotheses, dtype=np.float64)
+        for h in range(len(hypotheses)):
+            for n, limb in enumerate(limbs):
+                mine = np.flatnonzero((torso == h) & (owner == n))
+                if len(mine):
+                    dofs = [DOF_INDEX[d] for d in LIMB_CHAINS[limb][0]]
+                    poses[h, dofs] = candidates[mine[np.argmin(costs[mine])], dofs]
+        return poses, self.costs(poses, self.whole)
 
     def _arm_hypotheses(self, stage, pose):
         """Run an :class:`ArmHypotheses` stage from ``pose`` (D,): returns the pose and a

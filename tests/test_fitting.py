@@ -1258,6 +1258,34 @@ def test_a_torso_a_quarter_off_is_swept_back(gl_session, model, rig, truth):
     assert mpjpe(model.joint_positions(fit.pose), model.joint_positions(truth.vector))[0] < 30
 
 
+def test_the_sweep_screen_scores_each_torso_with_both_arms_at_their_best(gl_session, model,
+                                                                        rig, truth):
+    """The torso sweep's screen with ``pairs`` (_limbs_paired): the right torso carrying both
+    arms wrong (as the arms fitted to another torso are), set against a torso a quarter round
+    off with its arms fitted to it. Every screened candidate of one arm still carries the other
+    arm wrong, and with the same random draws the screen without pairs keeps the decoy; scored
+    with both arms at their best candidates together, the right torso wins and returns a pose
+    near the truth, cheaper than that."""
+    from glpose.fitting import ARMS, turned_round
+
+    masks = render(gl_session, model, rig, truth.vector, noise=1.0)[0]
+    with hull_fitter(gl_session, model, rig, masks, seed=3) as fitter:
+        decoy = turned_round(model, truth.vector, fitter.bounds, np.pi / 2)
+        decoy = fitter._limb_screen(decoy, np.inf, ARMS, lambda: 1500)[0]
+        right = left_arm_swung_out(truth.vector)
+        right[DOF_INDEX["alpha6"]] += np.radians(100)  # the right arm swung out as well
+        right[DOF_INDEX["gamma6"]] -= np.radians(40)
+        state = fitter.rng.bit_generator.state
+        alone = fitter._limb_screen(decoy, np.inf, ARMS, lambda: 0, 10, [right])
+        fitter.rng.bit_generator.state = state
+        paired = fitter._limb_screen(decoy, np.inf, ARMS, lambda: 0, 10, [right], pairs=True)
+    pose, cost, _, moved, h = paired
+    assert alone[4] == 0
+    assert h == 1 and set(moved) == set(PART_NAMES)
+    assert cost < alone[1]
+    assert mpjpe(model.joint_positions(pose), model.joint_positions(truth.vector))[0] < 50
+
+
 def test_the_turned_fit_reaches_a_raised_arm_through_the_other_euler_solution(model, truth):
     """Turned round, the left arm takes the right arm's angles and is re-solved to put its
     elbow and wrist where the right's were; for an arm raised forward that needs the other
