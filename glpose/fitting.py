@@ -1468,7 +1468,8 @@ class Fitter:
 
         A torso turned to the right facing still carries the limbs fitted to the wrong one:
         each limb's candidates are scored with the others where they were, so the right torso
-        wins the screen only once its limbs are scored together."""
+        can lose the screen to a wrong one until its limbs are scored together
+        (ARCHITECTURE.md, "The swept torsos' arms scored together")."""
         poses = np.array(hypotheses, dtype=np.float64)
         for h in range(len(hypotheses)):
             for n, limb in enumerate(limbs):
