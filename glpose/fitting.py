@@ -388,9 +388,9 @@ SWEEP_TURNS = tuple(2 * np.pi * k / 12 for k in range(1, 12))  # its torso turne
 SWEEP_PRESELECT = 10  # ... each torso's arms screened and this many per arm scored, then
 # each torso with both arms at their best (Fitter._limbs_paired), ...
 SWEEP_COMPASS = 500  # ... the fittest polished by a compass of at most this many evaluations,
-SWEEP_MIN = (len(SWEEP_TURNS) + 1) * (2 * SWEEP_PRESELECT + 2) - 1 + 100  # ... where the
-# budget holds its screens (each torso's arms, each turned torso itself, each torso's pair)
-# and 100 of compass
+SWEEP_MIN = ((len(SWEEP_TURNS) + 1) * 2 * SWEEP_PRESELECT + len(SWEEP_TURNS)
+             + len(SWEEP_TURNS) + 1 + 100)  # ... where the budget holds its screens (each
+# torso's arms, each turned torso itself, each torso's pair) and 100 of compass
 CLAVICLE_GRID = 6  # a fit that is not poor (Fitter.polish): each clavicle over a grid of this
 # many values of each DOF, the arm below it held, ...
 POLISH_COMPASS = 300  # ... then a compass of at most this many evaluations from its best
