@@ -123,6 +123,42 @@ RESIDUAL_OPEN_PX = 6.0
 DOUBTFUL_RESIDUAL_SHARE = 0.005
 
 
+# An arm the silhouettes barely place (Fitter.arm_slack): the fitted arm moved so that the
+# farthest of its shoulder, elbow and wrist goes ARM_PROBE_MM away, along each of
+# ARM_PROBE_MOVES fixed directions of its clavicle's, shoulder's and elbow's DOF, and the
+# cheapest of those poses' XOR costs set against the fit's: its rise over the fit's cost is the
+# arm's *slack*. A good fit's arms are pinned by the outlines (median slack 0.38 on
+# benchmarks/random_rigs.py seeds 12-21); an arm whose silhouette a pose 60-100 mm away
+# explains about as well is not, and those are the near misses the outline rules miss. Below
+# DOUBTFUL_ARM_SLACK a fit the poor rules pass is doubtful: a warning only, measured on the
+# final pose, after every step that acts on a doubt. Chosen on the 500 fits of seeds 12-21
+# (2026-12-25): with the rules above the warning then marks 27 of the 28 failures (24 without)
+# and 18 of the 472 good fits (15 without), flat from 0.08 to 0.13; 24 moves an arm in place of
+# 64 missed more (25 of 28 at 0.10-0.15: the cheapest of few directions is a noisy figure).
+# On seeds 22 and 23 (fitted before the rule was chosen): 7 of 10 failures (6 without), 8 of
+# the 90 good fits (5 without). ARCHITECTURE.md, "The arms' slack".
+ARM_PROBE_MM = 80.0
+ARM_PROBE_MOVES = 64
+DOUBTFUL_ARM_SLACK = 0.10
+
+
+def with_arm_slack(quality, slack):
+    """``quality`` (:func:`quality_report`) with each arm's slack (``slack``: arm name ->
+    the relative cost rise of its cheapest probe move, :data:`DOUBTFUL_ARM_SLACK`) as
+    ``arm_slack``, and a doubt for every arm below :data:`DOUBTFUL_ARM_SLACK` in a fit that
+    is not poor. Returns a new dict."""
+    out = {**quality, "arm_slack": {k: float(v) for k, v in slack.items()},
+           "doubts": list(quality.get("doubts", []))}
+    if not out.get("poor"):
+        for arm, v in slack.items():
+            if v < DOUBTFUL_ARM_SLACK:
+                out["doubts"].append(
+                    f"the {arm} arm moved {ARM_PROBE_MM:.0f} mm costs only {v:.0%} more: "
+                    "the silhouettes barely place it")
+        out["doubtful"] = bool(out["doubts"])
+    return out
+
+
 # Outline pixels (a pixel with one of its 8 neighbours outside) per unit length of an edge
 # at angle t are |cos t| + |sin t|, 4 / pi on average over the angles: a length per pixel of pi / 4.
 OUTLINE_PIXEL_LENGTH = np.pi / 4

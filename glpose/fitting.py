@@ -18,7 +18,15 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .body import ALL_PARTS, JOINT_INDEX, PART_NAMES, descends
-from .fitness import get_fitness, quality_report, residual_pieces
+from .fitness import (
+    ARM_PROBE_MM,
+    ARM_PROBE_MOVES,
+    get_fitness,
+    quality_report,
+    residual_pieces,
+    with_arm_slack,
+    xor,
+)
 from .hull import SilhouetteTest
 from .optimisers import PSOOptimiser
 from .pso import PSOResult, run_swarms_batched
@@ -259,6 +267,13 @@ _ARM_CHAINS = ((("alpha2", "gamma2"), ("alpha3", "gamma3", "beta3", "alpha4"),
                 ("l_elbow", "l_wrist")),
                (("alpha5", "gamma5"), ("alpha6", "gamma6", "beta6", "alpha7"),
                 ("r_elbow", "r_wrist")))
+# Fitter.arm_slack's moves: fixed unit directions in an arm's six DOF (its clavicle's two,
+# the shoulder's three, the elbow), drawn once from a fixed seed so that every fit is probed
+# alike, and the bisection steps that scale each to ARM_PROBE_MM.
+ARM_PROBE_DIRECTIONS = np.random.default_rng(0).normal(size=(ARM_PROBE_MOVES, 6))
+ARM_PROBE_DIRECTIONS /= np.linalg.norm(ARM_PROBE_DIRECTIONS, axis=1, keepdims=True)
+ARM_PROBE_BISECTIONS = 20
+_ARM_PROBE_JOINTS = (("l_shoulder", "l_elbow", "l_wrist"), ("r_shoulder", "r_elbow", "r_wrist"))
 _TORSO_DOFS = ("root_x", "root_y", "root_z", "alpha0", "beta0", "gamma0")
 _LEG_CHAINS = ((("alpha8", "gamma8", "beta8", "alpha9"), ("l_knee", "l_ankle")),
                (("alpha10", "gamma10", "beta10", "alpha11"), ("r_knee", "r_ankle")))
@@ -1043,6 +1058,9 @@ class Fitter:
             if fit.quality["doubtful"] and not fit.quality["poor"]:
                 fit = self.recover(fit, doubtful=True)
             fit = self.fine_compass(fit)
+        evals1 = self.evaluations
+        fit.quality = with_arm_slack(fit.quality, self.arm_slack(fit.pose))
+        fit.evaluations += self.evaluations - evals1
         return fit
 
     def recover(self, fit, doubtful=False):
@@ -1334,8 +1352,25 @@ class Fitter:
 
     def _closing_evaluations(self):
         """Evaluations kept back for a pose's final counts and its :meth:`assess` (the whole
-        body, the torso alone and the body without each other part)."""
-        return len(self.whole) + 2
+        body, the torso alone and the body without each other part), and the final pose's
+        :meth:`arm_slack`."""
+        return len(self.whole) + 2 + 1 + len(_ARM_CHAINS) * ARM_PROBE_MOVES
+
+    def arm_slack(self, pose):
+        """How firmly the silhouettes place each arm of ``pose`` (D,) (beyond the paper): the
+        poses of :func:`arm_probe_poses` and ``pose`` itself scored in one batch of 1 + 2 x
+        :data:`ARM_PROBE_MOVES` evaluations on :attr:`evaluator` by their whole-body XOR
+        costs (:func:`glpose.fitness.xor`, whatever the Fitter's fitness), and each arm's
+        cheapest set against the pose's: ``min / cost - 1``. Returns ``{"left": ...,
+        "right": ...}``, for :func:`glpose.fitness.with_arm_slack`."""
+        moved = arm_probe_poses(self.model, pose)
+        with self._fidelity(False):
+            _, (m, o) = self.costs_batch([(np.concatenate([pose[None], *moved]), self.whole)],
+                                         counts=True)
+        cost = xor(m, o, self.evaluator.observed_pixels)
+        cheapest = cost[1:].reshape(len(moved), -1).min(axis=1)
+        return {side: float(c / max(cost[0], 1e-12) - 1.0)
+                for side, c in zip(("left", "right"), cheapest)}
 
     def _limb_screen(self, pose, cost, limbs, left, preselect=LIMB_PRESELECT, torsos=(),
                      pairs=False):
@@ -1626,6 +1661,35 @@ def hold_joints(model, poses, joints, target, dofs, bounds, iterations=3, step=1
 _MIRRORED_DOFS = tuple(zip(_ARM_CHAINS[0][0] + _ARM_CHAINS[0][1],
                            _ARM_CHAINS[1][0] + _ARM_CHAINS[1][1])) + tuple(
     zip(_LEG_CHAINS[0][0], _LEG_CHAINS[1][0]))
+
+
+def arm_probe_poses(model, pose):
+    """For each arm of ``pose`` (D,) (left, right), the :data:`ARM_PROBE_MOVES` poses
+    (Fitter.arm_slack's probe): the arm moved along each of :data:`ARM_PROBE_DIRECTIONS` in
+    its clavicle's, shoulder's and elbow's DOF, scaled by bisection on the forward kinematics
+    (at most a quarter turn) so that the farthest of its shoulder, elbow and wrist goes
+    :data:`glpose.fitness.ARM_PROBE_MM` from where it was; the rest of the body where it was.
+    Returns a list of two (ARM_PROBE_MOVES, D) arrays."""
+    pose = np.asarray(pose, np.float64)
+    J0 = model.joint_positions(pose[None])[0]
+    out = []
+    for (clavicle, arm, _), joints in zip(_ARM_CHAINS, _ARM_PROBE_JOINTS):
+        dofs = [DOF_INDEX[d] for d in clavicle + arm]
+        idx = [JOINT_INDEX[j] for j in joints]
+
+        def moved(scale):
+            trial = np.repeat(pose[None], ARM_PROBE_MOVES, axis=0)
+            trial[:, dofs] += scale[:, None] * ARM_PROBE_DIRECTIONS
+            return trial
+
+        lo, hi = np.zeros(ARM_PROBE_MOVES), np.full(ARM_PROBE_MOVES, np.pi / 2)
+        for _ in range(ARM_PROBE_BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            away = model.joint_positions(moved(mid))[:, idx] - J0[idx]
+            near = np.linalg.norm(away, axis=-1).max(axis=1) < ARM_PROBE_MM / 1000.0
+            lo, hi = np.where(near, mid, lo), np.where(near, hi, mid)
+        out.append(moved(hi))
+    return out
 
 
 def turned_round(model, pose, bounds, turn=np.pi):

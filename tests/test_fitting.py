@@ -1169,6 +1169,52 @@ def test_assess_finds_the_piece_a_bent_forearm_leaves(gl_session, model, rig, tr
     assert bad["poor"] or bad["doubtful"]
 
 
+def test_the_arm_probe_moves_one_arm_its_distance_and_nothing_else(model, truth):
+    """arm_probe_poses: each move carries the farthest of its arm's shoulder, elbow and wrist
+    ARM_PROBE_MM away, leaves every other joint where it was, and the moves differ."""
+    from glpose.fitness import ARM_PROBE_MM
+    from glpose.fitting import ARM_PROBE_MOVES, arm_probe_poses
+
+    J0 = model.joint_positions(truth.vector)
+    probes = arm_probe_poses(model, truth.vector)
+    assert [p.shape for p in probes] == [(ARM_PROBE_MOVES, len(DOF_NAMES))] * 2
+    for side, moved in zip("lr", probes):
+        away = 1000 * np.linalg.norm(model.joint_positions(moved) - J0, axis=-1)  # mm
+        arm = [JOINT_INDEX[f"{side}_{j}"] for j in ("shoulder", "elbow", "wrist")]
+        assert np.allclose(away[:, arm].max(axis=1), ARM_PROBE_MM, atol=0.1)
+        rest = [j for j in range(away.shape[1]) if j not in arm]
+        assert away[:, rest].max() < 1e-6
+        assert len(np.unique(np.round(moved, 6), axis=0)) == ARM_PROBE_MOVES
+
+
+def test_an_arm_one_camera_cannot_place_in_depth_has_little_slack(gl_session, model, rig, truth):
+    """Fitter.arm_slack: in the studio's four cameras the true pose's arms are pinned (a move
+    of ARM_PROBE_MM costs far more than DOUBTFUL_ARM_SLACK); seen by one camera alone, the
+    right arm can move along that camera's rays at little cost, and with_arm_slack makes the
+    fit doubtful, naming that arm (a poor fit stays poor, with no doubt added)."""
+    from glpose.calibration import Rig
+    from glpose.fitness import DOUBTFUL_ARM_SLACK, with_arm_slack
+
+    masks = render(gl_session, model, rig, truth.vector)[0]
+    bounds = search_bounds(rig, masks, model)
+    slack = {}
+    for cams in ((0, 1, 2, 3), (1,)):
+        with Evaluator(model, Rig([rig[c] for c in cams], rig.up), scale=0.5,
+                       ctx=gl_session) as ev:
+            ev.set_observed([masks[c] for c in cams])
+            fitter = Fitter(ev, model, bounds, seed=0)
+            slack[cams] = fitter.arm_slack(truth.vector)
+            quality = fitter.assess(truth.vector)
+    assert min(slack[0, 1, 2, 3].values()) > 3 * DOUBTFUL_ARM_SLACK, slack
+    assert slack[1,]["right"] < DOUBTFUL_ARM_SLACK < slack[1,]["left"], slack
+    assert not quality["doubtful"] and not quality["poor"]  # the outlines alone see nothing
+    judged = with_arm_slack(quality, slack[1,])
+    assert judged["doubtful"] and len(judged["doubts"]) == 1 and "right arm" in judged["doubts"][0]
+    assert judged["arm_slack"] == slack[1,] and "arm_slack" not in quality
+    poor = with_arm_slack({**quality, "poor": True, "reasons": ["x"]}, slack[1,])
+    assert poor["poor"] and not poor["doubtful"] and poor["doubts"] == []
+
+
 def test_a_fit_facing_backwards_is_turned_round(gl_session, model, rig, truth):
     """turned_round turns the torso half round with each limb where the other side's was and
     the head top where it was; recover() tries it first on a poor fit, and a fit facing
