@@ -302,6 +302,8 @@ def main():
         rows.append(row)
         flag = "" if quality is None else f" quality {quality['score']:.3f}" + (
             f" piece {quality['residual_share']:.1%}" if "residual_share" in quality else "") + (
+            f" slack {min(quality['arm_slack'].values()):.2f}" if "arm_slack" in quality
+            else "") + (
             " POOR" if quality["poor"] else " doubtful" if quality.get("doubtful") else "")
         print(f"pose {i:3d}{f' repeat {repeat}' if args.repeats > 1 else ''} {family:<17} "
               f"{len(rig)} cams: MPJPE {error:6.1f} mm, worst "
