@@ -135,18 +135,20 @@ DOUBTFUL_RESIDUAL_SHARE = 0.005
 # (2026-12-25): with the rules above the warning then marks 27 of the 28 failures (24 without)
 # and 18 of the 472 good fits (15 without), flat from 0.08 to 0.13; 24 moves an arm in place of
 # 64 missed more (25 of 28 at 0.10-0.15: the cheapest of few directions is a noisy figure).
-# On seeds 22 and 23 (fitted before the rule was chosen): 7 of 10 failures (6 without), 8 of
-# the 90 good fits (5 without). ARCHITECTURE.md, "The arms' slack".
+# On seeds 22 and 23 (recorded fits, looked at while probes were compared): 7 of 10 failures
+# (6 without), 8 of the 90 good fits (5 without); on seeds 24 and 25, fitted after the rule was
+# chosen: 11 of 13 failures (6 of 12 without), 4 of 87 good fits. ARCHITECTURE.md, "The arms'
+# slack".
 ARM_PROBE_MM = 80.0
 ARM_PROBE_MOVES = 64
 DOUBTFUL_ARM_SLACK = 0.10
 
 
 def with_arm_slack(quality, slack):
-    """``quality`` (:func:`quality_report`) with each arm's slack (``slack``: arm name ->
-    the relative cost rise of its cheapest probe move, :data:`DOUBTFUL_ARM_SLACK`) as
-    ``arm_slack``, and a doubt for every arm below :data:`DOUBTFUL_ARM_SLACK` in a fit that
-    is not poor. Returns a new dict."""
+    """``quality`` (:func:`quality_report`) with ``slack`` (arm name -> the cost rise of that
+    arm's cheapest probe move over the fit's cost: ``Fitter.arm_slack``) as ``arm_slack``,
+    and a doubt for every arm below :data:`DOUBTFUL_ARM_SLACK` in a fit that is not poor.
+    Returns a new dict."""
     out = {**quality, "arm_slack": {k: float(v) for k, v in slack.items()},
            "doubts": list(quality.get("doubts", []))}
     if not out.get("poor"):
