@@ -274,6 +274,7 @@ ARM_PROBE_DIRECTIONS = np.random.default_rng(0).normal(size=(ARM_PROBE_MOVES, 6)
 ARM_PROBE_DIRECTIONS /= np.linalg.norm(ARM_PROBE_DIRECTIONS, axis=1, keepdims=True)
 ARM_PROBE_BISECTIONS = 20
 _ARM_PROBE_JOINTS = (("l_shoulder", "l_elbow", "l_wrist"), ("r_shoulder", "r_elbow", "r_wrist"))
+_ARM_PROBE_SIZE = 1 + len(_ARM_PROBE_JOINTS) * ARM_PROBE_MOVES  # the fit and every move
 _TORSO_DOFS = ("root_x", "root_y", "root_z", "alpha0", "beta0", "gamma0")
 _LEG_CHAINS = ((("alpha8", "gamma8", "beta8", "alpha9"), ("l_knee", "l_ankle")),
                (("alpha10", "gamma10", "beta10", "alpha11"), ("r_knee", "r_ankle")))
@@ -1058,9 +1059,10 @@ class Fitter:
             if fit.quality["doubtful"] and not fit.quality["poor"]:
                 fit = self.recover(fit, doubtful=True)
             fit = self.fine_compass(fit)
-        evals1 = self.evaluations
-        fit.quality = with_arm_slack(fit.quality, self.arm_slack(fit.pose))
-        fit.evaluations += self.evaluations - evals1
+        if self._probe_kept_back or self._fit_budget() - fit.evaluations >= _ARM_PROBE_SIZE:
+            evals1 = self.evaluations
+            fit.quality = with_arm_slack(fit.quality, self.arm_slack(fit.pose))
+            fit.evaluations += self.evaluations - evals1
         return fit
 
     def recover(self, fit, doubtful=False):
@@ -1352,9 +1354,18 @@ class Fitter:
 
     def _closing_evaluations(self):
         """Evaluations kept back for a pose's final counts and its :meth:`assess` (the whole
-        body, the torso alone and the body without each other part), and the final pose's
-        :meth:`arm_slack`."""
-        return len(self.whole) + 2 + 1 + len(_ARM_CHAINS) * ARM_PROBE_MOVES
+        body, the torso alone and the body without each other part), and, where
+        :attr:`_probe_kept_back`, the final pose's :meth:`arm_slack`."""
+        return len(self.whole) + 2 + (_ARM_PROBE_SIZE if self._probe_kept_back else 0)
+
+    @property
+    def _probe_kept_back(self):
+        """Whether the search keeps :meth:`arm_slack`'s evaluations back, so that every fit
+        is probed: the upper body's. The seated body's fits spend their whole budget where
+        they are poor (on the Utrecht recording, every frame), and 129 evaluations fewer for
+        the search moved the README's track from 110 to 614 mm (the first frame turned
+        round); it probes only where the budget has the room left."""
+        return not self.model.skeleton.has_legs
 
     def arm_slack(self, pose):
         """How firmly the silhouettes place each arm of ``pose`` (D,) (beyond the paper): the

@@ -1215,6 +1215,44 @@ def test_an_arm_one_camera_cannot_place_in_depth_has_little_slack(gl_session, mo
     assert poor["poor"] and not poor["doubtful"] and poor["doubts"] == []
 
 
+@pytest.mark.parametrize("body", ["upper", "seated"])
+def test_the_upper_body_keeps_the_probe_back_and_the_seated_body_probes_with_room_left(
+        model, truth, body, monkeypatch):
+    """Fitter._attempt: the upper body's search stops short of the budget by the probe's
+    evaluations (1 + 2 x ARM_PROBE_MOVES) and every fit is probed; the seated body's search
+    may spend them, and its fit is probed only where the budget still holds the probe."""
+    from glpose.fitting import ARM_PROBE_MOVES, SEATED_FIT_BUDGET, FitResult
+
+    seated = body == "seated"
+    if seated:
+        model = BodyModel(up=model.up, body="seated", max_level=1)
+    budget, probe = (SEATED_FIT_BUDGET if seated else FIT_BUDGET), 1 + 2 * ARM_PROBE_MOVES
+    closing = len(model.part_names) + 2 + (0 if seated else probe)
+    seen = {}
+
+    def run_stages(self, stages, start_pose, batched=True, fitted=()):
+        seen["limit"] = self.compass_limit
+        self.evaluations += seen["spend"]
+        return FitResult(np.zeros(model.n_dof), 0.5, evaluations=seen["spend"])
+
+    def arm_slack(self, pose):
+        self.evaluations += probe
+        return {"left": 0.5, "right": 0.05}
+
+    monkeypatch.setattr(Fitter, "run_stages", run_stages)
+    monkeypatch.setattr(Fitter, "arm_slack", arm_slack)
+    monkeypatch.setattr(Fitter, "assess", lambda self, pose: {
+        "poor": False, "doubtful": False, "doubts": [], "reasons": []})
+    bounds = np.stack([np.full(model.n_dof, -1.0), np.full(model.n_dof, 1.0)])
+    for spend, probed in ((budget - closing, not seated), (budget - closing - probe, True)):
+        fitter = Fitter(None, model, bounds, restart_budget=0)
+        seen["spend"] = spend
+        fit = fitter._attempt((), None, True)
+        assert seen["limit"] == budget - closing
+        assert ("arm_slack" in fit.quality) == probed and fit.quality["doubtful"] == probed
+        assert fit.evaluations == fitter.evaluations <= budget
+
+
 def test_a_fit_facing_backwards_is_turned_round(gl_session, model, rig, truth):
     """turned_round turns the torso half round with each limb where the other side's was and
     the head top where it was; recover() tries it first on a poor fit, and a fit facing
