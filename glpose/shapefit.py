@@ -14,6 +14,9 @@ poses of several frames by alternation:
    the frames' whole-body costs (``xor`` by default, which penalises a model too large as much
    as one too small; eq. 9's overlap alone would grow it without bound). The step starts
    with the overall size (one factor on every segment, poses held), then the proportions.
+3. after the last round, the coupled step (:meth:`ShapeEstimator.couple`): the shoulder
+   width and the limbs' lengths, whose change the held poses of step 2 absorb, moved with
+   every frame's pose polished again for each candidate.
 
 Several frames with different poses separate what one frame cannot (an upper arm from the
 forearm of a straight arm). Every candidate shape is drawn with the frame evaluators' skin
@@ -85,6 +88,20 @@ OUTLIER_RATIO = 1.5  # a frame whose cost exceeds this times the median sits out
 # A later round's pose step, around the last pose, per body.
 POSE_REFINE = {"upper": REFINEMENT + (COMBINED_STEP,),
                "seated": SEATED_REFINEMENT + (SEATED_COMBINED_STEP,)}
+# The coupled step (ShapeEstimator.couple), after the last round: the shape DOF whose change the
+# held poses absorb (a shoulder width against the clavicle angles, an upper arm against the
+# forearm, a thigh against the shank), each moved by a share of its value, every frame's pose
+# held and then polished by a compass of at most COUPLED_COMPASS evaluations, the move kept
+# where the frames' mean cost falls; the steps halve from COUPLED_STEP to COUPLED_MIN_STEP.
+# The upper body's only: on the seated body it took the README's Utrecht track from 110 and
+# 176 mm (seeds 0, 1) to 179 and 199 mm, the forearm to its bound (0.42 m; the hand reference's
+# 0.33-0.38 m), and left the synthetic seated subject's shank 9.5 % long (11 % without), so the
+# seated body keeps the alternation alone (ARCHITECTURE.md, "The subject's shape").
+COUPLED_DOF = {"upper": ("shoulder_width", "upper_arm_length", "forearm_length"),
+               "seated": ()}
+COUPLED_STEP = 0.04
+COUPLED_MIN_STEP = 0.01
+COUPLED_COMPASS = 300
 # A shape step holds every joint of the body as close as it can to where the last pose step
 # put it, re-solved by all its DOF (ShapeEstimator.held_poses; least squares: a segment that
 # grows, grows about its middle).
@@ -303,6 +320,73 @@ class ShapeEstimator:
         held = self.held_poses(self.model.reshaped(best), poses, targets)
         return best, held, float(swarm.gbest_cost)
 
+    def couple(self, shape, poses, frames=None):
+        """The coupled step (beyond the paper): a compass over the body's :data:`COUPLED_DOF` of
+        ``shape`` in which every candidate's poses are fitted again, not only held.
+
+        Where the body names none (the seated body's), the shape, the poses and their
+        costs as they are.
+
+        The shape step scores a candidate with the poses (F, D) held where the last pose
+        step put the joints (:meth:`held_poses`), and those joints were placed with the old
+        shape: a shoulder width, an upper arm or a thigh that should grow is held back by
+        the clavicles, the elbows and the knees of poses fitted without it, and the
+        alternation stops short of the truth (a subject of the tests, shoulders x1.1, upper
+        arms x1.12, forearms x0.9: after four rounds and after eight alike, the shoulders
+        7 % narrow and the forearms 4 % long, at a mean cost 2 % above the truth's with
+        poses fitted to it). Here each candidate, a DOF the body's :data:`COUPLED_DOF`
+        names moved by ``+-step`` of its value (within :data:`SHAPE_BOUNDS`), has each
+        frame's pose held and then polished by a compass of at most
+        :data:`COUPLED_COMPASS` evaluations (:meth:`glpose.fitting.Fitter.run_stages`);
+        the best candidate that lowers the mean
+        cost is kept, with its poses, and where none does the step halves, from
+        :data:`COUPLED_STEP` to :data:`COUPLED_MIN_STEP`. The shape's own poses are
+        polished by the same compass first, so that a candidate is not preferred for its
+        compass alone. ``frames`` (bool (F,) or indices) picks the frames ``poses`` belong
+        to. Returns the shape, the poses and their costs (F,)."""
+        index = np.arange(len(self.frames))[slice(None) if frames is None else frames]
+        bounds = shape_bounds(self.names)
+        moved = [self.names.index(n) for n in COUPLED_DOF[self.model.body]]
+        if not moved:
+            return shape, poses, self.frame_costs(shape_vector(shape, self.names), poses,
+                                                  frames=frames)[0]
+
+        def polished(x, poses):
+            view = self.model.reshaped(shape_from_vector(x, self.model.shape, self.names))
+            held = self.held_poses(view, poses, targets)
+            out = []
+            for k, f in enumerate(index):
+                fitter = self._fitter(f, view, seed=[self.seed, f])
+                out.append(fitter.run_stages((replace(fitter.compass,
+                                                      budget=COUPLED_COMPASS),), held[k]))
+                self.evaluations += fitter.evaluations
+            return np.array([r.pose for r in out]), np.array([r.cost for r in out])
+
+        x = shape_vector(shape, self.names)
+        targets = self.model.reshaped(shape).joint_positions(poses)
+        poses, costs = polished(x, poses)
+        step = COUPLED_STEP
+        while step >= COUPLED_MIN_STEP:
+            targets = self.model.reshaped(
+                shape_from_vector(x, self.model.shape, self.names)).joint_positions(poses)
+            best = None
+            for k in moved:
+                for sign in (1.0, -1.0):
+                    y = x.copy()
+                    y[k] = np.clip(x[k] * (1.0 + sign * step), *bounds[:, k])
+                    if y[k] == x[k]:
+                        continue
+                    p, c = polished(y, poses)
+                    if c.mean() < costs.mean() and (best is None or c.mean() < best[2].mean()):
+                        best = (y, p, c)
+            if self.progress is not None:
+                self.progress("coupled shape", 0, float(costs.mean()), step, self.evaluations)
+            if best is None:
+                step /= 2.0
+            else:
+                x, poses, costs = best
+        return shape_from_vector(x, self.model.shape, self.names), poses, costs
+
     def _minimise(self, swarm, cost, name):
         """Run ``swarm`` (:class:`glpose.pso.PSO`) on ``cost(X (P, d)) -> (P,)`` to its end,
         reporting each iteration to the progress callback as stage ``name``."""
@@ -315,9 +399,10 @@ class ShapeEstimator:
     # --- the alternation -------------------------------------------------------------
     def steps(self, rounds=ROUNDS):
         """The steps :meth:`run` counts on the progress bar: one per frame's pose fit in each
-        of the ``rounds + 1`` pose steps, and the two PSOs of each shape step (the overall
-        size, then the proportions)."""
-        return len(self.frames) * (rounds + 1) + 2 * rounds
+        of the ``rounds + 1`` pose steps, the two PSOs of each shape step (the overall
+        size, then the proportions) and, where the body has one, the coupled step
+        (:meth:`couple`)."""
+        return len(self.frames) * (rounds + 1) + 2 * rounds + bool(COUPLED_DOF[self.model.body])
 
     def run(self, start=None, rounds=ROUNDS):
         """Alternate the two steps ``rounds`` times from ``start`` (default the model's shape;
@@ -343,6 +428,11 @@ class ShapeEstimator:
             fresh = ~used | (r in FRESH_ROUNDS)  # a failed frame is fitted from scratch again
             poses, costs = self.fit_poses(shape, previous=poses, fresh=fresh, round_index=r)
             records.append(_record(r, "poses", costs, shape))
+        if COUPLED_DOF[self.model.body]:
+            used = outlier_free(costs)
+            shape, poses[used], costs[used] = self.couple(shape, poses[used], frames=used)
+            records.append(_record(rounds, "coupled", costs, shape, used))
+            self._steps.update()
         return ShapeFit(shape, poses, float(costs[outlier_free(costs)].mean()), records,
                         self.evaluations - evals0, time.perf_counter() - t0)
 

@@ -14,6 +14,7 @@ from glpose.resources import asset_path
 from glpose.segment import save_masks
 from glpose.shape import SubjectShape
 from glpose.shapefit import (
+    COUPLED_DOF,
     LEG_SHAPE_DOF,
     SHAPE_DOF,
     ShapeEstimator,
@@ -94,8 +95,9 @@ def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
     lengths' median ratio to the truth within 9 % (from 13 % too small; seeds 1-4 gave
     0.1-8.0 %, the spread of a seeded path over numerically equivalent evaluators), the torso
     within 6 %, and a mean cost less than half that of the poses fitted with the default
-    shape. It does not reach the 5 % per segment of the issue: the upper arm / forearm split
-    and the shoulder width stay off by up to 15 %."""
+    shape. With the coupled step (seed 1) the upper arm, the forearm and the shoulder width
+    come within 2.4 % (without it the forearm was 18 % short, the shoulders 13 % narrow); the
+    neck, which it does not move, stays 7 % short."""
     every = [f for f in SubjectShape().to_dict() if f != "shoulder_drop"]
     truth = scaled(SubjectShape(), {f: 1.15 for f in every})
     _, frames = subject_frames(rig, truth, 2)
@@ -108,7 +110,46 @@ def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
     first, last = fit.rounds[0], fit.rounds[-1]
     assert last["cost"] < 0.5 * first["cost"], fit.rounds
     assert fit.poses.shape == (2, 20) and fit.evaluations > 0
-    assert [r["step"] for r in fit.rounds] == ["poses", "shape", "poses", "shape", "poses"]
+    assert [r["step"] for r in fit.rounds] == ["poses", "shape", "poses", "shape", "poses",
+                                               "coupled"]
+
+
+@pytest.mark.slow  # about 4 minutes on 2 cores: run with --runslow
+def test_a_subject_of_other_proportions_gets_every_length_within_five_per_cent(gl_session, rig):
+    """The issue's target for synthetic subjects: shoulders x1.1, upper arms x1.12, forearms
+    x0.9 and the torso x1.05, five frames at half the resolution, two rounds. Measured (seed
+    1): every length of LENGTHS and the shoulder width within 3.3 % (without the coupled step
+    the shoulders were 7.6 % narrow, the forearms 5.5 % long, the upper arms 3.9 % short)."""
+    truth = scaled(SubjectShape(), {"upper_arm_length": 1.12, "forearm_length": 0.9,
+                                    "shoulder_width": 1.1, "torso_length": 1.05})
+    _, frames = subject_frames(rig, truth, 5)
+    model = BodyModel(up=rig.up, max_level=1)
+    with ShapeEstimator(model, rig, frames, scale=0.5, ctx=gl_session, seed=1) as est:
+        fit = est.run(rounds=2)
+    ratios = {n: getattr(fit.shape, n) / getattr(truth, n)
+              for n in LENGTHS + ("shoulder_width",)}
+    assert all(abs(r - 1) < 0.05 for r in ratios.values()), ratios
+
+
+def test_the_coupled_step_moves_what_the_held_poses_hold_back(gl_session, rig):
+    """ShapeEstimator.couple: from poses fitted with shoulders 8 % too narrow and forearms 6 %
+    too long (a wrong shape the held poses of the shape step keep), each candidate's poses
+    polished again takes the shoulders and forearms most of the way to the truth, at a lower
+    mean cost, and never moves what COUPLED_DOF does not name."""
+    truth = scaled(SubjectShape(), {"upper_arm_length": 1.1, "forearm_length": 0.92,
+                                    "shoulder_width": 1.08})
+    true_poses, frames = subject_frames(rig, truth, 2)
+    wrong = scaled(truth, {"shoulder_width": 0.92, "forearm_length": 1.06})
+    model = BodyModel(up=rig.up, max_level=1)
+    with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, seed=1) as est:
+        poses, before = est.fit_poses(wrong, previous=true_poses, fresh=False)
+        shape, after_poses, after = est.couple(wrong, poses)
+    for name in ("shoulder_width", "forearm_length"):
+        start, end = (abs(getattr(s, name) / getattr(truth, name) - 1) for s in (wrong, shape))
+        assert end < 0.5 * start and end < 0.04, (name, start, end)
+    assert after.mean() < before.mean() and after_poses.shape == poses.shape
+    assert all(getattr(shape, n) == getattr(wrong, n) for n in SHAPE_DOF
+               if n not in COUPLED_DOF["upper"])
 
 
 @pytest.mark.slow  # about 3 minutes on 2 cores: run with --runslow
@@ -179,7 +220,7 @@ def test_shape_command_writes_a_shape_file_that_fit_and_track_read(gl_session, r
     record = json.loads(report.read_text())
     assert record["frames"] == [0, 5] and len(record["pose_vectors"]) == 2
     assert record["shape"] == shape.to_dict()
-    assert [r["step"] for r in record["rounds"]] == ["poses", "shape", "poses"]
+    assert [r["step"] for r in record["rounds"]] == ["poses", "shape", "poses", "coupled"]
     before = out.read_bytes()
     assert main(argv) == 2  # an existing shape file is not replaced without --overwrite
     assert out.read_bytes() == before
