@@ -338,9 +338,9 @@ class ShapeEstimator:
         names moved by ``+-step`` of its value (within :data:`SHAPE_BOUNDS`), has each
         frame's pose held and then polished by a compass of at most
         :data:`COUPLED_COMPASS` evaluations (:meth:`glpose.fitting.Fitter.run_stages`);
-        the best candidate that lowers the mean
-        cost is kept, with its poses, and where none does the step halves, from
-        :data:`COUPLED_STEP` to :data:`COUPLED_MIN_STEP`. The shape's own poses are
+        the best candidate that lowers the mean cost is kept, with its poses, and where
+        none does the step halves, from :data:`COUPLED_STEP` to :data:`COUPLED_MIN_STEP`.
+        The shape's own poses are
         polished by the same compass first, so that a candidate is not preferred for its
         compass alone. ``frames`` (bool (F,) or indices) picks the frames ``poses`` belong
         to. Returns the shape, the poses and their costs (F,)."""
