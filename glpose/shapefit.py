@@ -94,7 +94,7 @@ POSE_REFINE = {"upper": REFINEMENT + (COMBINED_STEP,),
 # held and then polished by a compass of at most COUPLED_COMPASS evaluations, the move kept
 # where the frames' mean cost falls; the steps halve from COUPLED_STEP to COUPLED_MIN_STEP.
 # The upper body's only: on the seated body it took the README's Utrecht track from 110 and
-# 176 mm (seeds 0, 1) to 179 and 199 mm, the forearm to its bound (0.42 m; the hand reference's
+# 173 mm (seeds 0, 1) to 179 and 199 mm, the forearm to its bound (0.42 m; the hand reference's
 # 0.33-0.38 m), and left the synthetic seated subject's shank 9.5 % long (11 % without), so the
 # seated body keeps the alternation alone (ARCHITECTURE.md, "The subject's shape").
 COUPLED_DOF = {"upper": ("shoulder_width", "upper_arm_length", "forearm_length"),
