@@ -351,24 +351,25 @@ class ShapeEstimator:
             return shape, poses, self.frame_costs(shape_vector(shape, self.names), poses,
                                                   frames=frames)[0]
 
-        def polished(x, poses):
-            view = self.model.reshaped(shape_from_vector(x, self.model.shape, self.names))
-            held = self.held_poses(view, poses, targets)
+        def view(x):
+            return self.model.reshaped(shape_from_vector(x, self.model.shape, self.names))
+
+        def polished(x, poses, targets):  # poses held at targets for shape x, then polished
+            drawn = view(x)
+            held = self.held_poses(drawn, poses, targets)
             out = []
             for k, f in enumerate(index):
-                fitter = self._fitter(f, view, seed=[self.seed, f])
+                fitter = self._fitter(f, drawn, seed=[self.seed, f])
                 out.append(fitter.run_stages((replace(fitter.compass,
                                                       budget=COUPLED_COMPASS),), held[k]))
                 self.evaluations += fitter.evaluations
             return np.array([r.pose for r in out]), np.array([r.cost for r in out])
 
         x = shape_vector(shape, self.names)
-        targets = self.model.reshaped(shape).joint_positions(poses)
-        poses, costs = polished(x, poses)
+        poses, costs = polished(x, poses, self.model.reshaped(shape).joint_positions(poses))
+        targets = view(x).joint_positions(poses)  # where the kept poses put the joints
         step = COUPLED_STEP
         while step >= COUPLED_MIN_STEP:
-            targets = self.model.reshaped(
-                shape_from_vector(x, self.model.shape, self.names)).joint_positions(poses)
             best = None
             for k in moved:
                 for sign in (1.0, -1.0):
@@ -376,7 +377,7 @@ class ShapeEstimator:
                     y[k] = np.clip(x[k] * (1.0 + sign * step), *bounds[:, k])
                     if y[k] == x[k]:
                         continue
-                    p, c = polished(y, poses)
+                    p, c = polished(y, poses, targets)
                     if c.mean() < costs.mean() and (best is None or c.mean() < best[2].mean()):
                         best = (y, p, c)
             if self.progress is not None:
@@ -385,6 +386,7 @@ class ShapeEstimator:
                 step /= 2.0
             else:
                 x, poses, costs = best
+                targets = view(x).joint_positions(poses)
         return shape_from_vector(x, self.model.shape, self.names), poses, costs
 
     def _minimise(self, swarm, cost, name):
@@ -402,7 +404,13 @@ class ShapeEstimator:
         of the ``rounds + 1`` pose steps, the two PSOs of each shape step (the overall
         size, then the proportions) and, where the body has one, the coupled step
         (:meth:`couple`)."""
-        return len(self.frames) * (rounds + 1) + 2 * rounds + bool(COUPLED_DOF[self.model.body])
+        return len(self.frames) * (rounds + 1) + 2 * rounds + self._couples
+
+    @property
+    def _couples(self):
+        """Whether :meth:`run` ends with :meth:`couple`: the body names DOF in
+        :data:`COUPLED_DOF`."""
+        return bool(COUPLED_DOF[self.model.body])
 
     def run(self, start=None, rounds=ROUNDS):
         """Alternate the two steps ``rounds`` times from ``start`` (default the model's shape;
@@ -428,7 +436,7 @@ class ShapeEstimator:
             fresh = ~used | (r in FRESH_ROUNDS)  # a failed frame is fitted from scratch again
             poses, costs = self.fit_poses(shape, previous=poses, fresh=fresh, round_index=r)
             records.append(_record(r, "poses", costs, shape))
-        if COUPLED_DOF[self.model.body]:
+        if self._couples:
             used = outlier_free(costs)
             shape, poses[used], costs[used] = self.couple(shape, poses[used], frames=used)
             records.append(_record(rounds, "coupled", costs, shape, used))
