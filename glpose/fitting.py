@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .body import ALL_PARTS, JOINT_INDEX, PART_NAMES, descends
+from .body import ALL_PARTS, JOINT_INDEX, PART_NAMES, descends, hidden_closure
 from .fitness import (
     ARM_PROBE_MM,
     ARM_PROBE_MOVES,
@@ -28,6 +28,7 @@ from .fitness import (
     xor,
 )
 from .hull import SilhouetteTest
+from .keypoints import KEYPOINT_JOINTS, KEYPOINT_PART, KEYPOINT_WEIGHT
 from .optimisers import PSOOptimiser
 from .pso import PSOResult, run_swarms_batched
 from .skeleton import DOF_NAMES, SEATED
@@ -590,6 +591,12 @@ class Fitter:
         The same silhouettes at the cameras' own resolution
         (:meth:`glpose.evaluator.Evaluator.finer`): the last step of a fit that recovers and
         polishes (:meth:`fine_compass`) runs on it; without it there is no such step.
+    keypoints : glpose.keypoints.Keypoints, optional
+        The frame's 2-D keypoint detections (beyond the paper): every cost the fit takes is
+        then the fitness plus ``keypoint_weight`` times :meth:`glpose.keypoints.Keypoints.cost`
+        of the joints whose parts the stage shows; the quality figures stay the silhouettes'.
+    keypoint_weight : float
+        The keypoint term's weight (default :data:`glpose.keypoints.KEYPOINT_WEIGHT`).
 
     Attributes
     ----------
@@ -603,8 +610,13 @@ class Fitter:
 
     def __init__(self, evaluator, model, bounds, fitness="xor", n_particles=10, seed=0,
                  progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET,
-                 coarse=None, attempts=1, fine=None):
+                 coarse=None, attempts=1, fine=None, keypoints=None,
+                 keypoint_weight=KEYPOINT_WEIGHT):
         self.evaluator, self.model = evaluator, model
+        self.keypoints, self.keypoint_weight = keypoints, float(keypoint_weight)
+        names = model.skeleton.joint_names
+        self._keypoint_index = np.array([names.index(j) if j in names else -1
+                                         for j in KEYPOINT_JOINTS])
         self.coarse, self.fine = coarse, fine
         self._active = evaluator  # the evaluator of the stage group running now
         self.bounds = np.asarray(bounds, dtype=np.float64)
@@ -644,6 +656,8 @@ class Fitter:
         # each group (a swarm's particles) has its fixed parts drawn once (Evaluator notes)
         model_px, overlap_px = ev.evaluate_transforms(T, groups=[len(p) for p, _ in items])
         cost = self.fitness(model_px, overlap_px, ev.observed_pixels)
+        if self.keypoints is not None and self.keypoint_weight:
+            cost = cost + self.keypoint_weight * self._keypoint_costs(items)
         self.evaluations += len(cost)
         if ev is self.coarse:
             self.coarse_evaluations += len(cost)
@@ -656,6 +670,23 @@ class Fitter:
             out.append(cost[start : start + len(poses)])
             start += len(poses)
         return out
+
+    def _keypoint_costs(self, items):
+        """:meth:`glpose.keypoints.Keypoints.cost` of each (poses, visible) group's poses,
+        counting the keypoints whose :data:`~glpose.keypoints.KEYPOINT_PART` shows."""
+        parts = self.model.parts
+        out = []
+        for poses, visible in items:
+            P = self.model.joint_positions(poses).reshape(len(poses), -1, 3)
+            joints = np.where((self._keypoint_index >= 0)[None, :, None],
+                              P[:, np.maximum(self._keypoint_index, 0)], np.nan)
+            hidden = set(hidden_closure(visible, parts))
+            shown = np.array([i >= 0 and KEYPOINT_PART[j] in parts
+                              and KEYPOINT_PART[j] not in hidden
+                              for i, j in zip(self._keypoint_index, KEYPOINT_JOINTS)])
+            out.append(self.keypoints.cost(np.nan_to_num(joints), np.broadcast_to(
+                shown, joints.shape[:2])))
+        return np.concatenate(out)
 
     def _fidelity(self, coarse):
         """Within it, :meth:`costs_batch` evaluates on the :attr:`coarse` evaluator if

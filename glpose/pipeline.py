@@ -140,7 +140,7 @@ def search_bounds(rig, masks, model):
 
 def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xor",
                     particles=10, seed=0, progress=None, batched=True, bounds=None,
-                    start_pose=None, coarse=False, attempts=1):
+                    start_pose=None, coarse=False, attempts=1, keypoints=None):
     """Fit the model to observed masks already set on ``evaluator``. With ``coarse``, a
     schedule's coarse stages (:func:`glpose.fitting.coarse_stages`: ``combined`` up to its
     last compass) run on :func:`coarse_evaluator`, one subdivision level down at half the
@@ -148,7 +148,8 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     ends with a compass at the cameras' own resolution (:func:`fine_evaluator`) where the
     evaluator's scale is below 1. ``attempts``: how
     many times a fit that stays poor is fitted from scratch in all
-    (:class:`glpose.fitting.Fitter`).
+    (:class:`glpose.fitting.Fitter`). ``keypoints``: the frame's 2-D detections
+    (:class:`glpose.keypoints.Keypoints`), a cost term beside the silhouettes.
 
     Returns
     -------
@@ -164,7 +165,7 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
         fine = fine_evaluator(evaluator, masks, method, model.body)
         fitter = Fitter(evaluator, model, bounds, fitness=fitness, n_particles=particles,
                         seed=seed, progress=progress, hull=SilhouetteTest(rig, masks),
-                        coarse=second, attempts=attempts, fine=fine)
+                        coarse=second, attempts=attempts, fine=fine, keypoints=keypoints)
         fit = fitter.fit(method, start_pose=start_pose, batched=batched)
     finally:
         for other in (second, fine):

@@ -71,6 +71,7 @@ from .fileio import (
 )
 from .fitness import quality_warning
 from .gltf import write_motion_glb
+from .keypoints import Keypoints, KeypointSource, keypoint_report
 from .overlap import contact_sheet, outline_image
 from .pipeline import (
     FitOptions,
@@ -140,6 +141,7 @@ class TrackSettings(FitOptions):
     fit_shape: int = 0  # estimate the subject's shape on this many frames first (0: no)
     shape_rounds: int = ROUNDS
     export_up: str = "y"  # up axis of the motion files (glpose.export.export_rotation)
+    keypoints: str = None  # a folder of 2-D keypoint files (glpose.keypoints), or None
 
 
 # Settings a resumed run must share with the interrupted one: those that decide the fitted
@@ -148,7 +150,7 @@ RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up
                    "backdrop", "background", "frames", "no_crop", "shape", "body", "method",
                    "fitness", "ignore_masks",
                    "particles", "seed", "scale", "level", "save_masks", "fit_shape",
-                   "shape_rounds", "fps")
+                   "shape_rounds", "fps", "keypoints")
 
 
 def result_settings(settings, rig=None, shape=None, files=()):
@@ -649,6 +651,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                 refuse_existing([mask_path(settings.save_masks, c.name, index) for c in rig])
         prepare = MaskPreparation(rig, up, None if no_crop(settings) else model.shape, ignore)
         pinhole = prepare.rig
+        detections = KeypointSource(settings.keypoints, rig) if settings.keypoints else None
         undist = prepare.undistorters
         os.makedirs(out, exist_ok=True)
         if part is None:
@@ -687,12 +690,16 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                     if settings.save_masks:  # the frame in flight may have saved some masks
                         save_masks(settings.save_masks, index, masks, overwrite=overwrite,
                                    keep_identical=k == resumed)
-                    fit, counts, reinit = tracker.fit_frame(m, bounds)
+                    kp = None if detections is None else Keypoints.from_recorded(
+                        detections.frame(index), prepare)
+                    fit, counts, reinit = tracker.fit_frame(m, bounds, keypoints=kp)
+                    extra = {} if kp is None else {"keypoints": keypoint_report(kp, model,
+                                                                                fit.pose)}
                     row = result_dict(fit, model, pinhole, counts, ev.observed_pixels, "track",
                                       settings.fitness, settings.seed, settings.scale,
                                       frame=int(index), time_s=float(index / fps),
                                       reinitialised=bool(reinit),
-                                      pose_vector=[float(v) for v in fit.pose])
+                                      pose_vector=[float(v) for v in fit.pose], **extra)
                     part.append(row)
                     line = quality_warning(fit.quality)
                     if line:

@@ -141,9 +141,10 @@ class Tracker:
         self.previous_cost = float(rows[-1]["cost"])
         self.frames_done = len(rows)
 
-    def fit_frame(self, masks, global_bounds=None):
+    def fit_frame(self, masks, global_bounds=None, keypoints=None):
         """Fit one frame's masks (already undistorted, rig order); ``global_bounds`` is
-        their :func:`glpose.pipeline.search_bounds` when already known.
+        their :func:`glpose.pipeline.search_bounds` when already known, ``keypoints`` the
+        frame's 2-D detections (:class:`glpose.keypoints.Keypoints`) where there are any.
 
         Returns
         -------
@@ -160,7 +161,7 @@ class Tracker:
             t0 = time.perf_counter()
             bounds = tracking_bounds(self.previous, global_bounds)
             fitter = Fitter(self.evaluator, self.model, bounds, self.fitness, self.particles,
-                            seed, self.progress)
+                            seed, self.progress, keypoints=keypoints)
             stages = SEATED_TRACK_STAGES if self.model.skeleton.has_legs else TRACK_STAGES
             start = np.clip(self.previous, bounds[0], bounds[1])
             if self.still_rise and self.previous_cost is not None:
@@ -181,7 +182,8 @@ class Tracker:
             spent = 0
         fit, counts, _ = fit_silhouettes(self.evaluator, self.model, self.rig, masks, "combined",
                                          self.fitness, self.particles, seed, self.progress,
-                                         bounds=global_bounds, coarse=self.coarse)
+                                         bounds=global_bounds, coarse=self.coarse,
+                                         keypoints=keypoints)
         fit.evaluations += spent
         self.previous, self.previous_cost = fit.pose, float(fit.cost)
         self.reference_iou = mean_iou(*counts, self.evaluator.observed_pixels)

@@ -45,6 +45,11 @@ def add_parser(sub):
                    f"(default {SHAPE_FRAMES}) and track with it; written to DIR/shape.json")
     add_up_arg(p)
     add_fit_args(p)
+    p.add_argument("--keypoints", type=Path, metavar="DIR",
+                   help="2-D body keypoints per camera and frame as OpenPose JSON "
+                   "(DIR/<camera>/*_<frame>_keypoints.json, BODY_25 or COCO-17; e.g. from "
+                   "tools/detect_keypoints.py): a cost term beside the silhouettes that "
+                   "places the limbs silhouettes cannot")
     p.add_argument("--smooth", type=positive_float, default=0.0, metavar="HZ",
                    help="low-pass every motion output (BVH, TRC, C3D, CSV, glTF) with a "
                    "zero-phase Butterworth filter of this cutoff in Hz (e.g. 6), and write "
@@ -122,7 +127,8 @@ def settings_from_args(args):
     return TrackSettings(**source_settings(args), save_masks=args.save_masks,
                          smooth=args.smooth, fps=args.fps, meshes=args.meshes,
                          export_up=args.export_up,
-                         no_overlay=args.no_overlay, fit_shape=args.fit_shape)
+                         no_overlay=args.no_overlay, fit_shape=args.fit_shape,
+                         keypoints=args.keypoints and str(args.keypoints))
 
 
 def run(args):

@@ -1,0 +1,239 @@
+"""2-D body keypoints as a second cue beside the silhouettes (beyond the paper).
+
+Silhouettes do not place a limb that lies over the body or inside silhouette the model cannot
+explain (the Utrecht recording's horse-mask head and chair: ``docs/ARCHITECTURE.md``, "Real
+footage against a hand reference"); a 2-D keypoint detector does. glpose does not run one: any
+detector that writes OpenPose JSON serves (OpenPose, Pose2Sim's RTMPose, MMPose;
+``tools/detect_keypoints.py`` runs MediaPipe Pose in an environment of its own). This module
+reads those files, maps each detection into the fit's pinhole cameras and scores poses
+against them.
+
+Files (:func:`keypoint_files`): ``DIR/<camera>/`` (or ``DIR/<camera>_json/``, Pose2Sim's
+layout) holds one ``*_keypoints.json`` per frame, the frame number being the last run of
+digits before ``_keypoints.json`` (OpenPose's ``<video>_000000000123_keypoints.json``).
+Each file is OpenPose's ``{"people": [{"pose_keypoints_2d": [x, y, c, ...]}]}``; the layout
+is told by the count of points: 25 is BODY_25, 17 is COCO-17 (RTMPose, MMPose, YOLO-pose).
+Of several people the one with the highest total confidence is taken (one subject per
+recording). Coordinates are pixels of the recorded (distorted) image, OpenCV's convention
+(the centre of the top-left pixel is (0, 0)); ``c`` is the detector's confidence in [0, 1]
+and points below :data:`MIN_CONFIDENCE` are not used.
+
+The cost (:meth:`Keypoints.cost`): for each camera and each used keypoint, the distance in
+pixels between the detection and the model joint's projection, times the joint's depth over
+the focal length (so about the distance at the person, in metres, whatever the camera's
+resolution), through the bounded robust function ``rho(d) = d^2 / (d^2 + sigma^2)``
+(Geman-McClure, :data:`KEYPOINT_SIGMA`): a detection far off, a swapped left and right,
+costs at most its confidence and does not drag the fit. Per camera the confidence-weighted
+mean, summed over the cameras like eq. 9's per-camera terms, and weighted by
+:data:`KEYPOINT_WEIGHT` in :class:`glpose.fitting.Fitter`.
+"""
+
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+# The glpose joints a detector's keypoints stand for, in this order throughout
+KEYPOINT_JOINTS = ("l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist",
+                   "l_hip", "r_hip", "l_knee", "r_knee", "l_ankle", "r_ankle")
+# The part whose bone ends at each keypoint's joint: the keypoint counts in a stage only
+# where that part is visible (the hierarchical stages hide the parts not yet fitted)
+KEYPOINT_PART = {"l_shoulder": "torso", "r_shoulder": "torso",
+                 "l_elbow": "left_upper_arm", "r_elbow": "right_upper_arm",
+                 "l_wrist": "left_lower_arm", "r_wrist": "right_lower_arm",
+                 "l_hip": "torso", "r_hip": "torso", "l_knee": "left_thigh",
+                 "r_knee": "right_thigh", "l_ankle": "left_shank", "r_ankle": "right_shank"}
+# Layouts by point count: each KEYPOINT_JOINTS entry's index in the detector's list
+LAYOUTS = {
+    25: ("BODY_25", (5, 2, 6, 3, 7, 4, 12, 9, 13, 10, 14, 11)),
+    17: ("COCO-17", (5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16)),
+}
+MIN_CONFIDENCE = 0.3  # keypoints below this confidence are not used
+KEYPOINT_SIGMA = 0.06  # metres at the person: rho's scale (a detection this far off costs 1/2)
+KEYPOINT_WEIGHT = 0.5  # the keypoint term's weight beside the silhouette cost (Fitter)
+_FRAME = re.compile(r"(\d+)_keypoints\.json$")
+
+
+def read_openpose(path):
+    """One OpenPose JSON file -> (len(KEYPOINT_JOINTS), 3) float64 ``(x, y, confidence)``,
+    confidence 0 where the file has no person; errors name the file."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"cannot be read as OpenPose JSON ({exc})", path) from None
+    people = data.get("people") if isinstance(data, dict) else None
+    if not isinstance(people, list):
+        raise InputError('has no "people" list (OpenPose JSON expected)', path)
+    best, best_score = np.zeros((len(KEYPOINT_JOINTS), 3)), -1.0
+    for k, person in enumerate(people):
+        flat = person.get("pose_keypoints_2d") if isinstance(person, dict) else None
+        try:
+            points = np.asarray(flat, dtype=np.float64).reshape(-1, 3)
+        except (TypeError, ValueError):
+            raise InputError(f'person {k}: "pose_keypoints_2d" is not a list of (x, y, c) '
+                             "numbers", path) from None
+        if len(points) not in LAYOUTS:
+            raise InputError(f"person {k}: {len(points)} keypoints; known layouts have "
+                             + ", ".join(f"{n} ({LAYOUTS[n][0]})" for n in LAYOUTS), path)
+        if not np.all(np.isfinite(points)):
+            raise InputError(f"person {k}: keypoints that are not finite numbers", path)
+        chosen = points[list(LAYOUTS[len(points)][1])]
+        if chosen[:, 2].sum() > best_score:
+            best, best_score = chosen, chosen[:, 2].sum()
+    best = best.copy()
+    best[:, 2] = np.clip(best[:, 2], 0.0, 1.0)
+    return best
+
+
+def keypoint_files(folder, rig):
+    """``{camera name: {frame: path}}`` of a keypoint folder (module docstring) for the rig's
+    cameras; a camera without a folder is left out, and a folder holding none of them is an
+    error."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise InputError("is not a folder of keypoint files", folder)
+    out = {}
+    for cam in rig:
+        for sub in (folder / cam.name, folder / f"{cam.name}_json"):
+            if sub.is_dir():
+                files = {}
+                for p in sorted(sub.glob("*_keypoints.json")):
+                    m = _FRAME.search(p.name)
+                    if m is not None:
+                        files.setdefault(int(m.group(1)), p)
+                out[cam.name] = files
+                break
+    if not out:
+        raise InputError("holds no keypoint folder of the rig's cameras (expected "
+                         f"<camera>/ or <camera>_json/ for {', '.join(rig.names)})", folder)
+    return out
+
+
+class KeypointSource:
+    """The keypoint files of a recording, read frame by frame (:meth:`frame`)."""
+
+    def __init__(self, folder, rig):
+        self.folder, self.rig = Path(folder), rig
+        self.files = keypoint_files(folder, rig)
+
+    def missing(self, indices):
+        """The frames of ``indices`` without a file in any camera."""
+        return [i for i in indices if not any(i in f for f in self.files.values())]
+
+    def frame(self, index):
+        """``{camera name: (J, 3)}`` of the recorded images for one frame (cameras without
+        a file for it left out)."""
+        return {c: read_openpose(f[index]) for c, f in self.files.items() if index in f}
+
+
+@dataclass
+class Keypoints:
+    """One frame's detections in a rig's pinhole cameras.
+
+    Attributes
+    ----------
+    rig : glpose.calibration.Rig
+        The pinhole cameras (no distortion) the points belong to, at their own resolution.
+    points : (C, J, 3) float64
+        ``(x, y, confidence)`` per camera (rig order) and :data:`KEYPOINT_JOINTS` entry;
+        confidence 0 where there is no usable detection.
+    """
+
+    rig: object
+    points: np.ndarray
+
+    @classmethod
+    def from_recorded(cls, detections, preparation):
+        """Map ``{camera: (J, 3)}`` of the recorded images (:meth:`KeypointSource.frame`)
+        into the pinhole cameras of a :class:`glpose.pipeline.MaskPreparation` (its
+        undistorters; a point outside the lens model's valid image is dropped)."""
+        rig = preparation.rig
+        points = np.zeros((len(rig), len(KEYPOINT_JOINTS), 3))
+        for i, cam in enumerate(rig):
+            found = detections.get(cam.name)
+            if found is None:
+                continue
+            und = preparation.undistorters[cam.name]
+            xy = und.points(found[:, :2])
+            conf = np.where(found[:, 2] >= MIN_CONFIDENCE, found[:, 2], 0.0)
+            inside = ((xy[:, 0] >= -0.5) & (xy[:, 0] <= cam.width - 0.5)
+                      & (xy[:, 1] >= -0.5) & (xy[:, 1] <= cam.height - 0.5))
+            points[i, :, :2] = xy
+            points[i, :, 2] = np.where(inside & np.all(np.isfinite(xy), axis=1), conf, 0.0)
+        return cls(rig, points)
+
+    @property
+    def used(self):
+        """How many keypoints the cost uses (confidence above 0), over all cameras."""
+        return int(np.count_nonzero(self.points[..., 2]))
+
+    def cost(self, joints, counted, sigma=KEYPOINT_SIGMA):
+        """The keypoint term (module docstring) of posed joints.
+
+        Parameters
+        ----------
+        joints : (P, J, 3) float
+            World positions of :data:`KEYPOINT_JOINTS` (NaN where the model has no such
+            joint), metres.
+        counted : (P, J) bool
+            Which joints count for each pose (their part is visible in the stage).
+
+        Returns
+        -------
+        (P,) float64
+            The sum over cameras of each camera's confidence-weighted mean ``rho``.
+        """
+        joints = np.asarray(joints, dtype=np.float64)
+        out = np.zeros(len(joints))
+        for i, cam in enumerate(self.rig):
+            conf = self.points[i, :, 2][None] * counted
+            total = conf.sum(axis=1)
+            if not np.any(total > 0):
+                continue
+            depth = cam.world_to_camera(joints)[..., 2]
+            uv = cam.project_pinhole(joints)
+            px = np.linalg.norm(uv - self.points[i, None, :, :2], axis=-1)
+            f = 0.5 * (cam.K[0, 0] + cam.K[1, 1])
+            d = px * np.abs(depth) / f
+            rho = np.where(depth > 0, d * d / (d * d + sigma * sigma), 1.0)
+            rho = np.where(conf > 0, rho, 0.0)
+            out += np.divide((conf * rho).sum(axis=1), total, out=np.zeros_like(total),
+                             where=total > 0)
+        return out
+
+    def residuals_px(self, joints):
+        """Per camera name the mean distance in pixels between the used detections and the
+        projections of ``joints`` ((J, 3), one pose), or None where the camera has none."""
+        out = {}
+        for i, cam in enumerate(self.rig):
+            use = self.points[i, :, 2] > 0
+            use &= np.all(np.isfinite(joints), axis=1)
+            if not use.any():
+                out[cam.name] = None
+                continue
+            uv = cam.project_pinhole(joints[use])
+            out[cam.name] = float(np.linalg.norm(uv - self.points[i, use, :2], axis=1).mean())
+        return out
+
+
+def model_keypoint_joints(model, pose):
+    """(len(KEYPOINT_JOINTS), 3) world positions of one pose's keypoint joints, NaN where
+    the model has no such joint (the upper body's hips, knees and ankles)."""
+    names = model.skeleton.joint_names
+    P = model.joint_positions(np.asarray(pose, dtype=np.float64))
+    return np.array([P[names.index(j)] if j in names else [np.nan] * 3
+                     for j in KEYPOINT_JOINTS])
+
+
+def keypoint_report(keypoints, model, pose):
+    """What a result row says of a frame's keypoints: how many were used, and per camera
+    the mean distance in pixels (the camera's own resolution) between them and the fitted
+    joints' projections."""
+    joints = model_keypoint_joints(model, pose)
+    used = (keypoints.points[..., 2] > 0) & np.all(np.isfinite(joints), axis=1)[None]
+    return {"used": int(used.sum()), "residual_px": keypoints.residuals_px(joints)}
