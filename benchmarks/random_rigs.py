@@ -2,7 +2,7 @@
 
     python benchmarks/random_rigs.py [--poses 50] [--seed 0] [--method combined]
         [--scale 0.5] [--noise 1.5] [--particles 10] [--json FILE] [--only I,J,...]
-        [--body upper|seated] [--coarse] [--repeats K] [--attempts K]
+        [--body upper|seated] [--coarse] [--repeats K] [--attempts K] [--keypoints SIGMA_MM]
 
 Nothing here is tuned to glpose's studio: for every pose (seeded by ``--seed`` and the pose
 number, so a second seed draws a different set of rigs, facings and poses)
@@ -22,6 +22,10 @@ number, so a second seed draws a different set of rigs, facings and poses)
 * **silhouettes** rasterised on the CPU by the tests' rasteriser (``tests/_cpu_raster.py``, no
   GL, no code shared with the evaluator) from the level-2 subdivided skin, then damaged as in
   ``glpose demo`` (``--noise`` px of boundary noise, 3 holes, 6 specks).
+
+With ``--keypoints SIGMA_MM`` the fit also gets 2-D keypoint detections of the true joints
+(:func:`simulated_keypoints`: normal errors of that size at the person, misses, outliers and
+views with left and right swapped), as ``glpose track --keypoints`` gives it a detector's.
 
 Each pose is fitted exactly as ``glpose fit`` fits it (:func:`glpose.pipeline.fit_silhouettes`,
 default options; ``--coarse`` as ``glpose fit --coarse``, ``--attempts`` as ``glpose fit
@@ -63,6 +67,7 @@ from glpose.camera import Camera, look_at  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.fitness import get_fitness  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
+from glpose.keypoints import KEYPOINT_JOINTS, Keypoints, model_keypoint_joints  # noqa: E402
 from glpose.pipeline import fit_silhouettes, mpjpe  # noqa: E402
 from glpose.skeleton import DOF_BOUNDS_DEG, N_DOF, SEATED, Pose  # noqa: E402
 from glpose.synthetic import damage_mask  # noqa: E402
@@ -228,6 +233,36 @@ def make_case(i, seed, model, noise):
     return family, truth, rig, masks
 
 
+KEYPOINT_DROP = 0.1  # simulated detections (--keypoints): this share of keypoints missing, ...
+KEYPOINT_OUTLIER = 0.05  # ... this share anywhere in the image, ...
+KEYPOINT_SWAP = 0.1  # ... and in this share of the views the person's left and right swapped
+
+
+def simulated_keypoints(rig, model, truth, sigma_mm, rng):
+    """Detections of the true joints in every camera, as a 2-D detector errs
+    (:class:`glpose.keypoints.Keypoints`): each keypoint off by a normal error of
+    ``sigma_mm`` at the joint's depth (each axis), its confidence uniform in 0.5-1;
+    :data:`KEYPOINT_DROP` of them missing, :data:`KEYPOINT_OUTLIER` anywhere in the image, and
+    in :data:`KEYPOINT_SWAP` of the views every left keypoint given the right's place."""
+    joints = model_keypoint_joints(model, truth)
+    J = len(KEYPOINT_JOINTS)
+    mirror = [KEYPOINT_JOINTS.index(("r_" + j[2:]) if j.startswith("l_") else "l_" + j[2:])
+              for j in KEYPOINT_JOINTS]
+    points = np.zeros((len(rig), J, 3))
+    for i, cam in enumerate(rig):
+        uv = cam.project_pinhole(np.nan_to_num(joints))
+        depth = cam.world_to_camera(np.nan_to_num(joints))[:, 2]
+        uv = uv + rng.normal(0.0, 1.0, (J, 2)) * (sigma_mm / 1000 * cam.K[0, 0] / depth)[:, None]
+        if rng.random() < KEYPOINT_SWAP:
+            uv = uv[mirror]
+        wild = rng.random(J) < KEYPOINT_OUTLIER
+        uv[wild] = rng.uniform([0, 0], cam.size, (int(wild.sum()), 2))
+        conf = rng.uniform(0.5, 1.0, J)
+        conf[(rng.random(J) < KEYPOINT_DROP) | ~np.isfinite(joints[:, 0])] = 0.0
+        points[i, :, :2], points[i, :, 2] = uv, conf
+    return Keypoints(rig, points)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--poses", type=int, default=50)
@@ -249,6 +284,9 @@ def main():
     p.add_argument("--attempts", type=int, default=1,
                    help="fit a pose still poor after its recovery from scratch again, up to "
                    "this many times in all (glpose fit --attempts; default 1)")
+    p.add_argument("--keypoints", type=float, default=None, metavar="SIGMA_MM",
+                   help="also give the fit simulated 2-D keypoint detections of the true "
+                   "joints, off by this much at the person (simulated_keypoints)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     if args.repeats < 1:
@@ -266,10 +304,12 @@ def main():
         with Evaluator(model, rig, scale=args.scale, ctx=ctx,
                        draw_fixed_once=not args.draw_everything) as ev:
             ev.set_observed(masks)
+            kp = None if args.keypoints is None else simulated_keypoints(
+                rig, model, truth, args.keypoints, np.random.default_rng([args.seed, i, 1]))
             fit, _, bounds = fit_silhouettes(ev, model, rig, masks, args.method,
                                              seed=args.seed + i + REPEAT_SEED_STEP * repeat,
                                              particles=args.particles, coarse=args.coarse,
-                                             attempts=args.attempts)
+                                             attempts=args.attempts, keypoints=kp)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
         seconds = time.perf_counter() - t0
@@ -316,7 +356,7 @@ def main():
     if args.json:
         args.json.write_text(json.dumps({"seed": args.seed, "method": args.method,
                                          "scale": args.scale, "noise": args.noise,
-                                         "coarse": args.coarse,
+                                         "coarse": args.coarse, "keypoints": args.keypoints,
                                          "body": args.body, "repeats": args.repeats,
                                          "joints": list(model.skeleton.joint_names),
                                          "rows": rows}, indent=1))

@@ -21,11 +21,14 @@ and points below :data:`MIN_CONFIDENCE` are not used.
 The cost (:meth:`Keypoints.cost`): for each camera and each used keypoint, the distance in
 pixels between the detection and the model joint's projection, times the joint's depth over
 the focal length (so about the distance at the person, in metres, whatever the camera's
-resolution), through the bounded robust function ``rho(d) = d^2 / (d^2 + sigma^2)``
-(Geman-McClure, :data:`KEYPOINT_SIGMA`): a detection far off, a swapped left and right,
-costs at most its confidence and does not drag the fit. Per camera the confidence-weighted
-mean, summed over the cameras like eq. 9's per-camera terms, and weighted by
-:data:`KEYPOINT_WEIGHT` in :class:`glpose.fitting.Fitter`.
+resolution), through the robust function ``rho(d) = log(1 + d^2 / sigma^2)`` (Cauchy,
+:data:`KEYPOINT_SIGMA`) with ``d`` capped at :data:`KEYPOINT_CAP` sigmas (:func:`robust`):
+a detection far off, or a left and right swapped, costs at most ``log 101`` times its
+confidence and does not drag the fit further, while a limb well away from its detections
+still feels their pull (a bounded Geman-McClure ``d^2 / (d^2 + sigma^2)``, measured first,
+left a limb that had gone 0.9 m astray with no pull back: ``docs/ARCHITECTURE.md``, "2-D
+keypoints"). Per camera the confidence-weighted mean, summed over the cameras like eq. 9's
+per-camera terms, and weighted by :data:`KEYPOINT_WEIGHT` in :class:`glpose.fitting.Fitter`.
 """
 
 import json
@@ -53,7 +56,9 @@ LAYOUTS = {
     17: ("COCO-17", (5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16)),
 }
 MIN_CONFIDENCE = 0.3  # keypoints below this confidence are not used
-KEYPOINT_SIGMA = 0.06  # metres at the person: rho's scale (a detection this far off costs 1/2)
+KEYPOINT_SIGMA = 0.06  # metres at the person: rho's scale (a detection this far off costs
+# log 2, about 0.69) ...
+KEYPOINT_CAP = 10.0  # ... and no detection costs more than one this many sigmas off (log 101)
 KEYPOINT_WEIGHT = 0.5  # the keypoint term's weight beside the silhouette cost (Fitter)
 _FRAME = re.compile(r"(\d+)_keypoints\.json$")
 
@@ -112,6 +117,13 @@ def keypoint_files(folder, rig):
         raise InputError("holds no keypoint folder of the rig's cameras (expected "
                          f"<camera>/ or <camera>_json/ for {', '.join(rig.names)})", folder)
     return out
+
+
+def robust(d, sigma=KEYPOINT_SIGMA):
+    """``rho`` of distances ``d`` (metres at the person, inf for a joint behind the camera):
+    Cauchy's ``log(1 + d^2 / sigma^2)``, with ``d`` capped at :data:`KEYPOINT_CAP` sigmas."""
+    d = np.minimum(np.asarray(d, dtype=np.float64), KEYPOINT_CAP * sigma)
+    return np.log1p((d / sigma) ** 2)
 
 
 class KeypointSource:
@@ -200,7 +212,7 @@ class Keypoints:
             px = np.linalg.norm(uv - self.points[i, None, :, :2], axis=-1)
             f = 0.5 * (cam.K[0, 0] + cam.K[1, 1])
             d = px * np.abs(depth) / f
-            rho = np.where(depth > 0, d * d / (d * d + sigma * sigma), 1.0)
+            rho = robust(np.where(depth > 0, d, np.inf), sigma)
             rho = np.where(conf > 0, rho, 0.0)
             out += np.divide((conf * rho).sum(axis=1), total, out=np.zeros_like(total),
                              where=total > 0)

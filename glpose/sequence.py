@@ -611,8 +611,37 @@ def ignore_files(settings, rig):
     return list(ignore_mask_files(settings.ignore_masks, rig).values())
 
 
+def keypoint_input_files(settings, rig, indices):
+    """The keypoint files of ``settings.keypoints`` for the frames ``indices``, for the inputs
+    digest."""
+    if not settings.keypoints:
+        return []
+    files = KeypointSource(settings.keypoints, rig).files
+    return [f[i] for f in files.values() for i in indices if i in f]
+
+
+def open_keypoints(settings, rig, indices):
+    """The :class:`~glpose.keypoints.KeypointSource` of ``settings.keypoints`` (None without
+    one), checked against the selected frames: a folder with no file for any of them is an
+    error, one that misses some is a warning (those frames are fitted on silhouettes alone)."""
+    if not settings.keypoints:
+        return None
+    detections = KeypointSource(settings.keypoints, rig)
+    missing = detections.missing(indices)
+    if indices and len(missing) == len(indices):
+        raise InputError(f"has no keypoint file for any of the {len(indices)} selected frames "
+                         f"(the first is {indices[0]}; files are "
+                         "<camera>/*_<frame>_keypoints.json)", settings.keypoints)
+    if missing:
+        log.warning("%s: no keypoint file for %d of the %d selected frames (%s): those are "
+                    "fitted on their silhouettes alone", settings.keypoints, len(missing),
+                    len(indices), _frame_list(missing))
+    return detections
+
+
 def _run(settings, out, overwrite, resume, progress, rig, up, model, source, config, ignore):
     n = len(source)
+    detections = open_keypoints(settings, rig, source.indices)
     fps = frame_rate(settings, source)
     if settings.smooth:  # the cutoff against this sequence's rate, before any work
         try:
@@ -639,7 +668,8 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
         fit.shape.save(out / SHAPE_FILE, overwrite=overwrite)
         model = BodyModel(fit.shape, up=up, max_level=settings.level, body=settings.body)
     recorded = result_settings(settings, rig, model.shape,
-                               source.files() + ignore_files(settings, rig))
+                               source.files() + ignore_files(settings, rig)
+                               + keypoint_input_files(settings, rig, source.indices))
     part = PartFile.resume(part_path, recorded, rig.names) if leftover and resume else None
     try:
         done = part.rows if part is not None else []
@@ -651,7 +681,6 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                 refuse_existing([mask_path(settings.save_masks, c.name, index) for c in rig])
         prepare = MaskPreparation(rig, up, None if no_crop(settings) else model.shape, ignore)
         pinhole = prepare.rig
-        detections = KeypointSource(settings.keypoints, rig) if settings.keypoints else None
         undist = prepare.undistorters
         os.makedirs(out, exist_ok=True)
         if part is None:
@@ -817,9 +846,14 @@ def estimate_shape(settings, rig, up, start, indices, progress=None, ignore=None
     chosen, frames = _spread_masks(settings, rig, prepare, indices, settings.fit_shape,
                                    "shape estimation")
     model = BodyModel(start, up=up, max_level=settings.level, body=settings.body)
+    keypoints = None
+    detections = open_keypoints(settings, rig, chosen)
+    if detections is not None:
+        keypoints = [Keypoints.from_recorded(detections.frame(i), prepare) for i in chosen]
     with ShapeEstimator(model, prepare.rig, frames, scale=settings.scale, level=settings.level,
                         fitness=settings.fitness, seed=settings.seed, progress=progress,
-                        particles=settings.particles, ignore=prepare.ignore) as estimator:
+                        particles=settings.particles, ignore=prepare.ignore,
+                        keypoints=keypoints) as estimator:
         fit = estimator.run(rounds=settings.shape_rounds)
     fit.frames = list(chosen)
     if progress is not None:

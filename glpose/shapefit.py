@@ -39,6 +39,7 @@ from .fitting import (
     hold_joints,
 )
 from .hull import SilhouetteTest
+from .keypoints import KEYPOINT_WEIGHT, model_keypoint_joints
 from .pipeline import search_bounds
 from .progress import open_task
 from .pso import PSO, ExponentialInertia
@@ -179,13 +180,20 @@ class ShapeEstimator:
     particles : int
     ignore : list of (h, w) bool, optional
         Pixels no count judges, per camera (:meth:`glpose.evaluator.Evaluator.set_ignored`).
+    keypoints : list of (glpose.keypoints.Keypoints or None), optional
+        Per frame its 2-D detections: the pose fits and the shape step's costs then add the
+        keypoint term (:class:`glpose.fitting.Fitter`'s ``keypoints``).
     """
 
     def __init__(self, model, rig, frames, scale=0.5, level=None, ctx=None, fitness="xor",
-                 seed=0, progress=None, particles=10, ignore=None):
+                 seed=0, progress=None, particles=10, ignore=None, keypoints=None):
         if not frames:
             raise ValueError("shape estimation needs at least one frame")
         self.model, self.rig, self.frames = model, rig, [list(f) for f in frames]
+        self.keypoints = list(keypoints) if keypoints is not None else [None] * len(frames)
+        if len(self.keypoints) != len(self.frames):
+            raise ValueError(f"{len(self.keypoints)} frames of keypoints for "
+                             f"{len(self.frames)} frames of masks")
         self.names = shape_dof(model.body)  # the shape DOF this body's estimate fits
         self.fitness_name, self.fitness = fitness, get_fitness(fitness)
         self.seed, self.progress, self.particles = int(seed), progress, int(particles)
@@ -223,7 +231,7 @@ class ShapeEstimator:
         bounds = search_bounds(self.rig, self.frames[f], view)
         return Fitter(self.evaluators[f], view, bounds, fitness=self.fitness_name,
                       n_particles=self.particles, seed=seed, progress=self._progress(f),
-                      hull=self.hulls[f])
+                      hull=self.hulls[f], keypoints=self.keypoints[f])
 
     def _progress(self, f):
         if self.progress is None:
@@ -284,6 +292,11 @@ class ShapeEstimator:
             T = np.concatenate([v.joint_transforms(h[k][None]) for v, h in zip(views, held)])
             model_px, overlap_px = ev.evaluate_transforms(T)
             out[:, k] = self.fitness(model_px, overlap_px, ev.observed_pixels)
+            if self.keypoints[f] is not None:
+                joints = np.array([model_keypoint_joints(v, h[k]) for v, h in zip(views, held)])
+                shown = np.isfinite(joints[..., 0])
+                out[:, k] += KEYPOINT_WEIGHT * self.keypoints[f].cost(np.nan_to_num(joints),
+                                                                      shown)
         self.evaluations += out.size
         return out
 

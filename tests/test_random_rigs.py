@@ -6,12 +6,19 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
+import numpy as np  # noqa: E402
 from random_rigs import (  # noqa: E402
+    KEYPOINT_JOINTS,
     close_calls,
     forearms_at_bounds,
+    make_case,
     repeat_agreement,
+    simulated_keypoints,
     within_share,
 )
+
+from glpose.body import BodyModel  # noqa: E402
+from glpose.keypoints import model_keypoint_joints  # noqa: E402
 
 
 def rows(*worst, poses=None):
@@ -59,3 +66,35 @@ def test_forearms_at_bounds_count_folded_and_overtwisted_forearms():
     # failures: flexion 148 of 150, twist -85 of -90; good: twist 88 of 90 (a straight elbow,
     # flexion 2 of its lower bound 0, is not folded, and a twist of 79 is 11 from its bound)
     assert forearms_at_bounds(fits) == ((3, 2), (3, 1))
+
+
+def test_simulated_keypoints_err_as_a_detector_does():
+    model = BodyModel(up=(0, 0, 1), body="seated")
+    _, truth, rig, _ = make_case(3, 0, model, 0.0)
+    joints = model_keypoint_joints(model, truth)
+    exact = np.stack([c.project_pinhole(joints) for c in rig])
+    mirror = [KEYPOINT_JOINTS.index(("r_" + j[2:]) if j.startswith("l_") else "l_" + j[2:])
+              for j in KEYPOINT_JOINTS]
+    on, off, swapped, dropped, total = 0, 0, 0, 0, 0
+    for k in range(40):
+        kp = simulated_keypoints(rig, model, truth, 0.0, np.random.default_rng(k))
+        for i in range(len(rig)):
+            conf = kp.points[i, :, 2]
+            d = np.linalg.norm(kp.points[i, :, :2] - exact[i], axis=1)
+            d_swap = np.linalg.norm(kp.points[i, :, :2] - exact[i][mirror], axis=1)
+            swapped += np.median(d_swap) < 1e-9 < np.median(d)
+            on += int(np.sum(d < 1e-9))
+            off += int(np.sum((d > 1e-9) & (d_swap > 1e-9)))
+            dropped += int(np.sum(conf == 0))
+            total += len(conf)
+            assert np.all((conf == 0) | ((conf >= 0.5) & (conf <= 1)))
+    views = 40 * len(rig)
+    assert 0.03 < swapped / views < 0.2  # KEYPOINT_SWAP = 0.1 of the views
+    assert 0.05 < dropped / total < 0.15  # KEYPOINT_DROP
+    assert 0.02 < off / total < 0.09  # the outliers, KEYPOINT_OUTLIER
+    assert on > 0.75 * total
+    noisy = simulated_keypoints(rig, model, truth, 20.0, np.random.default_rng(0))
+    depth = np.stack([c.world_to_camera(joints)[:, 2] for c in rig])
+    metres = np.linalg.norm(noisy.points[..., :2] - exact, axis=-1) * depth / np.array(
+        [c.K[0, 0] for c in rig])[:, None]
+    assert 0.015 < np.median(metres) < 0.04  # 20 mm per axis: a median of about 24 mm

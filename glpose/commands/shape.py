@@ -7,7 +7,7 @@ from ..sequence import MAX_SHAPE_FRAMES, TrackSettings, shape_from_sequence
 from ..shapefit import ROUNDS
 from ._common import add_rig_args, add_shape_arg, add_up_arg, positive_int
 from .fit import add_fit_args
-from .track import add_source_args, source_settings
+from .track import add_keypoints_arg, add_source_args, source_settings
 
 
 def add_parser(sub):
@@ -22,6 +22,7 @@ def add_parser(sub):
     add_shape_arg(p)
     add_up_arg(p)
     add_fit_args(p, method=False, coarse=False)
+    add_keypoints_arg(p)
     p.add_argument("--rounds", type=positive_int, default=ROUNDS,
                    help=f"pose/shape alternations (default {ROUNDS})")
     p.add_argument("--out", type=Path, required=True, metavar="SHAPE.json")

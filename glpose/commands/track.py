@@ -45,11 +45,7 @@ def add_parser(sub):
                    f"(default {SHAPE_FRAMES}) and track with it; written to DIR/shape.json")
     add_up_arg(p)
     add_fit_args(p)
-    p.add_argument("--keypoints", type=Path, metavar="DIR",
-                   help="2-D body keypoints per camera and frame as OpenPose JSON "
-                   "(DIR/<camera>/*_<frame>_keypoints.json, BODY_25 or COCO-17; e.g. from "
-                   "tools/detect_keypoints.py): a cost term beside the silhouettes that "
-                   "places the limbs silhouettes cannot")
+    add_keypoints_arg(p)
     p.add_argument("--smooth", type=positive_float, default=0.0, metavar="HZ",
                    help="low-pass every motion output (BVH, TRC, C3D, CSV, glTF) with a "
                    "zero-phase Butterworth filter of this cutoff in Hz (e.g. 6), and write "
@@ -109,6 +105,16 @@ def add_source_args(p, crop=True):
                        help="do not remove silhouette parts below the waist (legs, chair)")
 
 
+def add_keypoints_arg(p):
+    """``--keypoints DIR`` (``track``, ``shape``)."""
+    p.add_argument("--keypoints", type=Path, metavar="DIR",
+                   help="2-D body keypoints per camera and frame as OpenPose JSON "
+                   "(DIR/<camera>/*_<frame>_keypoints.json, BODY_25 or COCO-17; e.g. from "
+                   "tools/detect_keypoints.py): a cost term beside the silhouettes, which "
+                   "places the limbs where silhouettes cannot (a frame or camera without a "
+                   "file is fitted on its silhouettes alone)")
+
+
 def source_settings(args):
     """The frame-source and fitting fields of :class:`glpose.sequence.TrackSettings` from the
     options of :func:`add_source_args`, the rig, shape and up options and the fit options
@@ -119,7 +125,8 @@ def source_settings(args):
         video_dir=args.video_dir, segment=args.segment, backdrop=args.backdrop,
         background=parse_video_args(args.background, "--background") if args.background
         else None,
-        frames=args.frames, no_crop=getattr(args, "no_crop", True))
+        frames=args.frames, no_crop=getattr(args, "no_crop", True),
+        keypoints=str(args.keypoints) if getattr(args, "keypoints", None) else None)
 
 
 def settings_from_args(args):
@@ -127,8 +134,7 @@ def settings_from_args(args):
     return TrackSettings(**source_settings(args), save_masks=args.save_masks,
                          smooth=args.smooth, fps=args.fps, meshes=args.meshes,
                          export_up=args.export_up,
-                         no_overlay=args.no_overlay, fit_shape=args.fit_shape,
-                         keypoints=args.keypoints and str(args.keypoints))
+                         no_overlay=args.no_overlay, fit_shape=args.fit_shape)
 
 
 def run(args):

@@ -1,0 +1,252 @@
+"""2-D keypoints beside the silhouettes: OpenPose files, the lens, the cost and the fit."""
+
+import importlib.util
+import json
+import math
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from glpose.body import BodyModel
+from glpose.calibration import Rig, load_rig
+from glpose.camera import Camera, look_at
+from glpose.errors import InputError
+from glpose.keypoints import (
+    KEYPOINT_CAP,
+    KEYPOINT_JOINTS,
+    KEYPOINT_SIGMA,
+    KEYPOINT_WEIGHT,
+    Keypoints,
+    KeypointSource,
+    keypoint_files,
+    model_keypoint_joints,
+    read_openpose,
+)
+from glpose.pipeline import MaskPreparation
+from glpose.resources import asset_path
+from glpose.skeleton import DOF_NAMES, Pose
+
+TOOL = Path(__file__).resolve().parents[1] / "tools" / "detect_keypoints.py"
+# BODY_25 and COCO-17 indices of each KEYPOINT_JOINTS entry, written out from the two
+# layouts' published lists (OpenPose's output doc, the COCO keypoint order)
+BODY25 = {"l_shoulder": 5, "r_shoulder": 2, "l_elbow": 6, "r_elbow": 3, "l_wrist": 7,
+          "r_wrist": 4, "l_hip": 12, "r_hip": 9, "l_knee": 13, "r_knee": 10, "l_ankle": 14,
+          "r_ankle": 11}
+COCO17 = {"l_shoulder": 5, "r_shoulder": 6, "l_elbow": 7, "r_elbow": 8, "l_wrist": 9,
+          "r_wrist": 10, "l_hip": 11, "r_hip": 12, "l_knee": 13, "r_knee": 14, "l_ankle": 15,
+          "r_ankle": 16}
+
+
+def _write(path, people):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"version": 1.3, "people": [
+        {"pose_keypoints_2d": np.asarray(p, float).ravel().tolist()} for p in people]}))
+    return path
+
+
+def _person(n, layout, conf=0.9):
+    """n points, each joint's x its KEYPOINT_JOINTS index * 10 + 100, y its index + 200."""
+    points = np.zeros((n, 3))
+    for k, j in enumerate(KEYPOINT_JOINTS):
+        points[layout[j]] = (100 + 10 * k, 200 + k, conf)
+    return points
+
+
+@pytest.mark.parametrize("n, layout", [(25, BODY25), (17, COCO17)])
+def test_openpose_files_are_read_in_either_layout_taking_the_surest_person(tmp_path, n, layout):
+    faint = _person(n, layout, conf=0.2) + [5, 5, 0]
+    path = _write(tmp_path / "a_000000000007_keypoints.json", [faint, _person(n, layout)])
+    got = read_openpose(path)
+    assert got[:, 0] == pytest.approx(100 + 10 * np.arange(len(KEYPOINT_JOINTS)))
+    assert got[:, 1] == pytest.approx(200 + np.arange(len(KEYPOINT_JOINTS)))
+    assert got[:, 2] == pytest.approx(0.9)
+    nobody = read_openpose(_write(tmp_path / "b_keypoints.json", []))
+    assert not nobody[:, 2].any()
+
+
+@pytest.mark.parametrize("text, what", [
+    ("{not json", "cannot be read as OpenPose JSON"),
+    ('{"persons": []}', 'has no "people" list'),
+    ('{"people": [{"pose_keypoints_2d": [1, 2, 3, 4, 5, 6]}]}', "2 keypoints; known layouts"),
+    ('{"people": [{"pose_keypoints_2d": [1, 2]}]}', "is not a list of (x, y, c)"),
+])
+def test_a_bad_keypoint_file_is_an_error_that_names_it(tmp_path, text, what):
+    path = tmp_path / "cam1" / "x_000000000001_keypoints.json"
+    path.parent.mkdir()
+    path.write_text(text)
+    with pytest.raises(InputError, match="cam1") as err:
+        read_openpose(path)
+    assert what in str(err.value) and str(path) in str(err.value)
+
+
+def test_keypoint_files_are_found_per_camera_by_their_frame_number(tmp_path):
+    rig = load_rig(asset_path("rigs", "studio.toml"))
+    a, b = rig.names[:2]
+    _write(tmp_path / a / f"{a}_000000000012_keypoints.json", [])
+    _write(tmp_path / a / f"{a}_000000000003_keypoints.json", [])
+    _write(tmp_path / f"{b}_json" / "take_000000000012_keypoints.json", [])  # Pose2Sim's layout
+    (tmp_path / a / "notes.json").write_text("{}")
+    files = keypoint_files(tmp_path, rig)
+    assert sorted(files) == sorted([a, b])
+    assert sorted(files[a]) == [3, 12] and list(files[b]) == [12]
+    source = KeypointSource(tmp_path, rig)
+    assert source.missing([3, 5, 12]) == [5] and sorted(source.frame(12)) == sorted([a, b])
+    with pytest.raises(InputError, match="holds no keypoint folder"):
+        keypoint_files(tmp_path / a, rig)
+    with pytest.raises(InputError, match="is not a folder"):
+        keypoint_files(tmp_path / "nowhere", rig)
+
+
+def _camera(dist=None):
+    eye = np.array([0.3, -2.5, 1.4])
+    R, t = look_at(eye, (0.0, 0.0, 1.0))
+    K = np.array([[700.0, 0.0, 330.0], [0.0, 690.0, 235.0], [0.0, 0.0, 1.0]])
+    return Camera("c1", K, dist, R, t, (640, 480))
+
+
+def test_detections_in_a_distorted_image_land_on_the_pinhole_projection():
+    cam = _camera(dist=[-0.25, 0.08, 0.001, -0.0005, 0.0])
+    rig = Rig([cam], up=(0, 0, 1))
+    prep = MaskPreparation(rig)
+    rng = np.random.default_rng(3)
+    X = rng.uniform([-0.3, -0.3, 0.6], [0.3, 0.3, 1.5], (len(KEYPOINT_JOINTS), 3))
+    recorded = np.column_stack([cam.project(X), np.full(len(X), 0.8)])  # through the lens
+    recorded[3, 2] = 0.1  # below MIN_CONFIDENCE: not used
+    kp = Keypoints.from_recorded({"c1": recorded, "elsewhere": recorded}, prep)
+    pinhole = prep.rig[0]
+    use = np.arange(len(X)) != 3
+    assert np.abs(kp.points[0, use, :2] - pinhole.project_pinhole(X[use])).max() < 1e-4
+    assert kp.points[0, 3, 2] == 0 and kp.points[0, use, 2] == pytest.approx(0.8)
+    assert kp.used == len(X) - 1
+
+
+def test_the_cost_is_rho_of_the_distance_at_the_person():
+    cams = [_camera(), Camera("c2", *(lambda c: (c.K, None, c.R, c.t + [0.2, 0, 0.5],
+                                                  c.size))(_camera()))]
+    rig = Rig(cams, up=(0, 0, 1))
+    X = np.array([[0.1, 0.05, 1.1]] * len(KEYPOINT_JOINTS))
+    points = np.zeros((2, len(KEYPOINT_JOINTS), 3))
+    offsets = (0.03, 0.09)  # metres at the person, sideways in each camera
+    for i, (cam, d) in enumerate(zip(cams, offsets)):
+        z = cam.world_to_camera(X[0])[2]
+        points[i, :, :2] = cam.project_pinhole(X) + [d * 0.5 * (cam.K[0, 0] + cam.K[1, 1]) / z, 0]
+        points[i, :, 2] = 1.0
+    points[0, 5, 2] = 0.5  # a weaker detection counts half, at the same distance
+    kp = Keypoints(rig, points)
+    counted = np.ones((1, len(KEYPOINT_JOINTS)), bool)
+    rho = [math.log(1 + (d / KEYPOINT_SIGMA) ** 2) for d in offsets]  # Cauchy
+    assert kp.cost(X[None], counted) == pytest.approx(sum(rho), rel=1e-9)
+    assert kp.cost(X[None], ~counted) == pytest.approx(0.0)
+    exact = Keypoints(rig, points.copy())
+    exact.points[..., :2] = [c.project_pinhole(X) for c in cams]
+    assert exact.cost(X[None], counted) == pytest.approx(0.0, abs=1e-12)
+    far = exact.points.copy()
+    far[:, 0, :2] += 5000.0  # an outlier costs at most its share of the cap, never more
+    n = len(KEYPOINT_JOINTS)  # cam c1's weights sum to n - 0.5 (the half-sure detection)
+    cap = math.log(1 + KEYPOINT_CAP ** 2)
+    assert Keypoints(rig, far).cost(X[None], counted) == pytest.approx(
+        cap / (n - 0.5) + cap / n, rel=1e-9)
+    behind = X.copy()
+    behind[:] = cams[0].center + 2 * (cams[0].center - X[0])
+    one = Rig(cams[:1], up=(0, 0, 1))  # a joint behind the camera costs the most
+    assert Keypoints(one, points[:1]).cost(behind[None], counted) == pytest.approx(cap)
+
+
+@pytest.mark.gl
+def test_the_fitter_adds_the_keypoints_of_the_parts_it_shows(gl_session, rig):
+    from glpose.evaluator import Evaluator
+    from glpose.fitting import Fitter
+    from glpose.skeleton import dof_bounds
+
+    model = BodyModel(up=rig.up, max_level=1)
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    joints = model_keypoint_joints(model, truth)
+    points = np.zeros((len(rig), len(KEYPOINT_JOINTS), 3))
+    for i, cam in enumerate(rig):
+        points[i, :, :2] = np.nan_to_num(cam.project_pinhole(np.nan_to_num(joints)))
+        points[i, :, 2] = np.where(np.isfinite(joints[:, 0]), 1.0, 0.0)
+    kp = Keypoints(rig, points)
+    moved = truth.copy()
+    moved[DOF_NAMES.index("alpha3")] += 0.5  # the left shoulder: elbow and wrist move
+    poses = np.stack([truth, moved])
+    with Evaluator(model, rig, scale=0.25, level=1, ctx=gl_session) as ev:
+        ev.set_observed(ev.render_masks(truth[None])[0])
+        bounds = dof_bounds(np.full(3, -5.0), np.full(3, 5.0))
+        plain = Fitter(ev, model, bounds)
+        cued = Fitter(ev, model, bounds, keypoints=kp)
+        for visible in (None, ("torso",), ("torso", "left_upper_arm")):
+            extra = cued.costs(poses, visible) - plain.costs(poses, visible)
+            shown = ["l_shoulder", "r_shoulder"] if visible == ("torso",) else \
+                ["l_shoulder", "r_shoulder", "l_elbow"] if visible else \
+                [j for j in KEYPOINT_JOINTS if np.isfinite(joints[KEYPOINT_JOINTS.index(j), 0])]
+            counted = np.array([j in shown for j in KEYPOINT_JOINTS])[None].repeat(2, 0)
+            J = np.nan_to_num(np.stack([model_keypoint_joints(model, p) for p in poses]))
+            assert extra == pytest.approx(KEYPOINT_WEIGHT * kp.cost(J, counted), abs=1e-9)
+            assert extra[0] == pytest.approx(0.0, abs=1e-9)  # the truth has no keypoint cost
+            assert (extra[1] > 0.1) == (visible != ("torso",))  # the arm counts once shown
+
+
+def test_the_detector_tool_writes_body25_that_glpose_reads_back(tmp_path):
+    spec = importlib.util.spec_from_file_location("detect_keypoints", TOOL)
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)  # imports cv2 and numpy only; mediapipe when it runs
+    w, h = 640, 480
+    marks = [SimpleNamespace(x=(10 + i) / w, y=(100 + 2 * i) / h, visibility=0.5 + i / 100)
+             for i in range(33)]
+    path = tmp_path / "cam1_000000000004_keypoints.json"
+    tool.write_json(path, tool._body25(marks, w, h), overwrite=False)
+    got = read_openpose(path)
+    mediapipe = {"l_shoulder": 11, "r_shoulder": 12, "l_elbow": 13, "r_elbow": 14,
+                 "l_wrist": 15, "r_wrist": 16, "l_hip": 23, "r_hip": 24, "l_knee": 25,
+                 "r_knee": 26, "l_ankle": 27, "r_ankle": 28}  # MediaPipe Pose's landmark list
+    for k, j in enumerate(KEYPOINT_JOINTS):
+        i = mediapipe[j]
+        assert got[k] == pytest.approx([10 + i - 0.5, 100 + 2 * i - 0.5, 0.5 + i / 100],
+                                       abs=1e-3)
+    with pytest.raises(SystemExit, match="exists"):
+        tool.write_json(path, None, overwrite=False)
+    tool.write_json(path, None, overwrite=True)
+    assert not read_openpose(path)[:, 2].any()
+
+
+@pytest.mark.gl
+def test_track_takes_keypoints_and_reports_them_per_frame(gl_session, tmp_path, caplog):
+    from glpose.cli import main
+    from glpose.evaluator import Evaluator
+    from glpose.segment import save_masks
+
+    rig = load_rig(asset_path("rigs", "studio.toml"))
+    model = BodyModel(up=rig.up, max_level=2)
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    frames = np.repeat(truth[None], 2, axis=0)
+    frames[1, DOF_NAMES.index("alpha7")] += np.radians(5)
+    with Evaluator(model, rig, ctx=gl_session) as ev:
+        masks = ev.render_masks(frames)
+    for k in range(2):
+        save_masks(tmp_path / "masks", 10 * k, {c.name: masks[k, i, : c.height, : c.width]
+                                               for i, c in enumerate(rig)})
+    joints = model_keypoint_joints(model, truth)
+    for cam in rig:  # detections of frame 0 only, at the true joints; hips and legs unseen
+        flat = np.zeros((25, 3))
+        for k, j in enumerate(KEYPOINT_JOINTS):
+            if np.isfinite(joints[k, 0]):
+                flat[BODY25[j]] = (*cam.project(joints[k]), 0.9)
+        _write(tmp_path / "kp" / cam.name / f"{cam.name}_000000000000_keypoints.json", [flat])
+    out = tmp_path / "out"
+    argv = ["track", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
+            str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--no-overlay",
+            "--keypoints", str(tmp_path / "kp"), "--out", str(out)]
+    assert main(argv) == 0
+    assert "no keypoint file for 1 of the 2 selected frames (10)" in caplog.text
+    rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
+    assert rows[0]["keypoints"]["used"] == 6 * len(rig)  # shoulders, elbows, wrists
+    assert max(rows[0]["keypoints"]["residual_px"].values()) < 3.0
+    assert rows[1]["keypoints"]["used"] == 0
+    assert set(rows[1]["keypoints"]["residual_px"].values()) == {None}
+    assert str(tmp_path / "kp") in (out / "config.toml").read_text()
+    for f in (tmp_path / "kp").rglob("*.json"):
+        f.rename(f.with_name(f.name.replace("_000000000000_", "_000000000005_")))
+    assert main(argv[:-1] + [str(tmp_path / "none")]) == 2  # no file for any frame
+    assert not (tmp_path / "none").exists()
