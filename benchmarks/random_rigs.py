@@ -67,7 +67,12 @@ from glpose.camera import Camera, look_at  # noqa: E402
 from glpose.evaluator import Evaluator  # noqa: E402
 from glpose.fitness import get_fitness  # noqa: E402
 from glpose.glcontext import create_context  # noqa: E402
-from glpose.keypoints import KEYPOINT_JOINTS, Keypoints, model_keypoint_joints  # noqa: E402
+from glpose.keypoints import (  # noqa: E402
+    KEYPOINT_JOINTS,
+    KEYPOINT_WEIGHT,
+    Keypoints,
+    model_keypoint_joints,
+)
 from glpose.pipeline import fit_silhouettes, mpjpe  # noqa: E402
 from glpose.skeleton import DOF_BOUNDS_DEG, N_DOF, SEATED, Pose  # noqa: E402
 from glpose.synthetic import damage_mask  # noqa: E402
@@ -238,7 +243,7 @@ KEYPOINT_OUTLIER = 0.05  # ... this share anywhere in the image, ...
 KEYPOINT_SWAP = 0.1  # ... and in this share of the views the person's left and right swapped
 
 
-def simulated_keypoints(rig, model, truth, sigma_mm, rng):
+def simulated_keypoints(rig, model, truth, sigma_mm, rng, weight=KEYPOINT_WEIGHT):
     """Detections of the true joints in every camera, as a 2-D detector errs
     (:class:`glpose.keypoints.Keypoints`): each keypoint off by a normal error of
     ``sigma_mm`` at the joint's depth (each axis), its confidence uniform in 0.5-1;
@@ -260,7 +265,7 @@ def simulated_keypoints(rig, model, truth, sigma_mm, rng):
         conf = rng.uniform(0.5, 1.0, J)
         conf[(rng.random(J) < KEYPOINT_DROP) | ~np.isfinite(joints[:, 0])] = 0.0
         points[i, :, :2], points[i, :, 2] = uv, conf
-    return Keypoints(rig, points)
+    return Keypoints(rig, points, weight)
 
 
 def main():
@@ -287,6 +292,8 @@ def main():
     p.add_argument("--keypoints", type=float, default=None, metavar="SIGMA_MM",
                    help="also give the fit simulated 2-D keypoint detections of the true "
                    "joints, off by this much at the person (simulated_keypoints)")
+    p.add_argument("--keypoint-weight", type=float, default=KEYPOINT_WEIGHT,
+                   help="their term's weight (glpose track --keypoint-weight)")
     p.add_argument("--json", type=Path)
     args = p.parse_args()
     if args.repeats < 1:
@@ -305,13 +312,18 @@ def main():
                        draw_fixed_once=not args.draw_everything) as ev:
             ev.set_observed(masks)
             kp = None if args.keypoints is None else simulated_keypoints(
-                rig, model, truth, args.keypoints, np.random.default_rng([args.seed, i, 1]))
+                rig, model, truth, args.keypoints, np.random.default_rng([args.seed, i, 1]),
+                args.keypoint_weight)
             fit, _, bounds = fit_silhouettes(ev, model, rig, masks, args.method,
                                              seed=args.seed + i + REPEAT_SEED_STEP * repeat,
                                              particles=args.particles, coarse=args.coarse,
                                              attempts=args.attempts, keypoints=kp)
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
+            if kp is not None:  # the fit's cost has the keypoint term: the truth's too
+                shown = np.isfinite(model_keypoint_joints(model, truth)[:, 0])
+                truth_cost += kp.weight * float(kp.cost(
+                    np.nan_to_num(model_keypoint_joints(model, truth))[None], shown[None])[0])
         seconds = time.perf_counter() - t0
         true_joints = model.joint_positions(truth)
         error, per = mpjpe(model.joint_positions(fit.pose), true_joints)
@@ -357,6 +369,7 @@ def main():
         args.json.write_text(json.dumps({"seed": args.seed, "method": args.method,
                                          "scale": args.scale, "noise": args.noise,
                                          "coarse": args.coarse, "keypoints": args.keypoints,
+                                         "keypoint_weight": args.keypoint_weight,
                                          "body": args.body, "repeats": args.repeats,
                                          "joints": list(model.skeleton.joint_names),
                                          "rows": rows}, indent=1))

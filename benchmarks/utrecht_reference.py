@@ -5,6 +5,7 @@
     python benchmarks/utrecht_reference.py held-out --masks MASKS --out DIR [--frames 100:301:100]
                                                [--fit-shape 3] [--no-crop] [--body seated]
                                                [--shape SHAPE.json] [--ignore-masks DIR]
+                                               [--keypoints DIR]
     python benchmarks/utrecht_reference.py oracle --masks MASKS [--frame 200] [--size 1.3]
                                                [--shape SHAPE.json] [--body seated]
                                                [--below 0.12 | --no-crop]
@@ -249,7 +250,8 @@ def cmd_held_out(args):
                                              frames=args.frames, body=args.body,
                                              shape=args.shape,
                                              fit_shape=args.fit_shape, no_crop=args.no_crop,
-                                             ignore_masks=folder, no_overlay=True), str(run))
+                                             ignore_masks=folder, no_overlay=True,
+                                             keypoints=args.keypoints), str(run))
         rows = track_rows(run)
         frames = sorted(rows)
         shape_file = run / "shape.json"
@@ -434,6 +436,8 @@ def main():
         q.add_argument("--body", choices=("upper", "seated"), default="upper",
                        help="the paper's upper body (default) or the seated body with legs")
     h.add_argument("--shape", help="a shape JSON file for the fits (default: the average)")
+    h.add_argument("--keypoints", help="2-D keypoint files (glpose track --keypoints); the "
+                   "camera left out's are not used")
     o.add_argument("--shape", help="a shape JSON file (default: the average), times --size")
     g = sub.add_parser("ignore-masks", help="the chair's ignore masks from chair.json")
     g.add_argument("--out", default=str(HERE / "ignore"),

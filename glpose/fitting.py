@@ -28,7 +28,7 @@ from .fitness import (
     xor,
 )
 from .hull import SilhouetteTest
-from .keypoints import KEYPOINT_JOINTS, KEYPOINT_PART, KEYPOINT_WEIGHT
+from .keypoints import KEYPOINT_JOINTS, KEYPOINT_PART
 from .optimisers import PSOOptimiser
 from .pso import PSOResult, run_swarms_batched
 from .skeleton import DOF_NAMES, SEATED
@@ -593,10 +593,9 @@ class Fitter:
         polishes (:meth:`fine_compass`) runs on it; without it there is no such step.
     keypoints : glpose.keypoints.Keypoints, optional
         The frame's 2-D keypoint detections (beyond the paper): every cost the fit takes is
-        then the fitness plus ``keypoint_weight`` times :meth:`glpose.keypoints.Keypoints.cost`
-        of the joints whose parts the stage shows; the quality figures stay the silhouettes'.
-    keypoint_weight : float
-        The keypoint term's weight (default :data:`glpose.keypoints.KEYPOINT_WEIGHT`).
+        then the fitness plus the detections' ``weight`` times
+        :meth:`glpose.keypoints.Keypoints.cost` of the joints whose parts the stage shows; the
+        quality figures stay the silhouettes'.
 
     Attributes
     ----------
@@ -610,10 +609,9 @@ class Fitter:
 
     def __init__(self, evaluator, model, bounds, fitness="xor", n_particles=10, seed=0,
                  progress=None, hull=None, optimiser=None, restart_budget=RESTART_BUDGET,
-                 coarse=None, attempts=1, fine=None, keypoints=None,
-                 keypoint_weight=KEYPOINT_WEIGHT):
+                 coarse=None, attempts=1, fine=None, keypoints=None):
         self.evaluator, self.model = evaluator, model
-        self.keypoints, self.keypoint_weight = keypoints, float(keypoint_weight)
+        self.keypoints = keypoints
         names = model.skeleton.joint_names
         self._keypoint_index = np.array([names.index(j) if j in names else -1
                                          for j in KEYPOINT_JOINTS])
@@ -656,8 +654,8 @@ class Fitter:
         # each group (a swarm's particles) has its fixed parts drawn once (Evaluator notes)
         model_px, overlap_px = ev.evaluate_transforms(T, groups=[len(p) for p, _ in items])
         cost = self.fitness(model_px, overlap_px, ev.observed_pixels)
-        if self.keypoints is not None and self.keypoint_weight:
-            cost = cost + self.keypoint_weight * self._keypoint_costs(items)
+        if self.keypoints is not None and self.keypoints.weight:
+            cost = cost + self.keypoints.weight * self._keypoint_costs(items)
         self.evaluations += len(cost)
         if ev is self.coarse:
             self.coarse_evaluations += len(cost)

@@ -154,13 +154,17 @@ class Keypoints:
     points : (C, J, 3) float64
         ``(x, y, confidence)`` per camera (rig order) and :data:`KEYPOINT_JOINTS` entry;
         confidence 0 where there is no usable detection.
+    weight : float
+        The keypoint term's weight beside the silhouette cost in every fit that uses them
+        (default :data:`KEYPOINT_WEIGHT`; ``track --keypoint-weight``).
     """
 
     rig: object
     points: np.ndarray
+    weight: float = KEYPOINT_WEIGHT
 
     @classmethod
-    def from_recorded(cls, detections, preparation):
+    def from_recorded(cls, detections, preparation, weight=KEYPOINT_WEIGHT):
         """Map ``{camera: (J, 3)}`` of the recorded images (:meth:`KeypointSource.frame`)
         into the pinhole cameras of a :class:`glpose.pipeline.MaskPreparation` (its
         undistorters; a point outside the lens model's valid image is dropped)."""
@@ -177,7 +181,7 @@ class Keypoints:
                       & (xy[:, 1] >= -0.5) & (xy[:, 1] <= cam.height - 0.5))
             points[i, :, :2] = xy
             points[i, :, 2] = np.where(inside & np.all(np.isfinite(xy), axis=1), conf, 0.0)
-        return cls(rig, points)
+        return cls(rig, points, float(weight))
 
     @property
     def used(self):

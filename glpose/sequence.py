@@ -71,7 +71,7 @@ from .fileio import (
 )
 from .fitness import quality_warning
 from .gltf import write_motion_glb
-from .keypoints import Keypoints, KeypointSource, keypoint_report
+from .keypoints import KEYPOINT_WEIGHT, Keypoints, KeypointSource, keypoint_report
 from .overlap import contact_sheet, outline_image
 from .pipeline import (
     FitOptions,
@@ -142,6 +142,7 @@ class TrackSettings(FitOptions):
     shape_rounds: int = ROUNDS
     export_up: str = "y"  # up axis of the motion files (glpose.export.export_rotation)
     keypoints: str = None  # a folder of 2-D keypoint files (glpose.keypoints), or None
+    keypoint_weight: float = KEYPOINT_WEIGHT  # their term's weight beside the silhouettes
 
 
 # Settings a resumed run must share with the interrupted one: those that decide the fitted
@@ -150,7 +151,7 @@ RESULT_SETTINGS = ("calib", "masks", "videos", "video_dir", "units", "size", "up
                    "backdrop", "background", "frames", "no_crop", "shape", "body", "method",
                    "fitness", "ignore_masks",
                    "particles", "seed", "scale", "level", "save_masks", "fit_shape",
-                   "shape_rounds", "fps", "keypoints")
+                   "shape_rounds", "fps", "keypoints", "keypoint_weight")
 
 
 def result_settings(settings, rig=None, shape=None, files=()):
@@ -720,7 +721,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                         save_masks(settings.save_masks, index, masks, overwrite=overwrite,
                                    keep_identical=k == resumed)
                     kp = None if detections is None else Keypoints.from_recorded(
-                        detections.frame(index), prepare)
+                        detections.frame(index), prepare, settings.keypoint_weight)
                     fit, counts, reinit = tracker.fit_frame(m, bounds, keypoints=kp)
                     extra = {} if kp is None else {"keypoints": keypoint_report(kp, model,
                                                                                 fit.pose)}
@@ -849,7 +850,8 @@ def estimate_shape(settings, rig, up, start, indices, progress=None, ignore=None
     keypoints = None
     detections = open_keypoints(settings, rig, chosen)
     if detections is not None:
-        keypoints = [Keypoints.from_recorded(detections.frame(i), prepare) for i in chosen]
+        keypoints = [Keypoints.from_recorded(detections.frame(i), prepare,
+                                             settings.keypoint_weight) for i in chosen]
     with ShapeEstimator(model, prepare.rig, frames, scale=settings.scale, level=settings.level,
                         fitness=settings.fitness, seed=settings.seed, progress=progress,
                         particles=settings.particles, ignore=prepare.ignore,

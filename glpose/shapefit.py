@@ -39,7 +39,7 @@ from .fitting import (
     hold_joints,
 )
 from .hull import SilhouetteTest
-from .keypoints import KEYPOINT_WEIGHT, model_keypoint_joints
+from .keypoints import model_keypoint_joints
 from .pipeline import search_bounds
 from .progress import open_task
 from .pso import PSO, ExponentialInertia
@@ -295,8 +295,8 @@ class ShapeEstimator:
             if self.keypoints[f] is not None:
                 joints = np.array([model_keypoint_joints(v, h[k]) for v, h in zip(views, held)])
                 shown = np.isfinite(joints[..., 0])
-                out[:, k] += KEYPOINT_WEIGHT * self.keypoints[f].cost(np.nan_to_num(joints),
-                                                                      shown)
+                kp = self.keypoints[f]
+                out[:, k] += kp.weight * kp.cost(np.nan_to_num(joints), shown)
         self.evaluations += out.size
         return out
 

@@ -184,6 +184,9 @@ def test_the_fitter_adds_the_keypoints_of_the_parts_it_shows(gl_session, rig):
             counted = np.array([j in shown for j in KEYPOINT_JOINTS])[None].repeat(2, 0)
             J = np.nan_to_num(np.stack([model_keypoint_joints(model, p) for p in poses]))
             assert extra == pytest.approx(KEYPOINT_WEIGHT * kp.cost(J, counted), abs=1e-9)
+            half = Fitter(ev, model, bounds, keypoints=Keypoints(rig, points, 0.2))
+            assert half.costs(poses, visible) - plain.costs(poses, visible) == pytest.approx(
+                0.2 * kp.cost(J, counted), abs=1e-9)
             assert extra[0] == pytest.approx(0.0, abs=1e-9)  # the truth has no keypoint cost
             assert (extra[1] > 0.1) == (visible != ("torso",))  # the arm counts once shown
 

@@ -9,6 +9,7 @@ from ..chunks import CHUNKS_FOLDER, OVERLAP, track_chunked
 from ..config import add_config_arg
 from ..errors import InputError
 from ..export import EXPORT_UPS
+from ..keypoints import KEYPOINT_WEIGHT
 from ..progress import StageProgress
 from ..segment import METHODS
 from ..sequence import PART, RESULTS, TrackSettings, track_sequence
@@ -113,6 +114,9 @@ def add_keypoints_arg(p):
                    "tools/detect_keypoints.py): a cost term beside the silhouettes, which "
                    "places the limbs where silhouettes cannot (a frame or camera without a "
                    "file is fitted on its silhouettes alone)")
+    p.add_argument("--keypoint-weight", type=positive_float, default=KEYPOINT_WEIGHT,
+                   metavar="W", help="the keypoints' weight beside the silhouettes (default "
+                   f"{KEYPOINT_WEIGHT}; larger trusts the detector more)")
 
 
 def source_settings(args):
@@ -126,7 +130,8 @@ def source_settings(args):
         background=parse_video_args(args.background, "--background") if args.background
         else None,
         frames=args.frames, no_crop=getattr(args, "no_crop", True),
-        keypoints=str(args.keypoints) if getattr(args, "keypoints", None) else None)
+        keypoints=str(args.keypoints) if getattr(args, "keypoints", None) else None,
+        keypoint_weight=getattr(args, "keypoint_weight", KEYPOINT_WEIGHT))
 
 
 def settings_from_args(args):
