@@ -59,7 +59,7 @@ MIN_CONFIDENCE = 0.3  # keypoints below this confidence are not used
 KEYPOINT_SIGMA = 0.06  # metres at the person: rho's scale (a detection this far off costs
 # log 2, about 0.69) ...
 KEYPOINT_CAP = 10.0  # ... and no detection costs more than one this many sigmas off (log 101)
-KEYPOINT_WEIGHT = 0.5  # the keypoint term's weight beside the silhouette cost (Fitter)
+KEYPOINT_WEIGHT = 0.1  # the keypoint term's weight beside the silhouette cost (Fitter)
 _FRAME = re.compile(r"(\d+)_keypoints\.json$")
 
 
