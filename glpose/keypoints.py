@@ -27,8 +27,10 @@ a detection far off, or a left and right swapped, costs at most ``log 101`` time
 confidence and does not drag the fit further, while a limb well away from its detections
 still feels their pull (a bounded Geman-McClure ``d^2 / (d^2 + sigma^2)``, measured first,
 left a limb that had gone 0.9 m astray with no pull back: ``docs/ARCHITECTURE.md``, "2-D
-keypoints"). Per camera the confidence-weighted mean, summed over the cameras like eq. 9's
-per-camera terms, and weighted by :data:`KEYPOINT_WEIGHT` in :class:`glpose.fitting.Fitter`.
+keypoints"). Per camera the confidence-weighted mean, or, where less, the mean with the
+person's left and right labels swapped plus :data:`KEYPOINT_SWAP_COST` (detectors swap them,
+in back views most); summed over the cameras like eq. 9's per-camera terms, and weighted by
+:attr:`Keypoints.weight` (:data:`KEYPOINT_WEIGHT`) in :class:`glpose.fitting.Fitter`.
 """
 
 import json
@@ -43,6 +45,9 @@ from .errors import InputError
 # The glpose joints a detector's keypoints stand for, in this order throughout
 KEYPOINT_JOINTS = ("l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist",
                    "l_hip", "r_hip", "l_knee", "r_knee", "l_ankle", "r_ankle")
+# Each KEYPOINT_JOINTS entry's other side (l_ <-> r_)
+MIRROR = [KEYPOINT_JOINTS.index(("r_" + j[2:]) if j.startswith("l_") else "l_" + j[2:])
+          for j in KEYPOINT_JOINTS]
 # The part whose bone ends at each keypoint's joint: the keypoint counts in a stage only
 # where that part is visible (the hierarchical stages hide the parts not yet fitted)
 KEYPOINT_PART = {"l_shoulder": "torso", "r_shoulder": "torso",
@@ -59,6 +64,10 @@ MIN_CONFIDENCE = 0.3  # keypoints below this confidence are not used
 KEYPOINT_SIGMA = 0.06  # metres at the person: rho's scale (a detection this far off costs
 # log 2, about 0.69) ...
 KEYPOINT_CAP = 10.0  # ... and no detection costs more than one this many sigmas off (log 101)
+# A view whose detections fit with the person's left and right swapped costs what they cost
+# swapped plus this (about rho of 1.3 sigmas on every joint): a detector that swaps them in a
+# few views pulls the fit no further than that
+KEYPOINT_SWAP_COST = 1.0
 KEYPOINT_WEIGHT = 0.1  # the keypoint term's weight beside the silhouette cost (Fitter)
 _FRAME = re.compile(r"(\d+)_keypoints\.json$")
 
@@ -207,19 +216,19 @@ class Keypoints:
         joints = np.asarray(joints, dtype=np.float64)
         out = np.zeros(len(joints))
         for i, cam in enumerate(self.rig):
-            conf = self.points[i, :, 2][None] * counted
-            total = conf.sum(axis=1)
-            if not np.any(total > 0):
-                continue
             depth = cam.world_to_camera(joints)[..., 2]
             uv = cam.project_pinhole(joints)
-            px = np.linalg.norm(uv - self.points[i, None, :, :2], axis=-1)
             f = 0.5 * (cam.K[0, 0] + cam.K[1, 1])
-            d = px * np.abs(depth) / f
-            rho = robust(np.where(depth > 0, d, np.inf), sigma)
-            rho = np.where(conf > 0, rho, 0.0)
-            out += np.divide((conf * rho).sum(axis=1), total, out=np.zeros_like(total),
-                             where=total > 0)
+            means = []
+            for order in (slice(None), MIRROR):  # the labels as detected, and swapped
+                found = self.points[i, order]
+                conf = found[:, 2][None] * counted
+                total = conf.sum(axis=1)
+                d = np.linalg.norm(uv - found[None, :, :2], axis=-1) * np.abs(depth) / f
+                rho = np.where(conf > 0, robust(np.where(depth > 0, d, np.inf), sigma), 0.0)
+                means.append(np.divide((conf * rho).sum(axis=1), total,
+                                       out=np.zeros_like(total), where=total > 0))
+            out += np.minimum(means[0], means[1] + KEYPOINT_SWAP_COST)
         return out
 
     def residuals_px(self, joints):

@@ -253,3 +253,24 @@ def test_track_takes_keypoints_and_reports_them_per_frame(gl_session, tmp_path, 
         f.rename(f.with_name(f.name.replace("_000000000000_", "_000000000005_")))
     assert main(argv[:-1] + [str(tmp_path / "none")]) == 2  # no file for any frame
     assert not (tmp_path / "none").exists()
+
+
+def test_a_view_with_left_and_right_swapped_costs_at_most_its_swap_cost():
+    from glpose.keypoints import KEYPOINT_SWAP_COST, MIRROR
+
+    cam = _camera()
+    rig = Rig([cam], up=(0, 0, 1))
+    rng = np.random.default_rng(5)
+    X = rng.uniform([-0.3, -0.1, 0.7], [0.3, 0.1, 1.4], (len(KEYPOINT_JOINTS), 3))
+    counted = np.ones((1, len(X)), bool)
+    right = np.column_stack([cam.project_pinhole(X), np.ones(len(X))])
+    assert [KEYPOINT_JOINTS[m] for m in MIRROR[:4]] == ["r_shoulder", "l_shoulder",
+                                                         "r_elbow", "l_elbow"]
+    swapped = right[MIRROR]
+    assert Keypoints(rig, swapped[None]).cost(X[None], counted) == pytest.approx(
+        KEYPOINT_SWAP_COST, abs=1e-9)  # swapped, exactly: the swap's cost alone
+    shifted = right.copy()
+    shifted[:, 0] += 3.0  # a small error: the labels as given are the cheaper reading
+    d = 3.0 * cam.world_to_camera(X)[:, 2] / (0.5 * (cam.K[0, 0] + cam.K[1, 1]))
+    assert Keypoints(rig, shifted[None]).cost(X[None], counted) == pytest.approx(
+        np.mean(np.log1p((d / KEYPOINT_SIGMA) ** 2)), rel=1e-9)
