@@ -54,9 +54,9 @@ def test_the_readme_utrecht_track_keeps_the_arms_near_the_hand_reference(tmp_pat
         pytest.skip(f"Utrecht data not found at {UTRECHT} (optional; see shared/data)")
     arms, errors = _track(tmp_path, keypoints)
     if keypoints:  # the targets
-        assert arms.mean() < 60.0, arms.mean(axis=0)  # TBD mm when written
+        assert arms.mean() < 60.0, arms.mean(axis=0)  # 47 mm when written
         assert arms.max() < 120.0, arms.max(axis=0)
-        assert np.mean([e["head_base"] for e in errors]) < 150.0  # TBD mm
+        assert np.mean([e["head_base"] for e in errors]) < 150.0  # 61 mm
     else:
         assert arms.mean() < 150.0, arms.mean(axis=0)  # 110 mm when written
         assert np.mean([e["head_base"] for e in errors]) < 100.0  # 53 mm
