@@ -3,6 +3,8 @@ CPU rasteriser (not the evaluator), drawn from the finer level-2 skin and damage
 
 import dataclasses
 import json
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -176,6 +178,31 @@ def test_a_seated_subject_gets_its_legs_lengths(gl_session, rig):
     # the truth's 0.195)
     first, last = fit.rounds[0]["cost"], fit.rounds[-1]["cost"]
     assert last - floor < 0.5 * (first - floor), (first, last, floor)
+
+
+@pytest.mark.slow  # about 75 s on 2 cores: run with --runslow
+def test_keypoints_split_a_seated_subjects_legs(gl_session, rig):
+    """The subject above with 2-D keypoints of its true joints, off by 30 mm per axis at the
+    person with misses, outliers and swapped views (benchmarks/random_rigs.py's
+    ``simulated_keypoints``): the knees and ankles place the split the silhouettes leave open.
+    Measured (seed 1): thigh -1.4 %, shank +5.0 % (without keypoints -5 % and +11 %), torso
+    and arms within 2 %."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from random_rigs import simulated_keypoints
+
+    truth = scaled(SubjectShape(), {"thigh_length": 1.12, "shank_length": 0.90,
+                                    "torso_length": 1.06, "thigh_girth": 1.1})
+    poses, frames = subject_frames(rig, truth, 3, body="seated")
+    truth_model = BodyModel(truth, up=rig.up, body="seated")
+    keypoints = [simulated_keypoints(rig, truth_model, p, 30, np.random.default_rng([9, k]))
+                 for k, p in enumerate(poses)]
+    model = BodyModel(up=rig.up, max_level=1, body="seated")
+    with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, seed=1,
+                        keypoints=keypoints) as est:
+        fit = est.run(rounds=2)
+    for name in ("torso_length", "upper_arm_length", "forearm_length", "thigh_length"):
+        assert getattr(fit.shape, name) / getattr(truth, name) == pytest.approx(1, abs=0.03)
+    assert fit.shape.shank_length / truth.shank_length == pytest.approx(1, abs=0.07)
 
 
 def test_the_seated_estimate_fits_the_legs_too(gl_session, rig, tmp_path):
