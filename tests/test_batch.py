@@ -38,11 +38,11 @@ def crash_once(job):
     if job.name == CRASH and not marker.exists():
         real = tracking.Tracker.fit_frame
 
-        def fit_frame(self, masks, *args):
+        def fit_frame(self, masks, *args, **kwargs):
             if self.frames_done == 1:
                 marker.touch()
                 os._exit(1)
-            return real(self, masks, *args)
+            return real(self, masks, *args, **kwargs)
 
         tracking.Tracker.fit_frame = fit_frame
     return batch.run_trial(job)

@@ -327,10 +327,10 @@ def test_track_the_seated_body_writes_its_legs_everywhere(gl_session, tmp_path, 
 
     real = tracking.Tracker.fit_frame
 
-    def fit_frame(self, frame_masks, *args):
+    def fit_frame(self, frame_masks, *args, **kwargs):
         if self.frames_done == 1:
             raise KeyboardInterrupt
-        return real(self, frame_masks, *args)
+        return real(self, frame_masks, *args, **kwargs)
 
     again = argv[:-1] + [str(tmp_path / "again")]
     monkeypatch.setattr(tracking.Tracker, "fit_frame", fit_frame)

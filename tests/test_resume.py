@@ -249,10 +249,10 @@ def _interrupted_run(sequence, tmp_path, monkeypatch, *extra):
                              tmp_path / "out", *extra)]
     real = tracking.Tracker.fit_frame
 
-    def fit_frame(self, frame_masks, *args):
+    def fit_frame(self, frame_masks, *args, **kwargs):
         if self.frames_done == 1:
             raise KeyboardInterrupt
-        return real(self, frame_masks, *args)
+        return real(self, frame_masks, *args, **kwargs)
 
     monkeypatch.setattr(tracking.Tracker, "fit_frame", fit_frame)
     assert main(argv) == 130
@@ -265,6 +265,12 @@ def test_resume_refuses_changed_inputs_and_settings(sequence, tmp_path, monkeypa
     argv = _interrupted_run(sequence, tmp_path, monkeypatch)
     part = tmp_path / "out" / "results.jsonl.part"
     kept = lines(part)
+    detections = tmp_path / "kp" / "left"
+    detections.mkdir(parents=True)
+    (detections / "left_000000000000_keypoints.json").write_text('{"people": []}')
+    capsys.readouterr()
+    assert main(argv + ["--resume", "--keypoints", str(tmp_path / "kp")]) == 2
+    assert "keypoints=None" in capsys.readouterr().err  # the run had none
     rig = tmp_path / "rig.toml"
     data = tomllib.loads(rig.read_text())
     data["cam_0"]["matrix"][0][0] += 10.0  # the first camera's focal length
