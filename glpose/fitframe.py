@@ -22,6 +22,7 @@ from .errors import InputError
 from .evaluator import Evaluator
 from .fileio import check_writable, refuse_existing, write_json, write_png, write_text_atomic
 from .fitness import quality_warning
+from .keypoints import KEYPOINT_WEIGHT, Keypoints, keypoint_report, one_frame_keypoints
 from .overlap import dump_paths, dump_pose
 from .pipeline import (
     FitOptions,
@@ -45,13 +46,17 @@ class FitSettings(FitOptions):
     silhouettes (white = person). ``crop`` removes what lies below the waist, as ``track``
     does by default; ``sequential`` runs independent sub-chains one after another instead of
     in one batch; ``attempts`` is how many times a fit that stays poor is fitted from scratch
-    in all (:class:`glpose.fitting.Fitter`).
+    in all (:class:`glpose.fitting.Fitter`); ``keypoints`` a folder of the frame's 2-D
+    detections (:func:`glpose.keypoints.one_frame_keypoints`), their term weighted by
+    ``keypoint_weight``.
     """
 
     masks: str
     crop: bool = False
     sequential: bool = False
     attempts: int = 1
+    keypoints: str = None
+    keypoint_weight: float = KEYPOINT_WEIGHT
 
 
 def config_path(out):
@@ -124,6 +129,8 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
     ignore = load_ignore_masks(settings.ignore_masks, rig)
     prepare = MaskPreparation(rig, up, shape if settings.crop else None, ignore)
     masks = prepare(load_masks(settings.masks, rig))
+    keypoints = None if not settings.keypoints else Keypoints.from_recorded(
+        one_frame_keypoints(settings.keypoints, rig), prepare, settings.keypoint_weight)
     rig = prepare.rig
     model = BodyModel(shape, up=up, max_level=settings.level, body=settings.body)
     try:
@@ -135,11 +142,13 @@ def fit_masks(settings, out, dump=None, overwrite=False, progress=None, config=N
                                              settings.seed, progress,
                                              batched=not settings.sequential,
                                              coarse=settings.coarse,
-                                             attempts=settings.attempts)
+                                             attempts=settings.attempts, keypoints=keypoints)
             if progress is not None:
                 progress.close()
+            extra = {} if keypoints is None else {
+                "keypoints": keypoint_report(keypoints, model, fit.pose)}
             result = result_dict(fit, model, rig, counts, ev.observed_pixels, settings.method,
-                                 settings.fitness, settings.seed, settings.scale)
+                                 settings.fitness, settings.seed, settings.scale, **extra)
             try:
                 written = [str(write_json(out, result, overwrite=overwrite))]
             except OSError as exc:

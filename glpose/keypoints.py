@@ -135,6 +135,37 @@ def robust(d, sigma=KEYPOINT_SIGMA):
     return np.log1p((d / sigma) ** 2)
 
 
+def one_frame_keypoints(folder, rig):
+    """``{camera: (J, 3)}`` of one frame (``glpose fit``): per camera
+    ``folder/<camera>_keypoints.json``, else the one ``*_keypoints.json`` of
+    ``folder/<camera>/`` (or ``<camera>_json/``); a camera with neither is left out, a
+    camera folder holding several files is an error, and so is a folder with none for any
+    camera."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise InputError("is not a folder of keypoint files", folder)
+    out = {}
+    for cam in rig:
+        direct = folder / f"{cam.name}_keypoints.json"
+        if direct.is_file():
+            out[cam.name] = read_openpose(direct)
+            continue
+        for sub in (folder / cam.name, folder / f"{cam.name}_json"):
+            if sub.is_dir():
+                files = sorted(sub.glob("*_keypoints.json"))
+                if len(files) > 1:
+                    raise InputError(f"holds {len(files)} keypoint files; fitting one frame "
+                                     "takes one per camera", sub)
+                if files:
+                    out[cam.name] = read_openpose(files[0])
+                break
+    if not out:
+        raise InputError("holds no keypoint file for the rig's cameras (expected "
+                         f"<camera>_keypoints.json or <camera>/ for {', '.join(rig.names)})",
+                         folder)
+    return out
+
+
 class KeypointSource:
     """The keypoint files of a recording, read frame by frame (:meth:`frame`)."""
 

@@ -274,3 +274,58 @@ def test_a_view_with_left_and_right_swapped_costs_at_most_its_swap_cost():
     d = 3.0 * cam.world_to_camera(X)[:, 2] / (0.5 * (cam.K[0, 0] + cam.K[1, 1]))
     assert Keypoints(rig, shifted[None]).cost(X[None], counted) == pytest.approx(
         np.mean(np.log1p((d / KEYPOINT_SIGMA) ** 2)), rel=1e-9)
+
+
+def test_one_frames_keypoints_are_found_in_either_layout(tmp_path):
+    from glpose.keypoints import one_frame_keypoints
+
+    rig = load_rig(asset_path("rigs", "studio.toml"))
+    a, b, c = rig.names[:3]
+    _write(tmp_path / f"{a}_keypoints.json", [_person(25, BODY25)])
+    _write(tmp_path / b / f"{b}_000000000042_keypoints.json", [_person(17, COCO17)])
+    found = one_frame_keypoints(tmp_path, rig)
+    assert sorted(found) == sorted([a, b])  # the others have no file: left out
+    assert found[a] == pytest.approx(found[b])
+    _write(tmp_path / f"{c}_json" / "x_000000000001_keypoints.json", [])
+    _write(tmp_path / f"{c}_json" / "x_000000000002_keypoints.json", [])
+    with pytest.raises(InputError, match="holds 2 keypoint files; fitting one frame"):
+        one_frame_keypoints(tmp_path, rig)
+    with pytest.raises(InputError, match="holds no keypoint file"):
+        one_frame_keypoints(tmp_path / b, rig)  # a file, no camera's layout
+
+
+@pytest.mark.gl
+def test_fit_takes_one_frames_keypoints(gl_session, tmp_path):
+    import cv2
+
+    from glpose.cli import main
+    from glpose.evaluator import Evaluator
+
+    rig = load_rig(asset_path("rigs", "studio.toml"))
+    model = BodyModel(up=rig.up, max_level=2)
+    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
+    with Evaluator(model, rig, ctx=gl_session) as ev:
+        masks = ev.render_masks(truth[None])[0]
+    (tmp_path / "masks").mkdir()
+    joints = model_keypoint_joints(model, truth)
+    for i, cam in enumerate(rig):
+        cv2.imwrite(str(tmp_path / "masks" / f"{cam.name}.png"),
+                    masks[i, : cam.height, : cam.width].astype(np.uint8) * 255)
+        if i:  # the first camera has no detections
+            flat = np.zeros((25, 3))
+            for k, j in enumerate(KEYPOINT_JOINTS):
+                if np.isfinite(joints[k, 0]):
+                    flat[BODY25[j]] = (*cam.project(joints[k]), 0.9)
+            _write(tmp_path / "kp" / f"{cam.name}_keypoints.json", [flat])
+    out = tmp_path / "result.json"
+    assert main(["fit", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
+                 str(tmp_path / "masks"), "--method", "hierarchical", "--scale", "0.25",
+                 "--quiet", "--keypoints", str(tmp_path / "kp"), "--out", str(out)]) == 0
+    result = json.loads(out.read_text())
+    assert result["keypoints"]["used"] == 6 * (len(rig) - 1)
+    residual = result["keypoints"]["residual_px"]
+    assert residual[rig.names[0]] is None and max(v for v in residual.values() if v) < 4.0
+    assert main(["fit", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
+                 str(tmp_path / "masks"), "--keypoints", str(tmp_path / "masks"), "--quiet",
+                 "--out", str(tmp_path / "other.json")]) == 2  # no keypoint file there
+    assert not (tmp_path / "other.json").exists()

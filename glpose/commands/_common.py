@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..calibration import load_rig_checked
 from ..calibration import world_up as resolve_up
+from ..keypoints import KEYPOINT_WEIGHT
 from ..pipeline import FitOptions
 from ..resources import asset_path
 from ..shape import SubjectShape
@@ -59,6 +60,23 @@ def add_up_arg(parser):
 def world_up(args, rig=None):
     """World up of ``--up`` and the rig (:func:`glpose.calibration.world_up`)."""
     return resolve_up(getattr(args, "up", None), rig)
+
+
+def add_keypoints_arg(p, one_frame=False):
+    """``--keypoints DIR`` and ``--keypoint-weight`` (``track`` and ``shape``; ``fit`` with
+    ``one_frame``)."""
+    layout = ("DIR/<camera>_keypoints.json, or one *_keypoints.json in DIR/<camera>/, per "
+              "camera" if one_frame else "DIR/<camera>/*_<frame>_keypoints.json per camera "
+              "and frame")
+    p.add_argument("--keypoints", type=Path, metavar="DIR",
+                   help=f"2-D body keypoints as OpenPose JSON ({layout}; BODY_25 or COCO-17, "
+                   "e.g. from tools/detect_keypoints.py): a cost term beside the silhouettes, "
+                   "which places the limbs where silhouettes cannot (a camera"
+                   + ("" if one_frame else " or frame") + " without a file is fitted on its "
+                   "silhouettes alone)")
+    p.add_argument("--keypoint-weight", type=positive_float, default=KEYPOINT_WEIGHT,
+                   metavar="W", help="the keypoints' weight beside the silhouettes (default "
+                   f"{KEYPOINT_WEIGHT}; larger trusts the detector more)")
 
 
 def fit_options(args):

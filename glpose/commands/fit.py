@@ -16,6 +16,7 @@ from ..fitting import SCHEDULES
 from ..pipeline import fit_silhouettes
 from ..progress import StageProgress
 from ._common import (
+    add_keypoints_arg,
     add_rig_args,
     add_shape_arg,
     add_up_arg,
@@ -95,6 +96,7 @@ def add_parser(sub):
                    help="remove silhouette parts below the waist (legs, chair), as track does "
                    "by default")
     add_fit_args(p, attempts=True)
+    add_keypoints_arg(p, one_frame=True)
     p.add_argument("--out", type=Path, required=True, metavar="RESULT.json")
     p.add_argument("--dump", type=Path, metavar="DIR",
                    help="also write overlap images of the final pose and a convergence plot")
@@ -127,7 +129,9 @@ def fit_with_args(ev, model, rig, masks, args):
 def settings_from_args(args):
     """The :class:`glpose.fitframe.FitSettings` of the command line's options."""
     return FitSettings(**fit_options(args), masks=args.masks, crop=args.crop,
-                       sequential=args.sequential, attempts=args.attempts)
+                       sequential=args.sequential, attempts=args.attempts,
+                       keypoints=str(args.keypoints) if args.keypoints else None,
+                       keypoint_weight=args.keypoint_weight)
 
 
 def run(args):

@@ -5,9 +5,9 @@ from pathlib import Path
 from ..progress import StageProgress
 from ..sequence import MAX_SHAPE_FRAMES, TrackSettings, shape_from_sequence
 from ..shapefit import ROUNDS
-from ._common import add_rig_args, add_shape_arg, add_up_arg, positive_int
+from ._common import add_keypoints_arg, add_rig_args, add_shape_arg, add_up_arg, positive_int
 from .fit import add_fit_args
-from .track import add_keypoints_arg, add_source_args, source_settings
+from .track import add_source_args, source_settings
 
 
 def add_parser(sub):

@@ -15,6 +15,7 @@ from ..segment import METHODS
 from ..sequence import PART, RESULTS, TrackSettings, track_sequence
 from ..video import parse_video_args
 from ._common import (
+    add_keypoints_arg,
     add_rig_args,
     add_shape_arg,
     add_up_arg,
@@ -104,19 +105,6 @@ def add_source_args(p, crop=True):
     if crop:
         p.add_argument("--no-crop", action="store_true",
                        help="do not remove silhouette parts below the waist (legs, chair)")
-
-
-def add_keypoints_arg(p):
-    """``--keypoints DIR`` (``track``, ``shape``)."""
-    p.add_argument("--keypoints", type=Path, metavar="DIR",
-                   help="2-D body keypoints per camera and frame as OpenPose JSON "
-                   "(DIR/<camera>/*_<frame>_keypoints.json, BODY_25 or COCO-17; e.g. from "
-                   "tools/detect_keypoints.py): a cost term beside the silhouettes, which "
-                   "places the limbs where silhouettes cannot (a frame or camera without a "
-                   "file is fitted on its silhouettes alone)")
-    p.add_argument("--keypoint-weight", type=positive_float, default=KEYPOINT_WEIGHT,
-                   metavar="W", help="the keypoints' weight beside the silhouettes (default "
-                   f"{KEYPOINT_WEIGHT}; larger trusts the detector more)")
 
 
 def source_settings(args):
