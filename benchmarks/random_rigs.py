@@ -70,6 +70,7 @@ from glpose.glcontext import create_context  # noqa: E402
 from glpose.keypoints import (  # noqa: E402
     KEYPOINT_JOINTS,
     KEYPOINT_WEIGHT,
+    MIRROR,
     Keypoints,
     model_keypoint_joints,
 )
@@ -251,15 +252,13 @@ def simulated_keypoints(rig, model, truth, sigma_mm, rng, weight=KEYPOINT_WEIGHT
     in :data:`KEYPOINT_SWAP` of the views every left keypoint given the right's place."""
     joints = model_keypoint_joints(model, truth)
     J = len(KEYPOINT_JOINTS)
-    mirror = [KEYPOINT_JOINTS.index(("r_" + j[2:]) if j.startswith("l_") else "l_" + j[2:])
-              for j in KEYPOINT_JOINTS]
     points = np.zeros((len(rig), J, 3))
     for i, cam in enumerate(rig):
         uv = cam.project_pinhole(np.nan_to_num(joints))
         depth = cam.world_to_camera(np.nan_to_num(joints))[:, 2]
         uv = uv + rng.normal(0.0, 1.0, (J, 2)) * (sigma_mm / 1000 * cam.K[0, 0] / depth)[:, None]
         if rng.random() < KEYPOINT_SWAP:
-            uv = uv[mirror]
+            uv = uv[MIRROR]
         wild = rng.random(J) < KEYPOINT_OUTLIER
         uv[wild] = rng.uniform([0, 0], cam.size, (int(wild.sum()), 2))
         conf = rng.uniform(0.5, 1.0, J)
@@ -321,9 +320,9 @@ def main():
             m, o = ev.evaluate_transforms(model.joint_transforms(truth[None], model.part_names))
             truth_cost = float(get_fitness("xor")(m, o, ev.observed_pixels)[0])
             if kp is not None:  # the fit's cost has the keypoint term: the truth's too
-                shown = np.isfinite(model_keypoint_joints(model, truth)[:, 0])
-                truth_cost += kp.weight * float(kp.cost(
-                    np.nan_to_num(model_keypoint_joints(model, truth))[None], shown[None])[0])
+                joints = model_keypoint_joints(model, truth[None])
+                truth_cost += kp.weight * float(kp.cost(np.nan_to_num(joints),
+                                                        np.isfinite(joints[..., 0]))[0])
         seconds = time.perf_counter() - t0
         true_joints = model.joint_positions(truth)
         error, per = mpjpe(model.joint_positions(fit.pose), true_joints)

@@ -28,7 +28,7 @@ from .fitness import (
     xor,
 )
 from .hull import SilhouetteTest
-from .keypoints import KEYPOINT_JOINTS, KEYPOINT_PART
+from .keypoints import KEYPOINT_JOINTS, KEYPOINT_PART, model_keypoint_joints
 from .optimisers import PSOOptimiser
 from .pso import PSOResult, run_swarms_batched
 from .skeleton import DOF_NAMES, SEATED
@@ -612,9 +612,6 @@ class Fitter:
                  coarse=None, attempts=1, fine=None, keypoints=None):
         self.evaluator, self.model = evaluator, model
         self.keypoints = keypoints
-        names = model.skeleton.joint_names
-        self._keypoint_index = np.array([names.index(j) if j in names else -1
-                                         for j in KEYPOINT_JOINTS])
         self.coarse, self.fine = coarse, fine
         self._active = evaluator  # the evaluator of the stage group running now
         self.bounds = np.asarray(bounds, dtype=np.float64)
@@ -672,18 +669,13 @@ class Fitter:
     def _keypoint_costs(self, items):
         """:meth:`glpose.keypoints.Keypoints.cost` of each (poses, visible) group's poses,
         counting the keypoints whose :data:`~glpose.keypoints.KEYPOINT_PART` shows."""
-        parts = self.model.parts
         out = []
         for poses, visible in items:
-            P = self.model.joint_positions(poses).reshape(len(poses), -1, 3)
-            joints = np.where((self._keypoint_index >= 0)[None, :, None],
-                              P[:, np.maximum(self._keypoint_index, 0)], np.nan)
-            hidden = set(hidden_closure(visible, parts))
-            shown = np.array([i >= 0 and KEYPOINT_PART[j] in parts
-                              and KEYPOINT_PART[j] not in hidden
-                              for i, j in zip(self._keypoint_index, KEYPOINT_JOINTS)])
-            out.append(self.keypoints.cost(np.nan_to_num(joints), np.broadcast_to(
-                shown, joints.shape[:2])))
+            joints = model_keypoint_joints(self.model, poses)  # (P, J, 3), NaN: no such joint
+            hidden = set(hidden_closure(visible, self.model.parts))
+            shown = np.isfinite(joints[..., 0]) & np.array(
+                [KEYPOINT_PART[j] not in hidden for j in KEYPOINT_JOINTS])
+            out.append(self.keypoints.cost(np.nan_to_num(joints), shown))
         return np.concatenate(out)
 
     def _fidelity(self, coarse):

@@ -104,6 +104,15 @@ def read_openpose(path):
     return best
 
 
+def _camera_folder(folder, name):
+    """A camera's keypoint folder in ``folder``: ``<name>/``, else Pose2Sim's ``<name>_json/``,
+    else None."""
+    for sub in (folder / name, folder / f"{name}_json"):
+        if sub.is_dir():
+            return sub
+    return None
+
+
 def keypoint_files(folder, rig):
     """``{camera name: {frame: path}}`` of a keypoint folder (module docstring) for the rig's
     cameras; a camera without a folder is left out, and a folder holding none of them is an
@@ -113,15 +122,14 @@ def keypoint_files(folder, rig):
         raise InputError("is not a folder of keypoint files", folder)
     out = {}
     for cam in rig:
-        for sub in (folder / cam.name, folder / f"{cam.name}_json"):
-            if sub.is_dir():
-                files = {}
-                for p in sorted(sub.glob("*_keypoints.json")):
-                    m = _FRAME.search(p.name)
-                    if m is not None:
-                        files.setdefault(int(m.group(1)), p)
-                out[cam.name] = files
-                break
+        sub = _camera_folder(folder, cam.name)
+        if sub is not None:
+            files = {}
+            for p in sorted(sub.glob("*_keypoints.json")):
+                m = _FRAME.search(p.name)
+                if m is not None:
+                    files.setdefault(int(m.group(1)), p)
+            out[cam.name] = files
     if not out:
         raise InputError("holds no keypoint folder of the rig's cameras (expected "
                          f"<camera>/ or <camera>_json/ for {', '.join(rig.names)})", folder)
@@ -150,15 +158,13 @@ def one_frame_keypoints(folder, rig):
         if direct.is_file():
             out[cam.name] = read_openpose(direct)
             continue
-        for sub in (folder / cam.name, folder / f"{cam.name}_json"):
-            if sub.is_dir():
-                files = sorted(sub.glob("*_keypoints.json"))
-                if len(files) > 1:
-                    raise InputError(f"holds {len(files)} keypoint files; fitting one frame "
-                                     "takes one per camera", sub)
-                if files:
-                    out[cam.name] = read_openpose(files[0])
-                break
+        sub = _camera_folder(folder, cam.name)
+        files = sorted(sub.glob("*_keypoints.json")) if sub is not None else []
+        if len(files) > 1:
+            raise InputError(f"holds {len(files)} keypoint files; fitting one frame takes one "
+                             "per camera", sub)
+        if files:
+            out[cam.name] = read_openpose(files[0])
     if not out:
         raise InputError("holds no keypoint file for the rig's cameras (expected "
                          f"<camera>_keypoints.json or <camera>/ for {', '.join(rig.names)})",
@@ -176,6 +182,10 @@ class KeypointSource:
     def missing(self, indices):
         """The frames of ``indices`` without a file in any camera."""
         return [i for i in indices if not any(i in f for f in self.files.values())]
+
+    def paths(self, indices):
+        """Every file of the frames ``indices``, camera by camera (for the inputs digest)."""
+        return [f[i] for f in self.files.values() for i in indices if i in f]
 
     def frame(self, index):
         """``{camera name: (J, 3)}`` of the recorded images for one frame (cameras without
@@ -277,13 +287,13 @@ class Keypoints:
         return out
 
 
-def model_keypoint_joints(model, pose):
-    """(len(KEYPOINT_JOINTS), 3) world positions of one pose's keypoint joints, NaN where
-    the model has no such joint (the upper body's hips, knees and ankles)."""
+def model_keypoint_joints(model, poses):
+    """World positions (..., len(KEYPOINT_JOINTS), 3) of the keypoint joints of poses (D,) or
+    (P, D), NaN where the model has no such joint (the upper body's hips, knees and ankles)."""
     names = model.skeleton.joint_names
-    P = model.joint_positions(np.asarray(pose, dtype=np.float64))
-    return np.array([P[names.index(j)] if j in names else [np.nan] * 3
-                     for j in KEYPOINT_JOINTS])
+    index = np.array([names.index(j) if j in names else -1 for j in KEYPOINT_JOINTS])
+    P = model.joint_positions(np.asarray(poses, dtype=np.float64))
+    return np.where((index >= 0)[:, None], P[..., np.maximum(index, 0), :], np.nan)
 
 
 def keypoint_report(keypoints, model, pose):

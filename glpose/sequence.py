@@ -612,15 +612,6 @@ def ignore_files(settings, rig):
     return list(ignore_mask_files(settings.ignore_masks, rig).values())
 
 
-def keypoint_input_files(settings, rig, indices):
-    """The keypoint files of ``settings.keypoints`` for the frames ``indices``, for the inputs
-    digest."""
-    if not settings.keypoints:
-        return []
-    files = KeypointSource(settings.keypoints, rig).files
-    return [f[i] for f in files.values() for i in indices if i in f]
-
-
 def open_keypoints(settings, rig, indices):
     """The :class:`~glpose.keypoints.KeypointSource` of ``settings.keypoints`` (None without
     one), checked against the selected frames: a folder with no file for any of them is an
@@ -670,7 +661,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
         model = BodyModel(fit.shape, up=up, max_level=settings.level, body=settings.body)
     recorded = result_settings(settings, rig, model.shape,
                                source.files() + ignore_files(settings, rig)
-                               + keypoint_input_files(settings, rig, source.indices))
+                               + (detections.paths(source.indices) if detections else []))
     part = PartFile.resume(part_path, recorded, rig.names) if leftover and resume else None
     try:
         done = part.rows if part is not None else []

@@ -293,7 +293,7 @@ class ShapeEstimator:
             model_px, overlap_px = ev.evaluate_transforms(T)
             out[:, k] = self.fitness(model_px, overlap_px, ev.observed_pixels)
             if self.keypoints[f] is not None:
-                joints = np.array([model_keypoint_joints(v, h[k]) for v, h in zip(views, held)])
+                joints = np.stack([model_keypoint_joints(v, h[k]) for v, h in zip(views, held)])
                 shown = np.isfinite(joints[..., 0])
                 kp = self.keypoints[f]
                 out[:, k] += kp.weight * kp.cost(np.nan_to_num(joints), shown)
