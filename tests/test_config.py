@@ -4,16 +4,12 @@ winning, clear errors, and the resolved configuration that repeats a run exactly
 import json
 import tomllib
 
-import numpy as np
 import pytest
+from _truth_sequence import save_truth_sequence
 
-from glpose.body import BodyModel
 from glpose.calibration import load_rig
 from glpose.cli import main
-from glpose.evaluator import Evaluator
 from glpose.resources import asset_path
-from glpose.segment import save_masks
-from glpose.skeleton import DOF_NAMES, Pose
 
 STUDIO = str(asset_path("rigs", "studio.toml"))
 
@@ -21,16 +17,7 @@ STUDIO = str(asset_path("rigs", "studio.toml"))
 @pytest.fixture
 def sequence(gl_session, tmp_path):
     """Two frames of masks of the ground-truth pose, the second with the elbow moved."""
-    rig = load_rig(STUDIO)
-    model = BodyModel(up=rig.up, max_level=2)
-    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
-    frames = np.repeat(truth[None], 2, axis=0)
-    frames[1, DOF_NAMES.index("alpha7")] += np.radians(5)
-    with Evaluator(model, rig, ctx=gl_session) as ev:
-        masks = ev.render_masks(frames)
-    for k in range(2):
-        save_masks(tmp_path / "data" / "masks", k, {c.name: masks[k, i, : c.height, : c.width]
-                                                     for i, c in enumerate(rig)})
+    save_truth_sequence(gl_session, tmp_path / "data" / "masks")
     return tmp_path / "data"
 
 

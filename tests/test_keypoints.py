@@ -216,20 +216,11 @@ def test_the_detector_tool_writes_body25_that_glpose_reads_back(tmp_path):
 
 @pytest.mark.gl
 def test_track_takes_keypoints_and_reports_them_per_frame(gl_session, tmp_path, caplog):
-    from glpose.cli import main
-    from glpose.evaluator import Evaluator
-    from glpose.segment import save_masks
+    from _truth_sequence import save_truth_sequence
 
-    rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=2)
-    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
-    frames = np.repeat(truth[None], 2, axis=0)
-    frames[1, DOF_NAMES.index("alpha7")] += np.radians(5)
-    with Evaluator(model, rig, ctx=gl_session) as ev:
-        masks = ev.render_masks(frames)
-    for k in range(2):
-        save_masks(tmp_path / "masks", 10 * k, {c.name: masks[k, i, : c.height, : c.width]
-                                               for i, c in enumerate(rig)})
+    from glpose.cli import main
+
+    rig, model, truth = save_truth_sequence(gl_session, tmp_path / "masks", step=10)
     joints = model_keypoint_joints(model, truth)
     for cam in rig:  # detections of frame 0 only, at the true joints; hips and legs unseen
         flat = np.zeros((25, 3))

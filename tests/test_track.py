@@ -8,6 +8,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+from _truth_sequence import save_truth_sequence
 from bvh import Bvh
 from test_gltf import evaluate, load, names_index
 
@@ -17,23 +18,14 @@ from glpose.cli import main
 from glpose.evaluator import Evaluator
 from glpose.resources import asset_path
 from glpose.segment import save_masks
-from glpose.skeleton import DOF_NAMES, JOINT_NAMES, Pose
+from glpose.skeleton import JOINT_NAMES, Pose
 
 pytestmark = pytest.mark.gl
 UTRECHT = Path(__file__).resolve().parents[2] / "shared" / "data" / "utrecht"
 
 
 def test_track_masks_writes_mocap_outputs(gl_session, tmp_path):
-    rig = load_rig(asset_path("rigs", "studio.toml"))
-    model = BodyModel(up=rig.up, max_level=2)
-    truth = Pose.load(asset_path("poses", "seated_ground_truth.json")).vector
-    frames = np.repeat(truth[None], 2, axis=0)
-    frames[1, DOF_NAMES.index("alpha7")] += np.radians(5)
-    with Evaluator(model, rig, ctx=gl_session) as ev:
-        masks = ev.render_masks(frames)
-    for k in range(2):
-        save_masks(tmp_path / "masks", 10 * k, {c.name: masks[k, i, : c.height, : c.width]
-                                               for i, c in enumerate(rig)})
+    save_truth_sequence(gl_session, tmp_path / "masks", step=10)
     out = tmp_path / "out"
     argv = ["track", "--calib", str(asset_path("rigs", "studio.toml")), "--masks",
             str(tmp_path / "masks"), "--scale", "0.25", "--quiet", "--smooth", "2",
