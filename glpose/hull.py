@@ -37,6 +37,7 @@ HEIGHT_SLACK = 0.15  # metres: root height band half-width (short of a 40 deg fo
 CENTROID_RADIUS = 0.45  # metres: max horizontal distance of the root from the centroid
 CENTROID_HEIGHT = (0.15, 0.60)  # the waist lies this much (times H) below an upper body's centroid
 MARGIN = 0.05  # metres: added around the horizontal footprint
+HIPS_MARGIN = 0.10  # metres: the root box around 2-D keypoints' hip centre (hips_box)
 COARSE = 3  # visual_hull: fine voxels per side of the coarse cells it rules out first
 SPLAT_DILATE_MAX_PX = 8  # splat: disks up to this radius by one dilation per radius (measured
 # 5-10x faster than drawing each at the 1-3 px of a hull voxel; slower for large disks)
@@ -295,6 +296,28 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0), legs=False):
     corners = np.array(list(itertools.product(*zip(lo_h, hi_h))))  # 8 x 3
     corners -= np.outer(corners @ up, up)
     corners = np.concatenate([corners + z_lo * up, corners + z_hi * up])
+    return corners.min(0), corners.max(0)
+
+
+def hips_box(hips, shape, up=(0.0, 0.0, 1.0)):
+    """World box (low, high) that holds the root given the person's hip centre (3,), metres
+    (:meth:`glpose.keypoints.Keypoints.hip_centre`). The root (waist) lies ``hip_drop`` above
+    the hip joints along a torso that may lean any way but not hang below the hips: the box
+    reaches ``hip_drop +`` :data:`HIPS_MARGIN` across ``up`` and from :data:`HIPS_MARGIN`
+    below the hips to that much above them along it. :func:`glpose.pipeline.search_bounds`
+    joins it to :func:`root_bounds`' box: the head top's band misses the root of a seated
+    body whose torso bends far forward or whose hand is raised above the head (the seated
+    body has no centroid fallback), and the hips say where the root is whatever the arms
+    and the torso do."""
+    up = np.asarray(up, float) / np.linalg.norm(up)
+    hips = np.asarray(hips, np.float64)
+    reach = shape.hip_drop + HIPS_MARGIN
+    flat = hips - (hips @ up) * up
+    corners = np.array(list(itertools.product(*zip(flat - reach, flat + reach))))
+    corners -= np.outer(corners @ up, up)
+    height = hips @ up
+    corners = np.concatenate([corners + (height - HIPS_MARGIN) * up,
+                              corners + (height + reach) * up])
     return corners.min(0), corners.max(0)
 
 

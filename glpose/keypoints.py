@@ -69,6 +69,7 @@ KEYPOINT_CAP = 10.0  # ... and no detection costs more than one this many sigmas
 # few views pulls the fit no further than that
 KEYPOINT_SWAP_COST = 1.0
 KEYPOINT_WEIGHT = 0.1  # the keypoint term's weight beside the silhouette cost (Fitter)
+HIPS_TOLERANCE = 0.10  # metres at the person: a view agrees with a hip centre this close
 _FRAME = re.compile(r"(\d+)_keypoints\.json$")
 
 
@@ -271,6 +272,52 @@ class Keypoints:
                                        out=np.zeros_like(total), where=total > 0))
             out += np.minimum(means[0], means[1] + KEYPOINT_SWAP_COST)
         return out
+
+    def hip_centre(self, test=None, tolerance=HIPS_TOLERANCE):
+        """The midpoint of the person's hips triangulated from the detections (3,), metres, or
+        None where no two views agree on it.
+
+        Each camera that detects both hips gives their 2-D midpoint (left and right swapped
+        alike). Every pair of those views is triangulated (DLT); a candidate counts the views
+        whose midpoint it reprojects to within ``tolerance`` at the person (pixels times depth
+        over focal length, as :meth:`cost` measures), and is ruled out behind a camera of its
+        pair or, given ``test`` (a :class:`glpose.hull.SilhouetteTest`), outside the
+        silhouettes. The candidate agreed by the most views (then the smallest mean error)
+        wins, and its agreeing views are triangulated together: a detection anywhere in the
+        image leaves its own pairs' rays apart and agrees with no candidate."""
+        hips = [KEYPOINT_JOINTS.index("l_hip"), KEYPOINT_JOINTS.index("r_hip")]
+        views = [(cam, self.points[i, hips, :2].mean(axis=0)) for i, cam in enumerate(self.rig)
+                 if np.all(self.points[i, hips, 2] > 0)]
+
+        def dlt(chosen):
+            rows = [views[v][1][k] * P[2] - P[k] for v in chosen
+                    for P in (views[v][0].projection_matrix(),) for k in (0, 1)]
+            X = np.linalg.svd(np.array(rows))[2][-1]
+            return None if abs(X[3]) < 1e-12 else X[:3] / X[3]
+
+        def errors(X):  # (V,) metres at the person; inf behind a camera
+            out = []
+            for cam, uv in views:
+                depth = cam.world_to_camera(X)[2]
+                f = 0.5 * (cam.K[0, 0] + cam.K[1, 1])
+                out.append(np.linalg.norm(cam.project_pinhole(X) - uv) * depth / f
+                           if depth > 0 else np.inf)
+            return np.array(out)
+
+        best = None
+        for a in range(len(views)):
+            for b in range(a + 1, len(views)):
+                X = dlt((a, b))
+                if X is None or not np.all(np.isfinite(errors(X)[[a, b]])):
+                    continue
+                if test is not None and not test.consistent(X[None])[0]:
+                    continue
+                e = errors(X)
+                agree = e < tolerance
+                key = (int(agree.sum()), -float(e[agree].mean()) if agree.any() else 0.0)
+                if agree.sum() >= 2 and (best is None or key > best[0]):
+                    best = (key, np.flatnonzero(agree))
+        return None if best is None else dlt(best[1])
 
     def residuals_px(self, joints):
         """Per camera name the mean distance in pixels between the used detections and the

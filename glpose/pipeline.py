@@ -11,7 +11,7 @@ from .body import DEFAULT_LEVEL
 from .errors import InputError
 from .fitness import per_camera_report
 from .fitting import Fitter, get_schedule
-from .hull import SilhouetteTest, crop_to_upper_body, root_bounds
+from .hull import SilhouetteTest, crop_to_upper_body, hips_box, root_bounds
 from .segment import load_ignore_mask, load_mask
 from .skeleton import SEATED, Pose, dof_bounds
 
@@ -130,12 +130,35 @@ def load_ignore_masks(folder, rig):
             for name, path in ignore_mask_files(folder, rig).items()}
 
 
-def search_bounds(rig, masks, model):
+def search_bounds(rig, masks, model, keypoints=None):
     """(2, D) search box of the model's skeleton: the anatomical angle ranges (the torso's
     facing ``beta0`` over the full circle: no assumption about where the cameras stand) and
-    the root box from the silhouettes' visual hull."""
+    the root box from the silhouettes' visual hull, widened to the 2-D keypoints' hips where
+    ``keypoints`` (:class:`glpose.keypoints.Keypoints`) are given
+    (:func:`keypoint_root_bounds`)."""
     lo, hi = root_bounds(rig, masks, model.shape, model.up, legs=model.skeleton.has_legs)
-    return dof_bounds(lo, hi, model.skeleton)
+    return keypoint_root_bounds(dof_bounds(lo, hi, model.skeleton), rig, masks, model,
+                                keypoints)
+
+
+def keypoint_root_bounds(bounds, rig, masks, model, keypoints):
+    """``bounds`` (2, D) with the root's box joined to :func:`glpose.hull.hips_box` where the
+    hips the keypoints triangulate inside the silhouettes (``masks``, in ``rig``'s cameras)
+    put an upright torso's root (``hip_drop`` above them) outside it; ``bounds`` itself
+    where they put it inside, where ``keypoints`` is None or where they place no hips. The
+    box only grows, and only where the two cues disagree: joined always, it grew the box of
+    nearly every fit and changed no outcome (``docs/ARCHITECTURE.md``, "2-D keypoints")."""
+    hips = None if keypoints is None else keypoints.hip_centre(SilhouetteTest(rig, masks))
+    if hips is None:
+        return bounds
+    up = np.asarray(model.up, float) / np.linalg.norm(model.up)
+    root = hips + model.shape.hip_drop * up
+    if np.all((bounds[0, :3] <= root) & (root <= bounds[1, :3])):
+        return bounds
+    lo, hi = hips_box(hips, model.shape, model.up)
+    out = np.array(bounds, dtype=np.float64)
+    out[0, :3], out[1, :3] = np.minimum(out[0, :3], lo), np.maximum(out[1, :3], hi)
+    return out
 
 
 def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xor",
@@ -157,7 +180,7 @@ def fit_silhouettes(evaluator, model, rig, masks, method="combined", fitness="xo
     counts : (model (C,), overlap (C,)) pixel counts of the final pose, all parts visible
     bounds : (2, D) the search box used
     """
-    bounds = search_bounds(rig, masks, model) if bounds is None else bounds
+    bounds = search_bounds(rig, masks, model, keypoints) if bounds is None else bounds
     t0 = time.perf_counter()
     second = coarse_evaluator(evaluator, masks, method, model.body) if coarse else None
     fine = None

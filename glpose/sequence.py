@@ -78,6 +78,7 @@ from .pipeline import (
     MaskPreparation,
     check_fit_options,
     ignore_mask_files,
+    keypoint_root_bounds,
     load_ignore_masks,
     result_dict,
     search_bounds,
@@ -713,6 +714,7 @@ def _run(settings, out, overwrite, resume, progress, rig, up, model, source, con
                                    keep_identical=k == resumed)
                     kp = None if detections is None else Keypoints.from_recorded(
                         detections.frame(index), prepare, settings.keypoint_weight)
+                    bounds = keypoint_root_bounds(bounds, pinhole, m, model, kp)
                     fit, counts, reinit = tracker.fit_frame(m, bounds, keypoints=kp)
                     extra = {} if kp is None else {"keypoints": keypoint_report(kp, model,
                                                                                 fit.pose)}

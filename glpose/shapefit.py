@@ -14,15 +14,17 @@ poses of several frames by alternation:
    the frames' whole-body costs (``xor`` by default, which penalises a model too large as much
    as one too small; eq. 9's overlap alone would grow it without bound). The step starts
    with the overall size (one factor on every segment, poses held), then the proportions.
-3. after the last round, the coupled step (:meth:`ShapeEstimator.couple`): the shoulder
-   width and the limbs' lengths, whose change the held poses of step 2 absorb, moved with
-   every frame's pose polished again for each candidate.
+3. after the last round, the coupled step (:meth:`ShapeEstimator.couple`): the lengths whose
+   change the held poses of step 2 absorb (the upper body's every length and the shoulder
+   width; the seated body's split between thigh and shank), moved with every frame's pose
+   polished again for each candidate.
 
 Several frames with different poses separate what one frame cannot (an upper arm from the
 forearm of a straight arm). Every candidate shape is drawn with the frame evaluators' skin
 through :meth:`glpose.body.BodyModel.reshaped`, so a shape step needs no new GPU buffers.
 """
 
+import itertools
 import time
 from dataclasses import dataclass, field, replace
 
@@ -91,15 +93,25 @@ POSE_REFINE = {"upper": REFINEMENT + (COMBINED_STEP,),
                "seated": SEATED_REFINEMENT + (SEATED_COMBINED_STEP,)}
 # The coupled step (ShapeEstimator.couple), after the last round: the shape DOF whose change the
 # held poses absorb (a shoulder width against the clavicle angles, an upper arm against the
-# forearm, a thigh against the shank), each moved by a share of its value, every frame's pose
+# forearm, a neck against the head), each moved by a share of its value, every frame's pose
 # held and then polished by a compass of at most COUPLED_COMPASS evaluations, the move kept
 # where the frames' mean cost falls; the steps halve from COUPLED_STEP to COUPLED_MIN_STEP.
-# The upper body's only: on the seated body it took the README's Utrecht track from 110 and
-# 173 mm (seeds 0, 1) to 179 and 199 mm, the forearm to its bound (0.42 m; the hand reference's
-# 0.33-0.38 m), and left the synthetic seated subject's shank 9.5 % long (11 % without), so the
-# seated body keeps the alternation alone (ARCHITECTURE.md, "The subject's shape").
-COUPLED_DOF = {"upper": ("shoulder_width", "upper_arm_length", "forearm_length"),
+# The upper body moves every length (with the shoulders and the arms alone the larger subject
+# of the tests kept its neck 7 % short; with all of them both subjects have every length within
+# 4.5 %, the step about twice as long). The seated body moves no single DOF: its arms and legs
+# took the README's Utrecht track from 110 and 173 mm (seeds 0, 1) to 179 and 199 mm, the
+# forearm to its bound (0.42 m; the hand reference's 0.33-0.38 m), and left the synthetic
+# seated subject's shank 9.5 % long (ARCHITECTURE.md, "The subject's shape").
+COUPLED_DOF = {"upper": ("shoulder_width", "upper_arm_length", "forearm_length",
+                         "torso_length", "neck_length", "head_height"),
                "seated": ()}
+# ... and the pairs of a chain whose split it moves, the first longer by what the second gets
+# shorter, so their sum (the chain's reach, which the silhouettes pin) stays: a thigh against
+# its shank, which no single move does better (the feet are on the floor and the hips in the
+# chair, so a longer thigh alone pushes the knee and the feet on). The synthetic seated subject:
+# thigh -3.8 % and shank +9.5 % without, -0.9 % and +5.9 % with it, at a cost below the true
+# shape's (ARCHITECTURE.md).
+COUPLED_SPLITS = {"upper": (), "seated": (("thigh_length", "shank_length"),)}
 COUPLED_STEP = 0.04
 COUPLED_MIN_STEP = 0.01
 COUPLED_COMPASS = 300
@@ -228,7 +240,7 @@ class ShapeEstimator:
 
     # --- the two steps ---------------------------------------------------------------
     def _fitter(self, f, view, seed):
-        bounds = search_bounds(self.rig, self.frames[f], view)
+        bounds = search_bounds(self.rig, self.frames[f], view, self.keypoints[f])
         return Fitter(self.evaluators[f], view, bounds, fitness=self.fitness_name,
                       n_particles=self.particles, seed=seed, progress=self._progress(f),
                       hull=self.hulls[f], keypoints=self.keypoints[f])
@@ -334,11 +346,11 @@ class ShapeEstimator:
         return best, held, float(swarm.gbest_cost)
 
     def couple(self, shape, poses, frames=None):
-        """The coupled step (beyond the paper): a compass over the body's :data:`COUPLED_DOF` of
-        ``shape`` in which every candidate's poses are fitted again, not only held.
+        """The coupled step (beyond the paper): a compass over the body's :data:`COUPLED_DOF`
+        and :data:`COUPLED_SPLITS` of ``shape`` in which every candidate's poses are fitted
+        again, not only held.
 
-        Where the body names none (the seated body's), the shape, the poses and their
-        costs as they are.
+        Where the body names neither, the shape, the poses and their costs as they are.
 
         The shape step scores a candidate with the poses (F, D) held where the last pose
         step put the joints (:meth:`held_poses`), and those joints were placed with the old
@@ -348,7 +360,9 @@ class ShapeEstimator:
         arms x1.12, forearms x0.9: after four rounds and after eight alike, the shoulders
         7 % narrow and the forearms 4 % long, at a mean cost 2 % above the truth's with
         poses fitted to it). Here each candidate, a DOF the body's :data:`COUPLED_DOF`
-        names moved by ``+-step`` of its value (within :data:`SHAPE_BOUNDS`), has each
+        names moved by ``+-step`` of its value, or a pair of :data:`COUPLED_SPLITS` moved
+        apart by ``+-step`` of the first's value with their sum kept (within
+        :data:`SHAPE_BOUNDS` either way), has each
         frame's pose held and then polished by a compass of at most
         :data:`COUPLED_COMPASS` evaluations (:meth:`glpose.fitting.Fitter.run_stages`);
         the best candidate that lowers the mean cost is kept, with its poses, and where
@@ -360,7 +374,9 @@ class ShapeEstimator:
         index = np.arange(len(self.frames))[slice(None) if frames is None else frames]
         bounds = shape_bounds(self.names)
         moved = [self.names.index(n) for n in COUPLED_DOF[self.model.body]]
-        if not moved:
+        splits = [(self.names.index(a), self.names.index(b))
+                  for a, b in COUPLED_SPLITS[self.model.body]]
+        if not moved and not splits:
             return shape, poses, self.frame_costs(shape_vector(shape, self.names), poses,
                                                   frames=frames)[0]
 
@@ -384,15 +400,21 @@ class ShapeEstimator:
         step = COUPLED_STEP
         while step >= COUPLED_MIN_STEP:
             best = None
-            for k in moved:
-                for sign in (1.0, -1.0):
-                    y = x.copy()
+            for k, sign in itertools.product(moved + splits, (1.0, -1.0)):
+                y = x.copy()
+                if isinstance(k, tuple):  # the split: a longer by what b gets shorter
+                    a, b = k
+                    change = np.clip(sign * step * x[a], bounds[0, a] - x[a],
+                                     bounds[1, a] - x[a])
+                    change = np.clip(change, x[b] - bounds[1, b], x[b] - bounds[0, b])
+                    y[a], y[b] = x[a] + change, x[b] - change
+                else:
                     y[k] = np.clip(x[k] * (1.0 + sign * step), *bounds[:, k])
-                    if y[k] == x[k]:
-                        continue
-                    p, c = polished(y, poses, targets)
-                    if c.mean() < costs.mean() and (best is None or c.mean() < best[2].mean()):
-                        best = (y, p, c)
+                if np.array_equal(y, x):
+                    continue
+                p, c = polished(y, poses, targets)
+                if c.mean() < costs.mean() and (best is None or c.mean() < best[2].mean()):
+                    best = (y, p, c)
             if self.progress is not None:
                 self.progress("coupled shape", 0, float(costs.mean()), step, self.evaluations)
             if best is None:
@@ -423,7 +445,7 @@ class ShapeEstimator:
     def _couples(self):
         """Whether :meth:`run` ends with :meth:`couple`: the body names DOF in
         :data:`COUPLED_DOF`."""
-        return bool(COUPLED_DOF[self.model.body])
+        return bool(COUPLED_DOF[self.model.body] or COUPLED_SPLITS[self.model.body])
 
     def run(self, start=None, rounds=ROUNDS):
         """Alternate the two steps ``rounds`` times from ``start`` (default the model's shape;

@@ -156,7 +156,7 @@ class Tracker:
         seed = self.seed + self.frames_done
         self.frames_done += 1
         if global_bounds is None:
-            global_bounds = search_bounds(self.rig, masks, self.model)
+            global_bounds = search_bounds(self.rig, masks, self.model, keypoints)
         if self.previous is not None:
             t0 = time.perf_counter()
             bounds = tracking_bounds(self.previous, global_bounds)

@@ -320,3 +320,68 @@ def test_fit_takes_one_frames_keypoints(gl_session, tmp_path):
                  str(tmp_path / "masks"), "--keypoints", str(tmp_path / "masks"), "--quiet",
                  "--out", str(tmp_path / "other.json")]) == 2  # no keypoint file there
     assert not (tmp_path / "other.json").exists()
+
+
+def _exact_keypoints(rig, model, pose):
+    """Keypoints at the projections of the pose's joints, every one sure."""
+    joints = model_keypoint_joints(model, pose)
+    points = np.zeros((len(rig), len(KEYPOINT_JOINTS), 3))
+    for i, cam in enumerate(rig):
+        points[i, :, :2] = cam.project_pinhole(np.nan_to_num(joints))
+        points[i, :, 2] = np.isfinite(joints).all(axis=1)
+    return Keypoints(rig, points)
+
+
+def test_the_hips_are_triangulated_where_the_views_agree(rig):
+    from glpose.hull import SilhouetteTest
+
+    model = BodyModel(up=rig.up, body="seated")
+    from glpose.skeleton import neutral_seated_pose
+
+    pose = Pose(np.r_[neutral_seated_pose().vector, np.zeros(8)])
+    pose["alpha8"] = pose["alpha10"] = 90.0  # seated: the thighs forward
+    pose["alpha0"], pose["beta0"], pose["root_x"] = 20.0, 35.0, 0.1
+    joints = model_keypoint_joints(model, pose.vector)
+    hips = joints[[KEYPOINT_JOINTS.index("l_hip"), KEYPOINT_JOINTS.index("r_hip")]].mean(0)
+    kp = _exact_keypoints(rig, model, pose.vector)
+    exact = kp.hip_centre()  # perspective: the 2-D midpoints are not quite the projections
+    assert np.abs(exact - hips).max() < 0.003  # of the 3-D one (1 mm here)
+    left, r = KEYPOINT_JOINTS.index("l_hip"), KEYPOINT_JOINTS.index("r_hip")
+    kp.points[0, [left, r]] = kp.points[0, [r, left]]  # left and right swapped: the same midpoint
+    kp.points[1, r, :2] = (5.0, 470.0)  # a detection far off: its view agrees with nothing
+    assert np.abs(kp.hip_centre() - hips).max() < 0.003
+    two = Keypoints(Rig(list(rig)[:2], up=rig.up), kp.points[:2].copy())
+    assert two.hip_centre() is None  # two views that disagree place nothing
+    kp.points[2:, r, 2] = 0.0  # one view left with both hips
+    assert kp.hip_centre() is None
+    empty = [np.zeros((c.height, c.width), bool) for c in rig]
+    assert _exact_keypoints(rig, model, pose.vector).hip_centre(SilhouetteTest(rig, empty)) is None
+
+
+def test_keypoints_widen_the_root_box_to_a_leaning_seated_bodys_hips():
+    """Pose 15 of benchmarks/random_rigs.py's seed 1 (the seated body bent 56 degrees forward,
+    its neck 58 more, on four random cameras): the head top's band puts the root box below
+    the root, and that fit failed (the root 202 mm off). The hips of exact detections put
+    the root inside a box that holds the old one."""
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from random_rigs import make_case
+
+    from glpose.pipeline import search_bounds
+
+    model = BodyModel(up=(0, 0, 1), body="seated")
+    _, truth, rig, masks = make_case(15, 1, model, 1.5)
+
+    def holds(b, point):
+        return bool(np.all((b[0, :3] <= point) & (point <= b[1, :3])))
+
+    before = search_bounds(rig, masks, model)
+    assert not holds(before, truth[:3])  # what the test is about
+    after = search_bounds(rig, masks, model, _exact_keypoints(rig, model, truth))
+    assert holds(after, truth[:3])
+    assert holds(after, before[0, :3]) and holds(after, before[1, :3])
+    np.testing.assert_array_equal(after[:, 3:], before[:, 3:])  # the angles as they were
+    far = _exact_keypoints(rig, model, truth)
+    far.points[..., 2] = 0.0  # no hips detected: the silhouettes' box alone
+    np.testing.assert_array_equal(search_bounds(rig, masks, model, far), before)

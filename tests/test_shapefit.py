@@ -17,6 +17,7 @@ from glpose.segment import save_masks
 from glpose.shape import SubjectShape
 from glpose.shapefit import (
     COUPLED_DOF,
+    COUPLED_SPLITS,
     LEG_SHAPE_DOF,
     SHAPE_DOF,
     ShapeEstimator,
@@ -90,25 +91,25 @@ def test_failed_frames_sit_out_the_shape_step():
     assert outlier_free([0.4]).tolist() == [True]
 
 
-@pytest.mark.slow  # about 90 s on 2 cores: run with --runslow
+@pytest.mark.slow  # about 3.5 minutes on 2 cores: run with --runslow
 def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
     """A subject 15 % larger than the default, two frames, two rounds at a quarter of the
-    resolution. What the estimate reaches here (measured, see ARCHITECTURE): the segment
-    lengths' median ratio to the truth within 9 % (from 13 % too small; seeds 1-4 gave
-    0.1-8.0 %, the spread of a seeded path over numerically equivalent evaluators), the torso
-    within 6 %, and a mean cost less than half that of the poses fitted with the default
-    shape. With the coupled step (seed 1) the upper arm, the forearm and the shoulder width
-    come within 2.4 % (without it the forearm was 18 % short, the shoulders 13 % narrow); the
-    neck, which it does not move, stays 7 % short."""
+    resolution: every length and the shoulder width within the issue's 5 %, and a mean cost
+    less than half that of the poses fitted with the default shape. Measured (seed 1; see
+    ARCHITECTURE): within 4.4 % with the coupled step over every length. Before the coupled
+    step the alternation alone left the median length 0.1-8.0 % off over seeds 1-4 (the
+    spread of a seeded path over numerically equivalent evaluators), the forearm 18 % short
+    and the shoulders 13 % narrow; with the shoulders and the arms alone in it, the neck
+    stayed 7 % short."""
     every = [f for f in SubjectShape().to_dict() if f != "shoulder_drop"]
     truth = scaled(SubjectShape(), {f: 1.15 for f in every})
     _, frames = subject_frames(rig, truth, 2)
     model = BodyModel(up=rig.up, max_level=1)
     with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, seed=1) as est:
         fit = est.run(rounds=2)
-    ratios = {n: getattr(fit.shape, n) / getattr(truth, n) for n in LENGTHS}
-    assert abs(np.median(list(ratios.values())) - 1) < 0.09, ratios
-    assert ratios["torso_length"] == pytest.approx(1, abs=0.06), ratios
+    ratios = {n: getattr(fit.shape, n) / getattr(truth, n)
+              for n in LENGTHS + ("shoulder_width",)}
+    assert all(abs(r - 1) < 0.05 for r in ratios.values()), ratios  # the issue's target
     first, last = fit.rounds[0], fit.rounds[-1]
     assert last["cost"] < 0.5 * first["cost"], fit.rounds
     assert fit.poses.shape == (2, 20) and fit.evaluations > 0
@@ -116,12 +117,14 @@ def test_a_larger_subject_is_sized_towards_the_truth(gl_session, rig):
                                                "coupled"]
 
 
-@pytest.mark.slow  # about 4 minutes on 2 cores: run with --runslow
+@pytest.mark.slow  # about 6 minutes on 2 cores: run with --runslow
 def test_a_subject_of_other_proportions_gets_every_length_within_five_per_cent(gl_session, rig):
     """The issue's target for synthetic subjects: shoulders x1.1, upper arms x1.12, forearms
     x0.9 and the torso x1.05, five frames at half the resolution, two rounds. Measured (seed
-    1): every length of LENGTHS and the shoulder width within 3.3 % (without the coupled step
-    the shoulders were 7.6 % narrow, the forearms 5.5 % long, the upper arms 3.9 % short)."""
+    1): every length of LENGTHS and the shoulder width within 4.5 % (the neck +4.2 %, the
+    forearm +4.5 %; with the shoulders and the arms alone in the coupled step, 3.3 %; without
+    it the shoulders were 7.6 % narrow, the forearms 5.5 % long, the upper arms 3.9 %
+    short)."""
     truth = scaled(SubjectShape(), {"upper_arm_length": 1.12, "forearm_length": 0.9,
                                     "shoulder_width": 1.1, "torso_length": 1.05})
     _, frames = subject_frames(rig, truth, 5)
@@ -133,11 +136,14 @@ def test_a_subject_of_other_proportions_gets_every_length_within_five_per_cent(g
     assert all(abs(r - 1) < 0.05 for r in ratios.values()), ratios
 
 
-def test_the_coupled_step_moves_what_the_held_poses_hold_back(gl_session, rig):
+def test_the_coupled_step_moves_what_the_held_poses_hold_back(gl_session, rig, monkeypatch):
     """ShapeEstimator.couple: from poses fitted with shoulders 8 % too narrow and forearms 6 %
     too long (a wrong shape the held poses of the shape step keep), each candidate's poses
     polished again takes the shoulders and forearms most of the way to the truth, at a lower
-    mean cost, and never moves what COUPLED_DOF does not name."""
+    mean cost, and never moves what COUPLED_DOF does not name (here the shoulders and the
+    arms only: every length of the default makes the test four times as long)."""
+    monkeypatch.setitem(COUPLED_DOF, "upper",
+                        ("shoulder_width", "upper_arm_length", "forearm_length"))
     truth = scaled(SubjectShape(), {"upper_arm_length": 1.1, "forearm_length": 0.92,
                                     "shoulder_width": 1.08})
     true_poses, frames = subject_frames(rig, truth, 2)
@@ -152,6 +158,30 @@ def test_the_coupled_step_moves_what_the_held_poses_hold_back(gl_session, rig):
     assert after.mean() < before.mean() and after_poses.shape == poses.shape
     assert all(getattr(shape, n) == getattr(wrong, n) for n in SHAPE_DOF
                if n not in COUPLED_DOF["upper"])
+
+
+def test_the_coupled_step_splits_a_seated_leg_between_thigh_and_shank(gl_session, rig):
+    """The seated body's coupled step moves the thigh against the shank (COUPLED_SPLITS):
+    from poses fitted with the split wrong by 8 % of the thigh (the leg's length right), it
+    takes the split most of the way back at a lower mean cost, keeps the leg's length, and
+    moves no other DOF."""
+    truth = scaled(SubjectShape(), {"thigh_length": 1.12, "shank_length": 0.90})
+    true_poses, frames = subject_frames(rig, truth, 2, body="seated")
+    shift = 0.08 * truth.thigh_length
+    wrong = dataclasses.replace(truth, thigh_length=truth.thigh_length - shift,
+                                shank_length=truth.shank_length + shift)
+    model = BodyModel(up=rig.up, max_level=1, body="seated")
+    with ShapeEstimator(model, rig, frames, scale=0.25, ctx=gl_session, seed=1) as est:
+        poses, before = est.fit_poses(wrong, previous=true_poses, fresh=False)
+        shape, _, after = est.couple(wrong, poses)
+    assert COUPLED_SPLITS["seated"] == (("thigh_length", "shank_length"),)
+    left = shape.thigh_length - truth.thigh_length
+    assert abs(left) < 0.5 * shift, (shape.thigh_length, truth.thigh_length)
+    assert shape.thigh_length + shape.shank_length == pytest.approx(
+        wrong.thigh_length + wrong.shank_length, abs=1e-12)
+    assert after.mean() < before.mean()
+    assert all(getattr(shape, n) == getattr(wrong, n) for n in shape_dof("seated")
+               if n not in ("thigh_length", "shank_length"))
 
 
 @pytest.mark.slow  # about 3 minutes on 2 cores: run with --runslow
