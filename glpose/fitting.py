@@ -171,17 +171,16 @@ LEG_STAGES = (
     Stage("right shank", ("beta10", "alpha11"), ("right_shank",), 20, "lower", screen=500,
           preselect=40),
 )
-# The seated body's torso orientation stage sees the thighs as well, drawn where the start pose
-# puts them (seated, :func:`default_start`): a torso alone is near round in section and barely
-# says which way it faces, a lap points the way the person faces (beyond the paper). On random
-# rigs (seeds 0 and 1, 16 poses each, silhouettes alone) 15 -> 23 of 32 within 50 mm, 9 mended
-# and 1 broken (ARCHITECTURE.md, "The seated body's facing"). The location stage keeps the
-# torso alone: tried with the thighs too (commit 1a79c54, seed 0, the first 7 poses: 2 within
-# 50 mm against 5 without), the thighs drawn at a seated default pull the root towards where
-# they fit, not where the waist is.
-SEATED_TORSO_ORIENTATION = replace(HIERARCHICAL[1], parts=("torso", "left_thigh", "right_thigh"))
-SEATED_HIERARCHICAL = ((HIERARCHICAL[0], SEATED_TORSO_ORIENTATION) + HIERARCHICAL[2:5]
-                       + LEG_STAGES[:2] + HIERARCHICAL[5:] + LEG_STAGES[2:])
+# (Tried and not kept: the torso stages seeing seated thighs as well, on the thought that a
+# torso with its lap points the way it faces. On random rigs, seed 0, the first 7 poses: 2
+# within 50 mm against 5 without; only the location stage seeing them, the legs starting
+# seated: the same 2 of 7, and 3 of the first 8 of seed 1 as without. The thighs drawn at a
+# seated default pull the root towards where they fit, not where the waist is. The orientation
+# stage alone seeing them, the thighs started forward: random rigs on silhouettes 15 -> 23 of
+# 32 within 50 mm, but the README's Utrecht track without keypoints 116 -> 243 mm, the torso
+# leaning back 22 degrees and the thighs down into the chair; ARCHITECTURE.md, "The seated
+# body's facing".)
+SEATED_HIERARCHICAL = HIERARCHICAL[:5] + LEG_STAGES[:2] + HIERARCHICAL[5:] + LEG_STAGES[2:]
 
 
 def refinement(stages, n_changes=10, sigma=0.02, label="refine"):
@@ -1808,11 +1807,7 @@ def wrap_angle(angle):
 
 
 def default_start(bounds):
-    """Start pose (D,): root at the centre of its box, every angle 0 clipped to its bounds, and
-    the seated body's thighs forward (hip flexion 90 degrees), where its torso orientation
-    stage sees them (:data:`SEATED_TORSO_ORIENTATION`)."""
+    """Start pose (D,): root at the centre of its box, every angle 0 clipped to its bounds."""
     start = np.zeros(bounds.shape[1])
     start[:3] = 0.5 * (bounds[0, :3] + bounds[1, :3])
-    if bounds.shape[1] == SEATED.n_dof:
-        start[[DOF_INDEX["alpha8"], DOF_INDEX["alpha10"]]] = np.radians(90.0)
     return np.clip(start, bounds[0], bounds[1])

@@ -92,26 +92,13 @@ def test_schedules_are_data_with_table_two_stages():
 
 def test_the_seated_schedules_add_the_legs_to_every_step():
     """The seated body's schedules: the paper's stages with each leg a sub-chain batched with
-    the arms, every leg DOF exactly once in the hierarchy, the torso's orientation seen with
-    the thighs (started forward) and the whole-body steps (the refinement, the 28-D step, the
-    compass) over every part and DOF; no paper-* form."""
+    the arms, every leg DOF exactly once in the hierarchy, and the whole-body steps (the
+    refinement, the 28-D step, the compass) over every part and DOF; no paper-* form."""
     from glpose.body import ALL_PARTS
-    from glpose.fitting import (
-        LEG_STAGES,
-        SEATED_COMPASS,
-        SEATED_HIERARCHICAL,
-        SEATED_TORSO_ORIENTATION,
-        default_start,
-    )
-    from glpose.skeleton import SEATED, dof_bounds
+    from glpose.fitting import LEG_STAGES, SEATED_COMPASS, SEATED_HIERARCHICAL
+    from glpose.skeleton import SEATED
 
-    orientation = dataclasses.replace(SEATED_TORSO_ORIENTATION, parts=HIERARCHICAL[1].parts)
-    assert [orientation if s is SEATED_TORSO_ORIENTATION else s for s in SEATED_HIERARCHICAL
-            if s not in LEG_STAGES] == list(HIERARCHICAL)
-    assert SEATED_TORSO_ORIENTATION.parts == ("torso", "left_thigh", "right_thigh")
-    start = default_start(dof_bounds(np.zeros(3), np.ones(3), SEATED))
-    assert np.degrees(start[[SEATED.dof_index["alpha8"], SEATED.dof_index["alpha10"]]]) \
-        == pytest.approx([90.0, 90.0])  # the thighs forward, where that stage sees them
+    assert [s for s in SEATED_HIERARCHICAL if s not in LEG_STAGES] == list(HIERARCHICAL)
     assert sorted(d for s in SEATED_HIERARCHICAL for d in s.dofs) == sorted(SEATED.dof_names)
     groups = [s.group for s in SEATED_HIERARCHICAL]
     assert groups == sorted(groups, key=groups.index)  # a group's stages are contiguous
