@@ -147,7 +147,8 @@ def keypoint_root_bounds(bounds, rig, masks, model, keypoints):
     put an upright torso's root (``hip_drop`` above them) outside it; ``bounds`` itself
     where they put it inside, where ``keypoints`` is None or where they place no hips. The
     box only grows, and only where the two cues disagree: joined always, it grew the box of
-    nearly every fit and changed no outcome (``docs/ARCHITECTURE.md``, "2-D keypoints")."""
+    nearly every fit, moved almost every pose a little and mended nothing (30 -> 29 of 32
+    within 50 mm on the seated benchmark; ``docs/ARCHITECTURE.md``, "2-D keypoints")."""
     hips = None if keypoints is None else keypoints.hip_centre(SilhouetteTest(rig, masks))
     if hips is None:
         return bounds
