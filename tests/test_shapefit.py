@@ -184,13 +184,15 @@ def test_the_coupled_step_splits_a_seated_leg_between_thigh_and_shank(gl_session
                if n not in ("thigh_length", "shank_length"))
 
 
-@pytest.mark.slow  # about 3 minutes on 2 cores: run with --runslow
+@pytest.mark.slow  # about 3.5 minutes on 2 cores: run with --runslow
 def test_a_seated_subject_gets_its_legs_lengths(gl_session, rig):
     """The seated body's estimate fits the legs' lengths and girths as well (16 shape DOF): a
     subject with thighs 12 % longer and shanks 10 % shorter than the default, three frames
     whose hips and knees bend differently. Measured (seed 1): the torso -1 %, the whole leg
-    (thigh + shank) +2 %, but the split between them is off as the arms' is (thigh -5 %,
-    shank +11 %), and the mean cost ends 27 % above the truth's (ARCHITECTURE)."""
+    (thigh + shank) +2 %, the split between them with the coupled step's (COUPLED_SPLITS)
+    thigh -0.9 % and shank +5.9 % (without it -3.8 % and +9.5 %), at a mean cost of 0.200
+    against the true shape and poses' 0.202: at this resolution the silhouettes prefer it
+    (ARCHITECTURE)."""
     truth = scaled(SubjectShape(), {"thigh_length": 1.12, "shank_length": 0.90,
                                     "torso_length": 1.06, "thigh_girth": 1.1})
     poses, frames = subject_frames(rig, truth, 3, body="seated")
@@ -215,8 +217,8 @@ def test_keypoints_split_a_seated_subjects_legs(gl_session, rig):
     """The subject above with 2-D keypoints of its true joints, off by 30 mm per axis at the
     person with misses, outliers and swapped views (benchmarks/random_rigs.py's
     ``simulated_keypoints``): the knees and ankles place the split the silhouettes leave open.
-    Measured (seed 1): thigh -1.4 %, shank +5.0 % (without keypoints -5 % and +11 %), torso
-    and arms within 2 %."""
+    Measured (seed 1): thigh -1.4 %, shank +5.0 % (without keypoints -0.9 % and +5.9 %, before
+    the coupled step's split -3.8 % and +9.5 %), torso and arms within 2 %."""
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
     from random_rigs import simulated_keypoints
 
