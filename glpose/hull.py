@@ -292,8 +292,13 @@ def root_bounds(rig, masks, shape, up=(0.0, 0.0, 1.0), legs=False):
     c_flat = centre - (centre @ up) * up
     lo_h = np.maximum(flat.min(0) - MARGIN, c_flat - CENTROID_RADIUS)
     hi_h = np.minimum(flat.max(0) + MARGIN, c_flat + CENTROID_RADIUS)
-    # the world-axis box around (horizontal box corners) x (height band along up)
-    corners = np.array(list(itertools.product(*zip(lo_h, hi_h))))  # 8 x 3
+    return _world_box(lo_h, hi_h, z_lo, z_hi, up)
+
+
+def _world_box(lo_flat, hi_flat, z_lo, z_hi, up):
+    """The world-axis box (low, high) around (the box ``lo_flat``..``hi_flat`` flattened
+    across unit ``up``) x (the band ``z_lo``..``z_hi`` along it)."""
+    corners = np.array(list(itertools.product(*zip(lo_flat, hi_flat))))  # 8 x 3
     corners -= np.outer(corners @ up, up)
     corners = np.concatenate([corners + z_lo * up, corners + z_hi * up])
     return corners.min(0), corners.max(0)
@@ -312,13 +317,8 @@ def hips_box(hips, shape, up=(0.0, 0.0, 1.0)):
     up = np.asarray(up, float) / np.linalg.norm(up)
     hips = np.asarray(hips, np.float64)
     reach = shape.hip_drop + HIPS_MARGIN
-    flat = hips - (hips @ up) * up
-    corners = np.array(list(itertools.product(*zip(flat - reach, flat + reach))))
-    corners -= np.outer(corners @ up, up)
-    height = hips @ up
-    corners = np.concatenate([corners + (height - HIPS_MARGIN) * up,
-                              corners + (height + reach) * up])
-    return corners.min(0), corners.max(0)
+    flat, height = hips - (hips @ up) * up, hips @ up
+    return _world_box(flat - reach, flat + reach, height - HIPS_MARGIN, height + reach, up)
 
 
 def crop_to_upper_body(rig, masks, shape, up=(0.0, 0.0, 1.0), below=0.12, voxel=VOXEL):

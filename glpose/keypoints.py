@@ -114,13 +114,19 @@ def _camera_folder(folder, name):
     return None
 
 
+def _keypoint_folder(folder):
+    """``folder`` as a Path; an error naming it where it is not a folder."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise InputError("is not a folder of keypoint files", folder)
+    return folder
+
+
 def keypoint_files(folder, rig):
     """``{camera name: {frame: path}}`` of a keypoint folder (module docstring) for the rig's
     cameras; a camera without a folder is left out, and a folder holding none of them is an
     error."""
-    folder = Path(folder)
-    if not folder.is_dir():
-        raise InputError("is not a folder of keypoint files", folder)
+    folder = _keypoint_folder(folder)
     out = {}
     for cam in rig:
         sub = _camera_folder(folder, cam.name)
@@ -150,9 +156,7 @@ def one_frame_keypoints(folder, rig):
     ``folder/<camera>/`` (or ``<camera>_json/``); a camera with neither is left out, a
     camera folder holding several files is an error, and so is a folder with none for any
     camera."""
-    folder = Path(folder)
-    if not folder.is_dir():
-        raise InputError("is not a folder of keypoint files", folder)
+    folder = _keypoint_folder(folder)
     out = {}
     for cam in rig:
         direct = folder / f"{cam.name}_keypoints.json"
@@ -308,11 +312,13 @@ class Keypoints:
         for a in range(len(views)):
             for b in range(a + 1, len(views)):
                 X = dlt((a, b))
-                if X is None or not np.all(np.isfinite(errors(X)[[a, b]])):
+                if X is None:
+                    continue
+                e = errors(X)
+                if not np.all(np.isfinite(e[[a, b]])):
                     continue
                 if test is not None and not test.consistent(X[None])[0]:
                     continue
-                e = errors(X)
                 agree = e < tolerance
                 key = (int(agree.sum()), -float(e[agree].mean()) if agree.any() else 0.0)
                 if agree.sum() >= 2 and (best is None or key > best[0]):

@@ -139,6 +139,24 @@ def shape_from_vector(vector, base, names=SHAPE_DOF):
     return replace(base, **values)
 
 
+def coupled_candidates(x, step, bounds, moved, splits):
+    """The coupled step's candidates around the shape vector ``x`` (:meth:`ShapeEstimator.couple`):
+    for each index of ``moved`` that DOF times ``1 +- step``, then for each pair ``(a, b)`` of
+    ``splits`` ``a`` longer by ``+-step * x[a]`` and ``b`` shorter by as much; all within
+    ``bounds`` (2, d), a candidate the bounds leave at ``x`` skipped."""
+    for k, sign in itertools.product(list(moved) + list(splits), (1.0, -1.0)):
+        y = x.copy()
+        if isinstance(k, tuple):  # the split: a longer by what b gets shorter
+            a, b = k
+            change = np.clip(sign * step * x[a], bounds[0, a] - x[a], bounds[1, a] - x[a])
+            change = np.clip(change, x[b] - bounds[1, b], x[b] - bounds[0, b])
+            y[a], y[b] = x[a] + change, x[b] - change
+        else:
+            y[k] = np.clip(x[k] * (1.0 + sign * step), *bounds[:, k])
+        if not np.array_equal(y, x):
+            yield y
+
+
 def shape_bounds(names=SHAPE_DOF):
     """(2, len(names)) search box of the shape DOF ``names``, metres."""
     return np.array([SHAPE_BOUNDS[n] for n in names], dtype=np.float64).T
@@ -400,18 +418,7 @@ class ShapeEstimator:
         step = COUPLED_STEP
         while step >= COUPLED_MIN_STEP:
             best = None
-            for k, sign in itertools.product(moved + splits, (1.0, -1.0)):
-                y = x.copy()
-                if isinstance(k, tuple):  # the split: a longer by what b gets shorter
-                    a, b = k
-                    change = np.clip(sign * step * x[a], bounds[0, a] - x[a],
-                                     bounds[1, a] - x[a])
-                    change = np.clip(change, x[b] - bounds[1, b], x[b] - bounds[0, b])
-                    y[a], y[b] = x[a] + change, x[b] - change
-                else:
-                    y[k] = np.clip(x[k] * (1.0 + sign * step), *bounds[:, k])
-                if np.array_equal(y, x):
-                    continue
+            for y in coupled_candidates(x, step, bounds, moved, splits):
                 p, c = polished(y, poses, targets)
                 if c.mean() < costs.mean() and (best is None or c.mean() < best[2].mean()):
                     best = (y, p, c)
